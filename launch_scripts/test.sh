@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Build the workspace and run every gtest and rostest; end with "N passed, N failed".
+set -uo pipefail
+
+usage() {
+  cat <<'EOF'
+Usage: launch_scripts/test.sh [--no-install] [--package NAME] [--help]
+
+Runs setup.sh (install when missing + Release build), then `catkin_make run_tests` (all gtests and
+rostests), then counts the JUnit results of every test. Tests start their own ROS master on
+localhost:11322 (never a user's roscore on 11311). Exits non-zero on any failure or error.
+
+  --no-install    skip the Debian package check
+  --package NAME  run only the tests of one package (run_tests_NAME)
+EOF
+}
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+setup_args=()
+target=run_tests
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-install) setup_args+=(--no-install) ;;
+    --package) target="run_tests_${2:?--package needs a name}"; shift ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "test.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+"$root/launch_scripts/setup.sh" "${setup_args[@]}" || { echo "0 passed, 1 failed"; exit 1; }
+
+export PATH="/usr/bin:$PATH"
+export ROS_HOSTNAME=localhost
+export ROS_MASTER_URI=http://localhost:11322
+unset ROS_IP
+cd "$root/catkin_ws"
+set +u  # ROS's setup files read unset variables
+# shellcheck disable=SC1091
+source devel/setup.bash
+set -u
+results="$root/catkin_ws/build/test_results"
+rm -rf "$results"
+
+# Build the test binaries in parallel, then run them one at a time (rostests share a master port).
+{ catkin_make tests -j"$(nproc)" && catkin_make "$target" -j1; } > "$root/catkin_ws/build/run_tests.log" 2>&1
+make_status=$?
+grep -E '^\[ *(RUN|  OK|  FAILED|  PASSED) *\]|\[ROSTEST\]|FAILURE|ERROR:' "$root/catkin_ws/build/run_tests.log" | tail -n 200
+
+/usr/bin/python3 "$root/launch_scripts/count_test_results.py" "$results"
+count_status=$?
+if [ "$make_status" != 0 ] && [ "$count_status" = 0 ]; then
+  echo "test.sh: catkin_make $target failed (see catkin_ws/build/run_tests.log)" >&2
+  tail -n 40 "$root/catkin_ws/build/run_tests.log" >&2
+  passed=$(/usr/bin/python3 "$root/launch_scripts/count_test_results.py" "$results" --passed-only)
+  echo "${passed} passed, 1 failed"
+  exit 1
+fi
+exit "$count_status"

@@ -1,0 +1,29 @@
+// Scene files (YAML). The format is documented in README.md ("Scene files"); every error names the
+// field that is wrong, e.g. "objects[2].radius: must be > 0 (got -0.01)".
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include "retrieval_core/scene.h"
+
+namespace retrieval_core {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// The cabinet placement used when a scene file has no `cabinet.pose` (see ur5e_model.h).
+Cabinet defaultCabinetPlacement(Cabinet cabinet);
+
+Scene parseScene(const std::string& yaml_text, const std::string& source_name = "<string>");
+Scene loadSceneFile(const std::string& path);
+std::string sceneToYaml(const Scene& scene);
+void saveSceneFile(const Scene& scene, const std::string& path);
+
+// Throws SceneError naming the first broken field: non-positive sizes, objects outside the
+// cabinet, overlapping objects, duplicate names, no target or more than one target.
+void validateScene(const Scene& scene);
+
+}  // namespace retrieval_core

@@ -1,0 +1,88 @@
+// The robot's knowledge of the cabinet: one of three states per cell of the cabinet grid
+// (unobserved, free, occupied) plus the objects found so far. Unobserved is an obstacle for every
+// planner and every motion (paper §III). Occupancy is kept as log-odds per cell so that fusion
+// (octomap_fusion) can integrate hits and misses the way OctoMap does; the state is derived from it.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "retrieval_core/cabinet_grid.h"
+#include "retrieval_core/scene.h"
+#include "retrieval_core/voxel_set.h"
+
+namespace retrieval_core {
+
+enum class CellState : uint8_t { kUnobserved = 0, kFree = 1, kOccupied = 2 };
+
+// Log-odds parameters, with octomap_server's names and defaults.
+struct OccupancyParams {
+  double prob_hit = 0.7;
+  double prob_miss = 0.4;
+  double clamping_thres_min = 0.12;
+  double clamping_thres_max = 0.97;
+  double occupancy_thres = 0.5;
+};
+
+// One object as perception knows it: its label, class, the primitive fitted to its points (in the
+// cabinet frame; `model.name` is the detector's name for it) and how much of it has been seen.
+struct ObjectEstimate {
+  int label = 0;
+  SceneObject model;
+  double seen_fraction = 0.0;  // 0..1: share of the fitted surface covered by observed points
+  size_t num_points = 0;
+};
+
+class WorldModel {
+ public:
+  WorldModel() = default;
+  WorldModel(const Cabinet& cabinet, double resolution, const OccupancyParams& params = {});
+
+  // A fully observed map of a known scene: object cells occupied, the rest free (planner tests,
+  // the oracle, `--observation true` benchmarks). Objects are listed with seen_fraction 1.
+  static WorldModel fromScene(const Scene& scene, double resolution);
+
+  const Cabinet& cabinet() const { return cabinet_; }
+  const CabinetGrid& grid() const { return grid_; }
+  const OccupancyParams& params() const { return params_; }
+
+  CellState state(uint32_t cell) const { return static_cast<CellState>(state_[cell]); }
+  // State at a cabinet-frame point; points outside the grid report kOccupied (walls, outside).
+  CellState stateAt(const Eigen::Vector3d& p_cabinet) const;
+  float logOdds(uint32_t cell) const { return log_odds_[cell]; }
+
+  // Probabilistic updates with clamping (octomap semantics).
+  void integrateHit(uint32_t cell);
+  void integrateMiss(uint32_t cell);
+  // Direct writes (placing a fitted model, clearing a picked object, tests).
+  void setState(uint32_t cell, CellState state);
+  void clear();  // everything unobserved
+
+  size_t count(CellState state) const;
+  VoxelSet cellsInState(CellState state) const;
+  VoxelSet cellsInState(CellState state, const VoxelSet& among) const;
+
+  // Coverage phi (paper Eq. 1): observed cells / all cells, of the whole cabinet, of a set of cells,
+  // or of an axis-aligned cabinet-frame box (cells whose centres lie inside it). 1 for an empty region.
+  double coverage() const;
+  double coverage(const VoxelSet& region) const;
+  double coverage(const Eigen::Vector3d& box_min, const Eigen::Vector3d& box_max) const;
+
+  // Cells whose centres lie inside an object's primitive (cabinet frame), grown by `margin`.
+  VoxelSet objectCells(const SceneObject& object, double margin = 0.0) const;
+
+  std::vector<ObjectEstimate> objects;
+
+ private:
+  void refreshState(uint32_t cell);
+
+  Cabinet cabinet_;
+  CabinetGrid grid_;
+  OccupancyParams params_;
+  float hit_ = 0.f, miss_ = 0.f, clamp_min_ = 0.f, clamp_max_ = 0.f, occ_thres_ = 0.f;
+  std::vector<float> log_odds_;   // NaN = never observed
+  std::vector<uint8_t> state_;    // CellState, kept in step with log_odds_
+};
+
+}  // namespace retrieval_core

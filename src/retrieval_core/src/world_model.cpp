@@ -1,0 +1,135 @@
+#include "retrieval_core/world_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace retrieval_core {
+
+namespace {
+float logit(double p) { return static_cast<float>(std::log(p / (1.0 - p))); }
+constexpr float kNever = std::numeric_limits<float>::quiet_NaN();
+}  // namespace
+
+WorldModel::WorldModel(const Cabinet& cabinet, double resolution, const OccupancyParams& params)
+    : cabinet_(cabinet), grid_(CabinetGrid::forCabinet(cabinet, resolution)), params_(params) {
+  hit_ = logit(params.prob_hit);
+  miss_ = logit(params.prob_miss);
+  clamp_min_ = logit(params.clamping_thres_min);
+  clamp_max_ = logit(params.clamping_thres_max);
+  occ_thres_ = logit(params.occupancy_thres);
+  log_odds_.assign(grid_.size(), kNever);
+  state_.assign(grid_.size(), static_cast<uint8_t>(CellState::kUnobserved));
+}
+
+WorldModel WorldModel::fromScene(const Scene& scene, double resolution) {
+  WorldModel m(scene.cabinet, resolution);
+  for (uint32_t c = 0; c < m.grid_.size(); ++c) m.setState(c, CellState::kFree);
+  for (size_t i = 0; i < scene.objects.size(); ++i) {
+    for (uint32_t c : m.objectCells(scene.objects[i]).cells()) m.setState(c, CellState::kOccupied);
+    ObjectEstimate e;
+    e.label = Scene::labelOf(i);
+    e.model = scene.objects[i];
+    e.seen_fraction = 1.0;
+    m.objects.push_back(e);
+  }
+  return m;
+}
+
+CellState WorldModel::stateAt(const Eigen::Vector3d& p) const {
+  const Eigen::Vector3i c = grid_.cellOf(p);
+  return grid_.inside(c) ? state(grid_.linear(c)) : CellState::kOccupied;
+}
+
+void WorldModel::refreshState(uint32_t cell) {
+  const float l = log_odds_[cell];
+  state_[cell] = static_cast<uint8_t>(std::isnan(l) ? CellState::kUnobserved
+                                      : l > occ_thres_ ? CellState::kOccupied
+                                                       : CellState::kFree);
+}
+
+void WorldModel::integrateHit(uint32_t cell) {
+  const float l = std::isnan(log_odds_[cell]) ? 0.f : log_odds_[cell];
+  log_odds_[cell] = std::min(l + hit_, clamp_max_);
+  refreshState(cell);
+}
+
+void WorldModel::integrateMiss(uint32_t cell) {
+  const float l = std::isnan(log_odds_[cell]) ? 0.f : log_odds_[cell];
+  log_odds_[cell] = std::max(l + miss_, clamp_min_);
+  refreshState(cell);
+}
+
+void WorldModel::setState(uint32_t cell, CellState s) {
+  log_odds_[cell] = s == CellState::kUnobserved ? kNever : s == CellState::kOccupied ? clamp_max_ : clamp_min_;
+  state_[cell] = static_cast<uint8_t>(s);
+}
+
+void WorldModel::clear() {
+  std::fill(log_odds_.begin(), log_odds_.end(), kNever);
+  std::fill(state_.begin(), state_.end(), static_cast<uint8_t>(CellState::kUnobserved));
+  objects.clear();
+}
+
+size_t WorldModel::count(CellState s) const {
+  return static_cast<size_t>(std::count(state_.begin(), state_.end(), static_cast<uint8_t>(s)));
+}
+
+VoxelSet WorldModel::cellsInState(CellState s) const {
+  std::vector<uint32_t> out;
+  for (uint32_t c = 0; c < state_.size(); ++c)
+    if (state_[c] == static_cast<uint8_t>(s)) out.push_back(c);
+  return VoxelSet(std::move(out));
+}
+
+VoxelSet WorldModel::cellsInState(CellState s, const VoxelSet& among) const {
+  std::vector<uint32_t> out;
+  for (uint32_t c : among.cells())
+    if (state_[c] == static_cast<uint8_t>(s)) out.push_back(c);
+  return VoxelSet(std::move(out));
+}
+
+double WorldModel::coverage() const {
+  if (state_.empty()) return 1.0;
+  return 1.0 - static_cast<double>(count(CellState::kUnobserved)) / static_cast<double>(state_.size());
+}
+
+double WorldModel::coverage(const VoxelSet& region) const {
+  if (region.empty()) return 1.0;
+  size_t seen = 0;
+  for (uint32_t c : region.cells()) seen += state_[c] != static_cast<uint8_t>(CellState::kUnobserved);
+  return static_cast<double>(seen) / static_cast<double>(region.size());
+}
+
+double WorldModel::coverage(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) const {
+  size_t seen = 0, all = 0;
+  // Cells whose centres lie in [lo, hi]: centre = origin + res * (i + 0.5).
+  auto first = [&](double v, double o) { return static_cast<int>(std::ceil((v - o) / grid_.resolution - 0.5)); };
+  auto last = [&](double v, double o) { return static_cast<int>(std::floor((v - o) / grid_.resolution - 0.5)); };
+  const int i0 = std::max(0, first(lo.x(), grid_.origin.x())), i1 = std::min(grid_.nx - 1, last(hi.x(), grid_.origin.x()));
+  const int j0 = std::max(0, first(lo.y(), grid_.origin.y())), j1 = std::min(grid_.ny - 1, last(hi.y(), grid_.origin.y()));
+  const int k0 = std::max(0, first(lo.z(), grid_.origin.z())), k1 = std::min(grid_.nz - 1, last(hi.z(), grid_.origin.z()));
+  for (int k = k0; k <= k1; ++k)
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        ++all;
+        seen += state_[grid_.linear(i, j, k)] != static_cast<uint8_t>(CellState::kUnobserved);
+      }
+  return all == 0 ? 1.0 : static_cast<double>(seen) / static_cast<double>(all);
+}
+
+VoxelSet WorldModel::objectCells(const SceneObject& o, double margin) const {
+  std::vector<uint32_t> out;
+  const double r = o.footprintRadius() + margin;
+  const Eigen::Vector3i lo = grid_.cellOf(Eigen::Vector3d(o.pose.x - r, o.pose.y - r, 0.0));
+  const Eigen::Vector3i hi = grid_.cellOf(Eigen::Vector3d(o.pose.x + r, o.pose.y + r, o.height() + margin));
+  for (int k = std::max(0, lo.z()); k <= std::min(grid_.nz - 1, hi.z()); ++k)
+    for (int j = std::max(0, lo.y()); j <= std::min(grid_.ny - 1, hi.y()); ++j)
+      for (int i = std::max(0, lo.x()); i <= std::min(grid_.nx - 1, hi.x()); ++i) {
+        const Eigen::Vector3d c = grid_.centre(i, j, k);
+        if (c.z() <= o.height() + margin && o.footprintContains(c.x(), c.y(), margin)) out.push_back(grid_.linear(i, j, k));
+      }
+  return VoxelSet(std::move(out));
+}
+
+}  // namespace retrieval_core

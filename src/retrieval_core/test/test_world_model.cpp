@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include "retrieval_core/world_model.h"
+
+using namespace retrieval_core;
+
+namespace {
+Scene oneCanScene() {
+  Scene s;
+  s.cabinet.depth = 0.5;
+  s.cabinet.width = 0.8;
+  s.cabinet.height = 0.4;
+  SceneObject can;
+  can.name = "can";
+  can.cls = "soup_can";
+  can.shape = ShapeType::kCylinder;
+  can.size = Eigen::Vector3d(0.068, 0.068, 0.10);
+  can.pose = {0.25, 0.0, 0.0};
+  can.target = true;
+  s.objects.push_back(can);
+  return s;
+}
+}  // namespace
+
+TEST(CabinetGrid, SizesRoundToWholeCells) {
+  Cabinet c;
+  c.depth = 0.6;
+  c.width = 0.9;
+  c.height = 0.4;
+  const CabinetGrid g = CabinetGrid::forCabinet(c, 0.01);
+  EXPECT_EQ(g.nx, 60);
+  EXPECT_EQ(g.ny, 90);
+  EXPECT_EQ(g.nz, 40);
+  const uint32_t idx = g.linear(7, 11, 13);
+  EXPECT_EQ(g.cell(idx), Eigen::Vector3i(7, 11, 13));
+  EXPECT_EQ(g.cellOf(g.centre(7, 11, 13)), Eigen::Vector3i(7, 11, 13));
+}
+
+TEST(WorldModel, StartsUnobservedAndCoverageFollowsEquationOne) {
+  WorldModel m(oneCanScene().cabinet, 0.02);
+  EXPECT_DOUBLE_EQ(m.coverage(), 0.0);
+  const size_t n = m.grid().size();
+  for (uint32_t c = 0; c < n / 4; ++c) m.setState(c, CellState::kFree);
+  EXPECT_NEAR(m.coverage(), static_cast<double>(n / 4) / n, 1e-12);
+  EXPECT_EQ(m.count(CellState::kUnobserved), n - n / 4);
+}
+
+TEST(WorldModel, HitsAndMissesFollowOctomapLogOdds) {
+  WorldModel m(oneCanScene().cabinet, 0.02);
+  m.integrateMiss(5);
+  EXPECT_EQ(m.state(5), CellState::kFree);
+  m.integrateHit(5);  // 0.4 then 0.7: log-odds -0.405 + 0.847 > 0
+  EXPECT_EQ(m.state(5), CellState::kOccupied);
+  for (int i = 0; i < 50; ++i) m.integrateHit(6);
+  EXPECT_NEAR(m.logOdds(6), std::log(0.97 / 0.03), 1e-5);  // clamped
+}
+
+TEST(WorldModel, FromSceneMarksObjectCellsOccupied) {
+  const Scene s = oneCanScene();
+  const WorldModel m = WorldModel::fromScene(s, 0.01);
+  EXPECT_DOUBLE_EQ(m.coverage(), 1.0);
+  EXPECT_EQ(m.stateAt(Eigen::Vector3d(0.25, 0.0, 0.05)), CellState::kOccupied);
+  EXPECT_EQ(m.stateAt(Eigen::Vector3d(0.25, 0.0, 0.15)), CellState::kFree);
+  EXPECT_EQ(m.stateAt(Eigen::Vector3d(0.25, 0.1, 0.05)), CellState::kFree);
+  // Brute force: the cells whose centres lie inside the 3.4 cm x 10 cm cylinder.
+  size_t inside = 0;
+  for (uint32_t c = 0; c < m.grid().size(); ++c) {
+    const Eigen::Vector3d p = m.grid().centre(c);
+    inside += std::hypot(p.x() - 0.25, p.y()) <= 0.034 && p.z() <= 0.10;
+  }
+  EXPECT_EQ(m.count(CellState::kOccupied), inside);
+  EXPECT_EQ(inside, 320u);  // 32 lattice points per 1 cm layer, 10 layers
+  ASSERT_EQ(m.objects.size(), 1u);
+  EXPECT_EQ(m.objects[0].label, 1);
+}
+
+TEST(VoxelSet, SetOperations) {
+  const VoxelSet a({5, 1, 3, 3, 9}), b({3, 4, 9, 10});
+  EXPECT_EQ(a.size(), 4u);
+  EXPECT_TRUE(a.contains(9));
+  EXPECT_FALSE(a.contains(4));
+  EXPECT_TRUE(a.intersects(b));
+  EXPECT_EQ(a.intersectionSize(b), 2u);
+  const std::vector<uint32_t> all{1, 3, 4, 5, 9, 10}, only_a{1, 5};
+  EXPECT_EQ(a.unionWith(b).cells(), all);
+  EXPECT_EQ(a.minus(b).cells(), only_a);
+  const VoxelSet c({1, 2}), d({3, 4});
+  EXPECT_FALSE(c.intersects(d));
+}

@@ -1,0 +1,2 @@
+Header header
+retrieval_msgs/DetectedObject[] objects

@@ -1,0 +1,3 @@
+# label -> name and class for every object the camera can report (label 0 = no object).
+Header header
+retrieval_msgs/ObjectLabel[] labels
