@@ -74,7 +74,7 @@ double segmentPointDistance(const Vec2& a, const Vec2& b, const Vec2& p) {
   return (a + t * ab - p).norm();
 }
 
-// Distance between two convex polygons (0 when they overlap), by separating axes + edge distances.
+// Distance between two convex polygons (negative when they overlap), by separating axes + edge distances.
 double polygonDistance(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& b) {
   auto separated = [](const std::array<Vec2, 4>& p, const std::array<Vec2, 4>& q) {
     for (int i = 0; i < 4; ++i) {
@@ -87,7 +87,7 @@ double polygonDistance(const std::array<Vec2, 4>& a, const std::array<Vec2, 4>& 
     }
     return false;
   };
-  if (!separated(a, b) && !separated(b, a)) return 0.0;
+  if (!separated(a, b) && !separated(b, a)) return -1.0;
   double d = 1e18;
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) {
