@@ -1,1 +1,0 @@
-/usr/share/catkin/cmake/toplevel.cmake
