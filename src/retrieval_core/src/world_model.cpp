@@ -26,7 +26,9 @@ WorldModel WorldModel::fromScene(const Scene& scene, double resolution) {
   WorldModel m(scene.cabinet, resolution);
   for (uint32_t c = 0; c < m.grid_.size(); ++c) m.setState(c, CellState::kFree);
   for (size_t i = 0; i < scene.objects.size(); ++i) {
-    for (uint32_t c : m.objectCells(scene.objects[i]).cells()) m.setState(c, CellState::kOccupied);
+    // Named: a range-for over a temporary's member reference would dangle.
+    const VoxelSet cells = m.objectCells(scene.objects[i]);
+    for (uint32_t c : cells.cells()) m.setState(c, CellState::kOccupied);
     ObjectEstimate e;
     e.label = Scene::labelOf(i);
     e.model = scene.objects[i];
