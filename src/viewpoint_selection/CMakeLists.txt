@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.10)
+project(viewpoint_selection)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS retrieval_core retrieval_msgs roscpp nodelet pluginlib sensor_msgs
+  geometry_msgs visualization_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(Threads REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES viewpoint_selection_core
+  CATKIN_DEPENDS retrieval_core retrieval_msgs
+  DEPENDS EIGEN3 OCTOMAP
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+
+# The ROS-free core: every src/*.cpp except the ROS shell (src/ros/).
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(viewpoint_selection_core ${CORE_SOURCES})
+target_link_libraries(viewpoint_selection_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES} Threads::Threads)

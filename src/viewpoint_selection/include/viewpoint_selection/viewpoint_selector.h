@@ -1,0 +1,63 @@
+// Next-best-view selection: sample feasible candidates aimed at foci (frontier cluster centroids in
+// coverage mode, the region's unobserved centroid in region mode), score them by ray casting, and
+// return the best. ROS-free; deterministic for a seed (each call advances the selector's stream).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "retrieval_core/camera_model.h"
+#include "retrieval_core/random.h"
+#include "retrieval_core/ur5e_model.h"
+#include "retrieval_core/world_model.h"
+#include "viewpoint_selection/candidate_sampler.h"
+#include "viewpoint_selection/frontiers.h"
+#include "viewpoint_selection/ray_scorer.h"
+
+namespace viewpoint_selection {
+
+struct SelectorParams {
+  SamplerParams sampler;
+  int ray_cols = 64, ray_rows = 36;
+  size_t min_frontier_cluster = 5;  // smaller frontier clusters are noise, not foci
+  uint64_t seed = 1;
+
+  std::string validate() const;
+};
+
+struct Selection {
+  bool ok = false;
+  Viewpoint best;                       // valid when ok
+  std::vector<Viewpoint> candidates;    // every feasible candidate with its gain, sampling order
+  std::vector<CellCluster> frontiers;   // coverage mode: the frontier clusters used as foci
+  std::string message;                  // why not ok, or a one-line summary
+};
+
+class ViewpointSelector {
+ public:
+  // Throws std::invalid_argument on bad parameters.
+  ViewpointSelector(const retrieval_core::UR5eModel& model, const retrieval_core::CameraIntrinsics& intrinsics,
+                    const SelectorParams& params = {});
+
+  // Coverage mode: gain = unobserved cells of the whole cabinet a view reaches.
+  Selection selectCoverage(const retrieval_core::WorldModel& map, const retrieval_core::JointVector& current);
+  // Region mode: gain = unobserved cells of `region` a view reaches; focus = their centroid.
+  Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
+                         const retrieval_core::JointVector& current);
+
+  const RayScorer& scorer() const { return scorer_; }
+  const CandidateSampler& sampler() const { return sampler_; }
+  const SelectorParams& params() const { return params_; }
+
+ private:
+  Selection select(const retrieval_core::WorldModel& map, const std::vector<Focus>& foci,
+                   const retrieval_core::VoxelSet* region, const retrieval_core::JointVector& current, Selection result);
+
+  SelectorParams params_;
+  CandidateSampler sampler_;
+  RayScorer scorer_;
+  retrieval_core::Random rng_;
+};
+
+}  // namespace viewpoint_selection

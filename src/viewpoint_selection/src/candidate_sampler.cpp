@@ -1,0 +1,121 @@
+#include "viewpoint_selection/candidate_sampler.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <thread>
+
+namespace viewpoint_selection {
+
+using retrieval_core::CellState;
+using retrieval_core::JointVector;
+using retrieval_core::Random;
+using retrieval_core::WorldModel;
+
+std::string SamplerParams::validate() const {
+  if (candidates < 1) return "candidates must be >= 1 (got " + std::to_string(candidates) + ")";
+  if (max_attempts < candidates) return "max_attempts must be >= candidates";
+  if (!(x_min < x_max)) return "x_min must be < x_max";
+  if (!(side_margin >= 0) || !(z_min >= 0) || !(z_above >= 0)) return "side_margin, z_min, z_above must be >= 0";
+  if (!(min_focus_distance >= 0) || !(focus_sigma >= 0) || !(roll_sigma >= 0) || !(collision_margin >= 0))
+    return "distances and sigmas must be >= 0";
+  if (threads < 1) return "threads must be >= 1";
+  return "";
+}
+
+Eigen::Isometry3d lookAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target, double roll) {
+  const Eigen::Vector3d z = (target - position).normalized();
+  // Image x (right) = forward x up; looking straight up or down falls back to cabinet +y as "up".
+  Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ());
+  if (x.norm() < 1e-6) x = z.cross(Eigen::Vector3d::UnitY());
+  x.normalize();
+  const Eigen::Vector3d y = z.cross(x);
+  Eigen::Matrix3d R;
+  R << x, y, z;
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = R * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  T.translation() = position;
+  return T;
+}
+
+CandidateSampler::CandidateSampler(const retrieval_core::UR5eModel& model, const SamplerParams& params)
+    : model_(model), params_(params), checker_(model, params.collision_margin) {
+  const std::string error = params.validate();
+  if (!error.empty()) throw std::invalid_argument("SamplerParams: " + error);
+}
+
+bool CandidateSampler::feasible(const WorldModel& map, const Eigen::Isometry3d& camera_in_cabinet,
+                                const JointVector& current, Viewpoint* out) const {
+  // The camera itself must be in free space: in front of the opening, or in a free cell.
+  const Eigen::Vector3d p = camera_in_cabinet.translation();
+  const retrieval_core::CabinetGrid& g = map.grid();
+  const Eigen::Vector3i c = g.cellOf(p);
+  if (g.inside(c) && map.state(g.linear(c)) != CellState::kFree) return false;
+  const Eigen::Isometry3d camera_in_base = map.cabinet().pose() * camera_in_cabinet;
+  const Eigen::Isometry3d tool0 = camera_in_base * model_.tool0ToCameraOptical().inverse();
+  std::vector<JointVector> solutions = model_.inverse(tool0, current);
+  // Nearest first (largest joint move decides, as the arm moves all joints at once), ties by sum.
+  auto cost = [&](const JointVector& q) {
+    const JointVector d = (q - current).cwiseAbs();
+    return std::make_pair(d.maxCoeff(), d.sum());
+  };
+  std::sort(solutions.begin(), solutions.end(),
+            [&](const JointVector& a, const JointVector& b) { return cost(a) < cost(b); });
+  for (const JointVector& q : solutions) {
+    if (!model_.withinLimits(q) || !checker_.isFree(map, q)) continue;
+    out->camera_in_cabinet = camera_in_cabinet;
+    out->camera_in_base = camera_in_base;
+    out->joints = q;
+    return true;
+  }
+  return false;
+}
+
+std::vector<Viewpoint> CandidateSampler::sample(const WorldModel& map, const std::vector<Focus>& foci,
+                                                const JointVector& current, Random& rng) const {
+  std::vector<Viewpoint> kept;
+  double total_weight = 0.0;
+  for (const Focus& f : foci) total_weight += std::max(0.0, f.weight);
+  if (foci.empty() || !(total_weight > 0)) return kept;
+  const retrieval_core::Cabinet& cab = map.cabinet();
+  const double y_half = std::max(0.0, 0.5 * cab.width - params_.side_margin);
+  int attempts = 0;
+  while (static_cast<int>(kept.size()) < params_.candidates && attempts < params_.max_attempts) {
+    // Draw a batch serially (the random stream decides everything), test it in parallel.
+    const int batch = std::min(params_.max_attempts - attempts, std::max(16, 2 * (params_.candidates - static_cast<int>(kept.size()))));
+    std::vector<Viewpoint> poses(batch);
+    for (Viewpoint& v : poses) {
+      double pick = rng.uniform(0.0, total_weight);
+      size_t f = 0;
+      while (f + 1 < foci.size() && pick >= std::max(0.0, foci[f].weight)) pick -= std::max(0.0, foci[f++].weight);
+      v.focus = foci[f].point;
+      const Eigen::Vector3d target =
+          v.focus + Eigen::Vector3d(rng.normal(0, params_.focus_sigma), rng.normal(0, params_.focus_sigma), rng.normal(0, params_.focus_sigma));
+      const double x = rng.uniform(params_.x_min, params_.x_max);
+      const double z_max = x < 0.0 ? cab.height + params_.z_above : cab.height - params_.z_min;
+      const Eigen::Vector3d position(x, rng.uniform(-y_half, y_half), rng.uniform(params_.z_min, std::max(params_.z_min, z_max)));
+      const double roll = rng.normal(0, params_.roll_sigma);
+      // A degenerate pose (too close to its target) is marked by a NaN translation and skipped.
+      v.camera_in_cabinet = (position - target).norm() < params_.min_focus_distance
+                                ? Eigen::Isometry3d(Eigen::Translation3d(Eigen::Vector3d::Constant(NAN)))
+                                : lookAt(position, target, roll);
+    }
+    std::vector<char> ok(batch, 0);
+    const int workers = std::max(1, std::min(params_.threads, batch));
+    auto work = [&](int w) {
+      for (int i = w; i < batch; i += workers)
+        ok[i] = !std::isnan(poses[i].camera_in_cabinet.translation().x()) &&
+                feasible(map, poses[i].camera_in_cabinet, current, &poses[i]);
+    };
+    std::vector<std::thread> pool;
+    for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+    work(0);
+    for (std::thread& t : pool) t.join();
+    for (int i = 0; i < batch && static_cast<int>(kept.size()) < params_.candidates; ++i)
+      if (ok[i]) kept.push_back(poses[i]);
+    attempts += batch;
+  }
+  return kept;
+}
+
+}  // namespace viewpoint_selection

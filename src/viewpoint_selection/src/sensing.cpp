@@ -1,0 +1,132 @@
+#include "viewpoint_selection/sensing.h"
+
+namespace viewpoint_selection {
+
+using retrieval_core::CellState;
+using retrieval_core::VoxelSet;
+using retrieval_core::WorldModel;
+
+const char* stopReasonName(StopReason r) {
+  switch (r) {
+    case StopReason::kTargetDetected: return "target_detected";
+    case StopReason::kCoverageReached: return "coverage_reached";
+    case StopReason::kGainBelowMinimum: return "gain_below_minimum";
+    case StopReason::kNoUsefulView: return "no_useful_view";
+    case StopReason::kViewCap: return "view_cap";
+    case StopReason::kBackendFailure: return "backend_failure";
+  }
+  return "unknown";
+}
+
+namespace {
+
+bool take(SensingBackend& backend, const Viewpoint& v, SensingResult* result) {
+  std::string error;
+  if (!backend.moveAndCapture(v, &error)) {
+    result->reason = StopReason::kBackendFailure;
+    result->message = "moveAndCapture failed: " + error;
+    return false;
+  }
+  result->views.push_back(v);
+  return true;
+}
+
+// Repeats the best coverage view until `done` says stop.
+template <class Done>
+SensingResult coverageLoop(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params,
+                           double min_gain, Done done) {
+  SensingResult result;
+  while (true) {
+    if (done(&result)) break;
+    if (static_cast<int>(result.views.size()) >= params.max_views) {
+      result.reason = StopReason::kViewCap;
+      result.message = "view cap of " + std::to_string(params.max_views) + " reached";
+      break;
+    }
+    const Selection s = selector.selectCoverage(backend.map(), backend.currentJoints());
+    if (!s.ok) {
+      result.reason = StopReason::kNoUsefulView;
+      result.message = s.message;
+      break;
+    }
+    if (s.best.gain < min_gain) {
+      result.reason = StopReason::kGainBelowMinimum;
+      result.message = "best predicted gain " + std::to_string(static_cast<long>(s.best.gain)) + " < " +
+                       std::to_string(static_cast<long>(min_gain)) + " cells";
+      break;
+    }
+    if (!take(backend, s.best, &result)) break;
+  }
+  result.coverage = backend.map().coverage();
+  return result;
+}
+
+struct RegionContext {
+  ViewpointSelector& selector;
+  SensingBackend& backend;
+  const SensingParams& params;
+  SensingResult& result;
+};
+
+// Returns false when the whole recursion must stop (view cap, backend failure).
+bool senseRegion(RegionContext& ctx, const VoxelSet& region, int depth) {
+  const WorldModel& map = ctx.backend.map();
+  const VoxelSet unobserved = map.cellsInState(CellState::kUnobserved, region);
+  if (unobserved.empty() || map.coverage(region) >= ctx.params.coverage_goal) return true;
+  if (static_cast<int>(ctx.result.views.size()) >= ctx.params.max_views) {
+    ctx.result.reason = StopReason::kViewCap;
+    return false;
+  }
+  const Selection s = ctx.selector.selectRegion(map, unobserved, ctx.backend.currentJoints());
+  if (!s.ok) {
+    ctx.result.message = s.message;
+    return true;  // this branch cannot be helped; its siblings may
+  }
+  if (!take(ctx.backend, s.best, &ctx.result)) return false;
+  const VoxelSet left = ctx.backend.map().cellsInState(CellState::kUnobserved, unobserved);
+  // A view that observed none of the cells it was aimed at would be chosen again: stop the branch.
+  if (left.size() == unobserved.size() || depth >= ctx.params.max_depth) return true;
+  for (const CellCluster& c : clusterCells(map.grid(), left, ctx.params.min_region_cluster))
+    if (!senseRegion(ctx, c.cells, depth + 1)) return false;
+  return true;
+}
+
+}  // namespace
+
+SensingResult runIAS(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params) {
+  return coverageLoop(selector, backend, params, 0.0, [&](SensingResult* r) {
+    if (!backend.targetDetected()) return false;
+    r->reason = StopReason::kTargetDetected;
+    r->message = "target detected after " + std::to_string(r->views.size()) + " views";
+    return true;
+  });
+}
+
+SensingResult runDIAS(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params) {
+  return coverageLoop(selector, backend, params, params.min_gain, [&](SensingResult* r) {
+    const double c = backend.map().coverage();
+    if (c < params.coverage_goal) return false;
+    r->reason = StopReason::kCoverageReached;
+    r->message = "coverage " + std::to_string(c) + " >= " + std::to_string(params.coverage_goal);
+    return true;
+  });
+}
+
+SensingResult regionSensing(ViewpointSelector& selector, SensingBackend& backend, const VoxelSet& region,
+                            const SensingParams& params) {
+  SensingResult result;
+  RegionContext ctx{selector, backend, params, result};
+  const bool completed = senseRegion(ctx, region, 0);
+  result.coverage = backend.map().coverage(region);
+  if (completed) {
+    result.reason = result.coverage >= params.coverage_goal ? StopReason::kCoverageReached : StopReason::kNoUsefulView;
+    if (result.reason == StopReason::kCoverageReached || result.message.empty())
+      result.message = "region coverage " + std::to_string(result.coverage) + " after " +
+                       std::to_string(result.views.size()) + " views";
+  } else if (result.reason == StopReason::kViewCap) {
+    result.message = "view cap of " + std::to_string(params.max_views) + " reached";
+  }
+  return result;
+}
+
+}  // namespace viewpoint_selection
