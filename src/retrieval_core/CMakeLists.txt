@@ -27,7 +27,12 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(retrieval_core_core ${CORE_SOURCES})
 target_link_libraries(retrieval_core_core yaml-cpp)
 
-install(TARGETS retrieval_core_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+# Tools (no ROS): the URDF writer and the reachability / cabinet placement survey.
+add_executable(retrieval_core_write_urdf tools/write_urdf.cpp)
+target_link_libraries(retrieval_core_write_urdf retrieval_core_core)
+
+install(TARGETS retrieval_core_core retrieval_core_write_urdf
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
