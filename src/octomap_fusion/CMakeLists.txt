@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.10)
+project(octomap_fusion)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  retrieval_core retrieval_msgs roscpp nodelet pluginlib message_filters tf2 tf2_ros tf2_eigen
+  sensor_msgs geometry_msgs std_msgs std_srvs visualization_msgs)
+find_package(Eigen3 REQUIRED)
+find_package(octomap REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common filters search kdtree segmentation)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES octomap_fusion_core octomap_fusion_server
+  CATKIN_DEPENDS retrieval_core retrieval_msgs roscpp sensor_msgs
+  DEPENDS EIGEN3 OCTOMAP
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
+
+# ROS-free core: every src/core/*.cpp (no ros/ include allowed there). PCL stays in cloud_filter.cpp
+# and segmentation.cpp only: its headers dominate compile time.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(octomap_fusion_core ${CORE_SOURCES})
+target_include_directories(octomap_fusion_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(octomap_fusion_core PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(octomap_fusion_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
+
+# The simulator's camera is used by the benchmark and tests when it is in the workspace.
+find_package(ur5e_bullet_sim QUIET)
+
+add_executable(octomap_fusion_bench bench/octomap_fusion_bench.cpp test/synthetic_camera.cpp)
+target_include_directories(octomap_fusion_bench PRIVATE test)
+target_link_libraries(octomap_fusion_bench octomap_fusion_core ${OCTOMAP_LIBRARIES})
+if(ur5e_bullet_sim_FOUND)
+  target_compile_definitions(octomap_fusion_bench PRIVATE OCTOMAP_FUSION_HAVE_SIM=1)
+  target_include_directories(octomap_fusion_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
+  target_link_libraries(octomap_fusion_bench ${ur5e_bullet_sim_LIBRARIES})
+endif()
+
+install(TARGETS octomap_fusion_core
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(TARGETS octomap_fusion_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest binary per test/test_*.cpp (core tests; test_cloud_conversion tests the shell's checks).
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(test_source ${TEST_SOURCES})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    catkin_add_gtest(${test_name} ${test_source} test/synthetic_camera.cpp)
+    target_include_directories(${test_name} PRIVATE test)
+    target_link_libraries(${test_name} gtest_main octomap_fusion_core ${catkin_LIBRARIES})
+  endforeach()
+endif()

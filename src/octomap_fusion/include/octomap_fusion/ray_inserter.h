@@ -1,0 +1,50 @@
+// Fast ray-cast insertion into the dense cabinet grid: a 3-D DDA (Amanatides & Woo) per ray, with a
+// per-scan stamp per cell instead of octomap's hashed key sets. Semantics follow
+// octomap::OcTree::insertPointCloud: the cells a ray passes are misses, its end cell a hit, and a
+// cell both hit and passed in one scan is updated as a hit only. Rays from outside the cabinet enter
+// through the opening (the x = 0 face); a ray that would enter through a wall is blocked by it.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "octomap_fusion/cloud_filter.h"
+#include "retrieval_core/world_model.h"
+
+namespace octomap_fusion {
+
+struct InsertParams {
+  // Cast one ray per distinct end sub-cell (the first return in cloud order; the cell split
+  // `dedupe_subdivision` times per axis; 0 = cast every ray). Like octomap's `discretize` at 1: the
+  // rays into one small cell from one origin form a thin cone that passes nearly the same cells, so
+  // this changes few cells and saves most of the traversal.
+  int dedupe_subdivision = 1;
+};
+
+struct InsertStats {
+  size_t rays = 0, cast = 0, blocked_by_wall = 0, missed_box = 0, hit_cells = 0, miss_cells = 0;
+};
+
+class RayInserter {
+ public:
+  // Integrates one scan into `map` (log-odds hit/miss with clamping, from map.params()).
+  InsertStats insert(const FilteredCloud& cloud, retrieval_core::WorldModel& map, const InsertParams& params = {});
+
+  size_t memoryBytes() const {
+    return stamp_.capacity() * sizeof(uint32_t) + end_keys_.capacity() * sizeof(uint64_t);
+  }
+
+ private:
+  void traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int end_cell,
+                const retrieval_core::CabinetGrid& grid, InsertStats& stats);
+
+  std::vector<uint32_t> stamp_;  // per cell: 2*scan = passed this scan, 2*scan+1 = hit this scan
+  // Open-addressing set of the end sub-cells cast this scan (0 = empty slot).
+  bool firstEndIn(uint64_t key);
+  std::vector<uint64_t> end_keys_;
+  uint32_t scan_ = 0;
+  std::vector<uint32_t> hits_, misses_;
+};
+
+}  // namespace octomap_fusion

@@ -1,0 +1,140 @@
+#include "octomap_fusion/ray_inserter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace octomap_fusion {
+
+using retrieval_core::CabinetGrid;
+using retrieval_core::WorldModel;
+
+InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, const InsertParams& params) {
+  const CabinetGrid& grid = map.grid();
+  InsertStats stats;
+  if (stamp_.size() != grid.size() || scan_ >= std::numeric_limits<uint32_t>::max() / 2 - 1) {
+    stamp_.assign(grid.size(), 0u);
+    scan_ = 0;
+  }
+  ++scan_;
+  const uint32_t hit_stamp = 2 * scan_ + 1;
+  hits_.clear();
+  misses_.clear();
+
+  // Hits first, so that the traversal below never records a cell that is also an end cell.
+  std::vector<int> end_cell(cloud.ends.size(), -1);
+  for (size_t r = 0; r < cloud.ends.size(); ++r) {
+    if (!cloud.hit[r]) continue;
+    const Eigen::Vector3i c = grid.cellOf(cloud.ends[r].cast<double>());
+    if (!grid.inside(c)) continue;
+    const uint32_t idx = grid.linear(c);
+    end_cell[r] = static_cast<int>(idx);
+    if (stamp_[idx] != hit_stamp) {
+      stamp_[idx] = hit_stamp;
+      hits_.push_back(idx);
+    }
+  }
+  if (params.dedupe_subdivision > 0) {
+    size_t slots = 1024;
+    while (slots < 2 * cloud.ends.size()) slots *= 2;
+    end_keys_.assign(slots, 0u);
+  }
+  const float sub = static_cast<float>(params.dedupe_subdivision / grid.resolution);
+  const Eigen::Vector3f grid_origin = grid.origin.cast<float>();
+  for (size_t r = 0; r < cloud.ends.size(); ++r) {
+    if (params.dedupe_subdivision > 0) {
+      // 21 bits per axis, offset so that keys are positive; +1 keeps 0 free for "empty".
+      const Eigen::Vector3f u = (cloud.ends[r] - grid_origin) * sub;
+      const auto axis = [](float v) { return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v)) + (1 << 20)) & 0x1FFFFF; };
+      const uint64_t key = ((axis(u.z()) << 42) | (axis(u.y()) << 21) | axis(u.x())) + 1;
+      if (!firstEndIn(key)) continue;
+    }
+    ++stats.cast;
+    traverse(cloud.origin, cloud.ends[r], end_cell[r], grid, stats);
+  }
+
+  for (uint32_t idx : misses_) map.integrateMiss(idx);
+  for (uint32_t idx : hits_) map.integrateHit(idx);
+  stats.rays = cloud.ends.size();
+  stats.hit_cells = hits_.size();
+  stats.miss_cells = misses_.size();
+  return stats;
+}
+
+bool RayInserter::firstEndIn(uint64_t key) {
+  const size_t mask = end_keys_.size() - 1;
+  for (size_t i = (key * 0x9E3779B97F4A7C15ULL) >> 20 & mask;; i = (i + 1) & mask) {
+    if (end_keys_[i] == key) return false;
+    if (end_keys_[i] == 0) {
+      end_keys_[i] = key;
+      return true;
+    }
+  }
+}
+
+void RayInserter::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int end_cell,
+                           const CabinetGrid& grid, InsertStats& stats) {
+  // Grid units: cell (i, j, k) spans [i, i+1) x [j, j+1) x [k, k+1); the segment is o + t d, t in [0, 1].
+  const double inv = 1.0 / grid.resolution;
+  const double o[3] = {(origin.x() - grid.origin.x()) * inv, (origin.y() - grid.origin.y()) * inv,
+                       (origin.z() - grid.origin.z()) * inv};
+  const double d[3] = {(end.x() - origin.x()) * inv, (end.y() - origin.y()) * inv, (end.z() - origin.z()) * inv};
+  const int n[3] = {grid.nx, grid.ny, grid.nz};
+
+  // Clip to the box (slabs), remembering through which face the ray enters.
+  double t_in = 0.0, t_out = 1.0;
+  int entry_dim = -1;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(d[i]) < 1e-12) {
+      if (o[i] < 0.0 || o[i] >= n[i]) { ++stats.missed_box; return; }
+      continue;
+    }
+    double ta = (0.0 - o[i]) / d[i], tb = (n[i] - o[i]) / d[i];
+    if (ta > tb) std::swap(ta, tb);
+    if (ta > t_in) { t_in = ta; entry_dim = i; }
+    t_out = std::min(t_out, tb);
+  }
+  if (t_in >= t_out) { ++stats.missed_box; return; }
+  // Entering from outside anywhere but the opening means crossing a wall: the wall stops the ray.
+  if (entry_dim >= 0 && !(entry_dim == 0 && d[0] > 0.0)) { ++stats.blocked_by_wall; return; }
+
+  int c[3], step[3];
+  double t_max[3], t_delta[3];
+  const int64_t stride[3] = {1, grid.nx, static_cast<int64_t>(grid.nx) * grid.ny};
+  int64_t idx = 0;
+  for (int i = 0; i < 3; ++i) {
+    c[i] = std::clamp(static_cast<int>(std::floor(o[i] + t_in * d[i])), 0, n[i] - 1);
+    if (i == entry_dim) c[i] = 0;
+    idx += c[i] * stride[i];
+    if (d[i] > 0.0) {
+      step[i] = 1;
+      t_max[i] = (c[i] + 1 - o[i]) / d[i];
+      t_delta[i] = 1.0 / d[i];
+    } else if (d[i] < 0.0) {
+      step[i] = -1;
+      t_max[i] = (c[i] - o[i]) / d[i];
+      t_delta[i] = -1.0 / d[i];
+    } else {
+      step[i] = 0;
+      t_max[i] = t_delta[i] = std::numeric_limits<double>::infinity();
+    }
+  }
+
+  const uint32_t miss_stamp = 2 * scan_;
+  uint32_t* stamp = stamp_.data();
+  for (;;) {
+    if (idx == end_cell) break;
+    if (stamp[idx] < miss_stamp) {
+      stamp[idx] = miss_stamp;
+      misses_.push_back(static_cast<uint32_t>(idx));
+    }
+    const int dim = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[dim] > 1.0) break;  // the segment ends in this cell
+    c[dim] += step[dim];
+    if (c[dim] < 0 || c[dim] >= n[dim]) break;  // leaves the box
+    idx += step[dim] * stride[dim];
+    t_max[dim] += t_delta[dim];
+  }
+}
+
+}  // namespace octomap_fusion
