@@ -19,7 +19,7 @@ struct SideGraspParams {
   std::vector<double> height_fractions{0.5};   // grasp heights as fractions of the object height
   double min_height = 0.03;                    // never grasp lower than this above the floor (fingers)
   double max_opening = 0.085;                  // gripper stroke
-  double clearance = 0.01;                     // jaw clearance each side
+  double clearance = 0.005;                    // jaw clearance each side (0.075 m objects fit)
 };
 
 struct GraspCandidate {
