@@ -27,3 +27,13 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOM
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(viewpoint_selection_core ${CORE_SOURCES})
 target_link_libraries(viewpoint_selection_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES} Threads::Threads)
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest binary per test/test_*.cpp (fake camera and scenes in test/*.h).
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(test_source ${TEST_SOURCES})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    catkin_add_gtest(vs_${test_name} ${test_source})
+    target_link_libraries(vs_${test_name} gtest_main viewpoint_selection_core)
+  endforeach()
+endif()
