@@ -1,0 +1,53 @@
+cmake_minimum_required(VERSION 3.10)
+project(ur5e_bullet_sim)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS retrieval_core retrieval_msgs roscpp actionlib sensor_msgs geometry_msgs
+  trajectory_msgs tf2_ros)
+find_package(Eigen3 REQUIRED)
+find_package(Bullet REQUIRED)
+find_package(Threads REQUIRED)
+# Debian's BulletConfig gives its include dir relative to the root.
+set(BULLET_INCLUDE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ur5e_bullet_sim_core
+  CATKIN_DEPENDS retrieval_core retrieval_msgs
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+
+# ROS-free core: no ros/ include in these files.
+add_library(ur5e_bullet_sim_core
+  src/sim_world.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp)
+target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE})
+target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads)
+
+add_executable(ur5e_bullet_sim_bench src/bench.cpp)
+target_link_libraries(ur5e_bullet_sim_bench ur5e_bullet_sim_core ${catkin_LIBRARIES})
+
+install(TARGETS ur5e_bullet_sim_core ur5e_bullet_sim_bench
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(DIRECTORY launch scenes DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # One gtest binary per test/test_*.cpp (core tests, no roscore).
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(test_source ${TEST_SOURCES})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    catkin_add_gtest(${test_name} ${test_source})
+    target_compile_definitions(${test_name} PRIVATE SIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+    target_link_libraries(${test_name} gtest_main ur5e_bullet_sim_core)
+  endforeach()
+endif()
