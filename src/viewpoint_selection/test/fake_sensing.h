@@ -56,6 +56,7 @@ class FakeSensing : public SensingBackend {
     return !target_.empty() && belief_.cellsInState(retrieval_core::CellState::kOccupied, target_).size() >= detect_cells_;
   }
   const retrieval_core::WorldModel& truth() const { return truth_; }
+  retrieval_core::WorldModel& belief() { return belief_; }  // tests preset what is "already known"
   int captures() const { return captures_; }
 
  private:

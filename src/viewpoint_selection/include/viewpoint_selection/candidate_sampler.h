@@ -20,7 +20,7 @@ struct SamplerParams {
   // Camera position box, cabinet frame: x from in front of the opening to inside; y within the
   // side walls less a margin; z from z_min to the cabinet height plus z_above (above the top only in
   // front of the opening, where the walls are not).
-  double x_min = -0.35, x_max = 0.30;
+  double x_min = -0.35, x_max = 0.50;
   double side_margin = 0.05;
   double z_min = 0.04, z_above = 0.15;
   double min_focus_distance = 0.12;  // the camera stays at least this far from its focus

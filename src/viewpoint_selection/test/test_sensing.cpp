@@ -1,0 +1,190 @@
+// The sensing loops against the fake ray-cast camera of test/fake_sensing.h (the simulator and
+// fusion cores were not available when this was written).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fake_sensing.h"
+#include "test_scenes.h"
+#include "viewpoint_selection/sensing.h"
+
+using namespace viewpoint_selection;
+using retrieval_core::CameraIntrinsics;
+using retrieval_core::CellState;
+using retrieval_core::Scene;
+using retrieval_core::SceneObject;
+using retrieval_core::UR5eModel;
+using retrieval_core::VoxelSet;
+using retrieval_core::WorldModel;
+
+namespace {
+
+SelectorParams params(uint64_t seed) {
+  SelectorParams p;
+  p.sampler.candidates = 60;
+  p.ray_cols = 48;
+  p.ray_rows = 27;
+  p.seed = seed;
+  return p;
+}
+
+// A wide, tall box standing across the cabinet; the region is an L hugging its back face and then
+// running along the back towards the left, on the floor.
+Scene lScene() {
+  Scene s;
+  s.cabinet.depth = 0.8;
+  s.cabinet.width = 1.1;
+  s.cabinet.height = 0.55;
+  s.cabinet = retrieval_core::defaultCabinetPlacement(s.cabinet);
+  SceneObject wall;
+  wall.name = "board";
+  wall.cls = "cracker_box";
+  wall.shape = retrieval_core::ShapeType::kBox;
+  wall.size = {0.06, 0.30, 0.20};
+  wall.pose = {0.35, 0.0, 0.0};
+  wall.target = true;
+  s.objects.push_back(wall);
+  return s;
+}
+
+VoxelSet lRegion(const WorldModel& map) {
+  std::vector<uint32_t> out;
+  for (uint32_t c = 0; c < map.grid().size(); ++c) {
+    const Eigen::Vector3d p = map.grid().centre(c);
+    const bool leg_a = p.x() > 0.38 && p.x() < 0.46 && std::abs(p.y()) < 0.15;             // behind the board
+    const bool leg_b = p.x() >= 0.46 && p.x() < 0.70 && p.y() > 0.07 && p.y() < 0.15;      // on to the back
+    if ((leg_a || leg_b) && p.z() < 0.1) out.push_back(c);
+  }
+  return VoxelSet(out);
+}
+
+// Known map except the region: the region starts unobserved.
+void presetKnownExcept(FakeSensing& fake, const VoxelSet& region) {
+  WorldModel& b = fake.belief();
+  for (uint32_t c = 0; c < b.grid().size(); ++c) b.setState(c, fake.truth().state(c));
+  for (uint32_t c : region.cells()) b.setState(c, CellState::kUnobserved);
+}
+
+}  // namespace
+
+TEST(RegionSensing, RecursionObservesAnLShapedRegionThatOneViewCannot) {
+  const UR5eModel model;
+  const Scene scene = lScene();
+  SensingParams sp;
+  sp.max_views = 8;
+  sp.coverage_goal = 0.95;
+
+  FakeSensing once(scene, model, 0.02);
+  const VoxelSet region = lRegion(once.truth());
+  ASSERT_GT(region.size(), 50u);
+  presetKnownExcept(once, region);
+  ViewpointSelector single(model, CameraIntrinsics::wristCamera(), params(5));
+  const Selection s = single.selectRegion(once.map(), region, once.currentJoints());
+  ASSERT_TRUE(s.ok) << s.message;
+  std::string error;
+  ASSERT_TRUE(once.moveAndCapture(s.best, &error)) << error;
+  const double one_view = once.map().coverage(region);
+  EXPECT_LT(one_view, sp.coverage_goal) << "the best single view already covers the L";
+
+  FakeSensing fake(scene, model, 0.02);
+  presetKnownExcept(fake, region);
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(5));
+  const SensingResult r = regionSensing(selector, fake, region, sp);
+  EXPECT_EQ(r.reason, StopReason::kCoverageReached) << r.message;
+  EXPECT_GE(r.coverage, sp.coverage_goal) << r.message;
+  EXPECT_GE(r.views.size(), 2u);
+  EXPECT_DOUBLE_EQ(r.coverage, fake.map().coverage(region));
+  // Same seed, same first view as the single selection.
+  EXPECT_TRUE(r.views.front().camera_in_base.isApprox(s.best.camera_in_base));
+  std::printf("pi_rs: one view %.3f, %zu views %.3f\n", one_view, r.views.size(), r.coverage);
+}
+
+TEST(RegionSensing, AnObservedRegionNeedsNoViewAndAHiddenOneEndsWithoutUsefulView) {
+  const UR5eModel model;
+  const Scene scene = lScene();
+  FakeSensing fake(scene, model, 0.02);
+  const VoxelSet region = lRegion(fake.truth());
+  presetKnownExcept(fake, VoxelSet());
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(2));
+  SensingResult r = regionSensing(selector, fake, region, SensingParams());
+  EXPECT_TRUE(r.views.empty());
+  EXPECT_EQ(r.reason, StopReason::kCoverageReached);
+  // Cells inside the board can never be seen: no view gains anything.
+  const auto& g = fake.truth().grid();
+  const VoxelSet board = fake.truth().objectCells(scene.objects[0]);
+  std::vector<uint32_t> interior;  // board cells whose 6 neighbours are board cells too
+  for (uint32_t c : board.cells()) {
+    const Eigen::Vector3i p = g.cell(c);
+    bool deep = true;
+    for (int a = 0; a < 3; ++a)
+      for (int d : {-1, 1}) {
+        Eigen::Vector3i q = p;
+        q[a] += d;
+        deep = deep && g.inside(q) && board.contains(g.linear(q));
+      }
+    if (deep) interior.push_back(c);
+  }
+  const VoxelSet inside(interior);
+  ASSERT_FALSE(inside.empty());
+  for (uint32_t c : inside.cells()) fake.belief().setState(c, CellState::kUnobserved);
+  r = regionSensing(selector, fake, inside, SensingParams());
+  EXPECT_EQ(r.reason, StopReason::kNoUsefulView) << r.message;
+  EXPECT_TRUE(r.views.empty());
+  EXPECT_NE(r.message.find("no reachable view gains anything"), std::string::npos) << r.message;
+}
+
+TEST(IAS, FindsTheTargetInEveryGeneratedSceneWithinTheCap) {
+  const UR5eModel model;
+  SensingParams sp;
+  sp.max_views = 10;
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    const Scene scene = makeTestScene(seed, seed % 2 == 0);
+    ASSERT_GE(scene.objects.size(), 6u);
+    FakeSensing fake(scene, model, 0.01);
+    ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
+    const SensingResult r = runIAS(selector, fake, sp);
+    EXPECT_EQ(r.reason, StopReason::kTargetDetected) << "scene " << seed << ": " << r.message;
+    EXPECT_TRUE(fake.targetDetected());
+    EXPECT_GE(r.views.size(), 1u);
+    EXPECT_LE(static_cast<int>(r.views.size()), sp.max_views);
+    EXPECT_EQ(static_cast<int>(r.views.size()), fake.captures());
+  }
+}
+
+TEST(DIAS, EndsWithCoverageAndAStatedReason) {
+  const UR5eModel model;
+  SensingParams sp;
+  sp.max_views = 12;
+  for (uint64_t seed = 21; seed <= 22; ++seed) {
+    FakeSensing fake(makeTestScene(seed, true), model, 0.01);
+    ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
+    const SensingResult r = runDIAS(selector, fake, sp);
+    EXPECT_TRUE(r.reason == StopReason::kCoverageReached || r.reason == StopReason::kGainBelowMinimum)
+        << stopReasonName(r.reason) << ": " << r.message;
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_DOUBLE_EQ(r.coverage, fake.map().coverage());
+    EXPECT_GT(r.coverage, 0.5);
+    if (r.reason == StopReason::kCoverageReached) {
+      EXPECT_GE(r.coverage, sp.coverage_goal);
+    }
+    std::printf("DIAS scene %lu: %zu views, coverage %.3f, %s (%s)\n", static_cast<unsigned long>(seed), r.views.size(),
+                r.coverage, stopReasonName(r.reason), r.message.c_str());
+  }
+}
+
+TEST(Sensing, ABackendFailureStopsTheLoopWithItsReason) {
+  struct Broken : FakeSensing {
+    using FakeSensing::FakeSensing;
+    bool moveAndCapture(const Viewpoint&, std::string* error) override {
+      *error = "driver unreachable";
+      return false;
+    }
+  };
+  const UR5eModel model;
+  Broken broken(makeTestScene(3, false), model, 0.02);
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(1));
+  const SensingResult r = runIAS(selector, broken, SensingParams());
+  EXPECT_EQ(r.reason, StopReason::kBackendFailure);
+  EXPECT_NE(r.message.find("driver unreachable"), std::string::npos);
+  EXPECT_TRUE(r.views.empty());
+}
