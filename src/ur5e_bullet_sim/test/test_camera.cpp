@@ -1,0 +1,117 @@
+// The depth + label camera: exact depths and labels, occlusion by walls, agreement with Bullet's rayTest.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim_test_helpers.h"
+#include "ur5e_bullet_sim/ray_caster.h"
+
+using namespace ur5e_bullet_sim;
+using retrieval_core::CameraIntrinsics;
+
+TEST(RayPrimitive, BoxEntryAndMiss) {
+  const Eigen::Vector3d half(0.1, 0.2, 0.3);
+  EXPECT_NEAR(intersectBox(half, {-1, 0, 0}, {1, 0, 0}), 0.9, 1e-12);
+  EXPECT_NEAR(intersectBox(half, {0, 0, 2}, {0, 0, -2}), 0.85, 1e-12);  // t scales with |d|
+  EXPECT_LT(intersectBox(half, {-1, 0.25, 0}, {1, 0, 0}), 0.0);         // passes beside
+  EXPECT_LT(intersectBox(half, {-1, 0, 0}, {-1, 0, 0}), 0.0);           // points away
+  EXPECT_LT(intersectBox(half, {0, 0, 0}, {1, 0, 0}), 0.0);             // starts inside
+}
+
+TEST(RayPrimitive, CylinderSideCapsAndMiss) {
+  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {-1, 0, 0}, {1, 0, 0}), 0.95, 1e-12);
+  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {0.03, 0, 1}, {0, 0, -1}), 0.9, 1e-12);     // top cap
+  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {0.0, 0, -0.5}, {0, 0, 1}), 0.4, 1e-12);    // bottom cap
+  EXPECT_LT(intersectCylinder(0.05, 0.1, {-1, 0.051, 0}, {1, 0, 0}), 0.0);
+  EXPECT_LT(intersectCylinder(0.05, 0.1, {-1, 0, 0.11}, {1, 0, 0}), 0.0);
+  // Diagonal through the rim region: enters the side below the top.
+  const double t = intersectCylinder(0.05, 0.1, {-1, 0, 0.05}, {1, 0, 0.01});
+  EXPECT_NEAR(t, 0.95, 1e-12);
+}
+
+TEST(Camera, BoxAtKnownDistanceHasExactDepthAndLabel) {
+  auto s = smallScene();
+  s.objects[0].pose.y = 0.25;  // out of the way
+  addBox(s, "wall_box_2", "cracker_box", {0.10, 0.10, 0.20}, 0.40, 0.0);  // front face at cabinet x = 0.35
+  auto world = makeWorld(s);
+  world->setJoints(lookFrom(inCabinet(s, 0.10, 0.0, 0.10), inCabinet(s, 1.0, 0.0, 0.10)));
+  const auto k = CameraIntrinsics::wristCamera(0.25);
+  const DepthImage image = world->render(k);
+  const size_t centre = static_cast<size_t>(90) * k.width + 160;
+  EXPECT_NEAR(image.depth[centre], 0.25, 1e-6);
+  EXPECT_EQ(image.label[centre], 3u);
+
+  const auto cloud = world->capture(k);
+  ASSERT_EQ(cloud.points.size(), cloud.labels.size());
+  EXPECT_TRUE(cloud.sensor_in_base.isApprox(world->arm().cameraPose(world->joints()), 1e-12));
+  int on_face = 0;
+  for (size_t i = 0; i < cloud.points.size(); ++i) {
+    if (cloud.labels[i] != 3u) continue;
+    ++on_face;
+    EXPECT_NEAR(cloud.points[i].z(), 0.25, 1e-5);
+    EXPECT_LE(std::abs(cloud.points[i].x()), 0.05 + 1e-5);
+  }
+  // The face (0.1 m wide at 0.25 m) spans 0.1 / 0.25 * 227.5 = 91 columns over all 180 rows.
+  EXPECT_NEAR(on_face, 91 * 180, 2 * 180);
+}
+
+TEST(Camera, NothingBehindAWallIsSeen) {
+  const auto s = smallScene();
+  auto world = makeWorld(s);
+  const auto k = CameraIntrinsics::wristCamera(0.25);
+  // Outside the right wall (cabinet -y), looking at the objects through it.
+  world->setJoints(lookFrom(inCabinet(s, 0.30, -0.70, 0.10), inCabinet(s, 0.30, 0.0, 0.10)));
+  const auto side = world->capture(k);
+  ASSERT_GT(side.points.size(), 1000u);
+  for (uint32_t l : side.labels) EXPECT_EQ(l, 0u);
+  // Behind the back wall, looking in.
+  world->setJoints(lookFrom(inCabinet(s, 1.0, 0.0, 0.10), inCabinet(s, 0.30, 0.0, 0.05)));
+  const auto back = world->capture(k);
+  ASSERT_GT(back.points.size(), 1000u);
+  for (uint32_t l : back.labels) EXPECT_EQ(l, 0u);
+  // From the opening the same objects are seen.
+  world->setJoints(lookFrom(inCabinet(s, -0.10, 0.0, 0.30), inCabinet(s, 0.30, -0.1, 0.05)));
+  const auto front = world->capture(k);
+  int labelled = 0;
+  for (uint32_t l : front.labels) labelled += l != 0;
+  EXPECT_GT(labelled, 500);
+}
+
+TEST(Camera, AgreesWithTheBulletRayTestLoop) {
+  const auto s = clutteredLargeScene();
+  auto world = makeWorld(s);
+  world->setJoints(lookFrom(inCabinet(s, -0.10, 0.0, 0.44), inCabinet(s, 0.40, 0.0, 0.10)));
+  const auto k = CameraIntrinsics::wristCamera(0.25);
+  const DepthImage stock = world->renderWithRayTest(k);
+  const DepthImage fast = world->render(k, 2);
+  const DepthImage single = world->render(k, 1);
+  size_t label_mismatch = 0, depth_off = 0, same = 0;
+  for (size_t i = 0; i < stock.depth.size(); ++i) {
+    EXPECT_EQ(fast.depth[i], single.depth[i]);  // thread count never changes the image
+    EXPECT_EQ(fast.label[i], single.label[i]);
+    if ((stock.depth[i] > 0) != (fast.depth[i] > 0) || stock.label[i] != fast.label[i]) {
+      ++label_mismatch;
+      continue;
+    }
+    ++same;
+    depth_off += std::abs(stock.depth[i] - fast.depth[i]) > 1e-3f;
+  }
+  // Bullet's GJK ray cast misses a few cylinder silhouette pixels (the bench reports them); the
+  // analytic camera's hits lie on the true surfaces (bench: fast_surface_err_m).
+  EXPECT_LE(label_mismatch, stock.depth.size() / 1000);
+  EXPECT_LE(depth_off, same / 1000);
+}
+
+TEST(Camera, SeesAHeldObjectWhereTheGripperTookIt) {
+  const auto s = smallScene();
+  auto world = makeWorld(s);
+  world->setJoints(graspAt(inCabinet(s, 0.30, 0.0, 0.05)));
+  ASSERT_TRUE(world->grasp(1).ok);
+  world->setJoints(graspAt(inCabinet(s, 0.30, 0.15, 0.25)));  // lifted and moved left
+  const Eigen::Isometry3d eye = FloatingArm::lookAt(inCabinet(s, -0.2, 0.15, 0.25), inCabinet(s, 0.30, 0.15, 0.25));
+  // Render from an independent viewpoint: the held can is straight ahead, in front of the back wall.
+  const auto image = castPrimitives(world->primitives(), eye, CameraIntrinsics::wristCamera(0.25));
+  const size_t centre = static_cast<size_t>(90) * image.width + 160;
+  EXPECT_EQ(image.label[centre], 1u);
+  EXPECT_NEAR(image.depth[centre], 0.5 - 0.034, 1e-4);
+}
