@@ -36,8 +36,15 @@ class RayInserter {
   }
 
  private:
-  void traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int end_cell,
-                const retrieval_core::CabinetGrid& grid, InsertStats& stats);
+  // A ray in grid units (o + t d, t in [0, 1]) clipped to the grid box.
+  struct Clip {
+    enum Status { kMissed, kBlocked, kInside } status = kMissed;
+    double o[3], d[3];
+    double t_in = 0.0;
+    int entry_dim = -1;  // face through which it enters from outside, -1 when it starts inside
+  };
+  static Clip clip(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, const retrieval_core::CabinetGrid& grid);
+  void traverse(const Clip& clip, int end_cell, const retrieval_core::CabinetGrid& grid);
 
   std::vector<uint32_t> stamp_;  // per cell: 2*scan = passed this scan, 2*scan+1 = hit this scan
   // Open-addressing set of the end sub-cells cast this scan (0 = empty slot).
@@ -45,6 +52,7 @@ class RayInserter {
   std::vector<uint64_t> end_keys_;
   uint32_t scan_ = 0;
   std::vector<uint32_t> hits_, misses_;
+  std::vector<Clip> clips_;
 };
 
 }  // namespace octomap_fusion

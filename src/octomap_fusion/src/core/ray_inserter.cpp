@@ -21,10 +21,15 @@ InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, con
   hits_.clear();
   misses_.clear();
 
-  // Hits first, so that the traversal below never records a cell that is also an end cell.
+  // Hits first, so that the traversal below never records a cell that is also an end cell. A ray
+  // that crosses a wall counts for nothing, its end included.
+  clips_.resize(cloud.ends.size());
   std::vector<int> end_cell(cloud.ends.size(), -1);
   for (size_t r = 0; r < cloud.ends.size(); ++r) {
-    if (!cloud.hit[r]) continue;
+    clips_[r] = clip(cloud.origin, cloud.ends[r], grid);
+    if (clips_[r].status == Clip::kMissed) ++stats.missed_box;
+    if (clips_[r].status == Clip::kBlocked) ++stats.blocked_by_wall;
+    if (!cloud.hit[r] || clips_[r].status != Clip::kInside) continue;
     const Eigen::Vector3i c = grid.cellOf(cloud.ends[r].cast<double>());
     if (!grid.inside(c)) continue;
     const uint32_t idx = grid.linear(c);
@@ -42,6 +47,7 @@ InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, con
   const float sub = static_cast<float>(params.dedupe_subdivision / grid.resolution);
   const Eigen::Vector3f grid_origin = grid.origin.cast<float>();
   for (size_t r = 0; r < cloud.ends.size(); ++r) {
+    if (clips_[r].status != Clip::kInside) continue;
     if (params.dedupe_subdivision > 0) {
       // 21 bits per axis, offset so that keys are positive; +1 keeps 0 free for "empty".
       const Eigen::Vector3f u = (cloud.ends[r] - grid_origin) * sub;
@@ -50,7 +56,7 @@ InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, con
       if (!firstEndIn(key)) continue;
     }
     ++stats.cast;
-    traverse(cloud.origin, cloud.ends[r], end_cell[r], grid, stats);
+    traverse(clips_[r], end_cell[r], grid);
   }
 
   for (uint32_t idx : misses_) map.integrateMiss(idx);
@@ -72,32 +78,39 @@ bool RayInserter::firstEndIn(uint64_t key) {
   }
 }
 
-void RayInserter::traverse(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, int end_cell,
-                           const CabinetGrid& grid, InsertStats& stats) {
+RayInserter::Clip RayInserter::clip(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, const CabinetGrid& grid) {
   // Grid units: cell (i, j, k) spans [i, i+1) x [j, j+1) x [k, k+1); the segment is o + t d, t in [0, 1].
+  Clip k;
   const double inv = 1.0 / grid.resolution;
-  const double o[3] = {(origin.x() - grid.origin.x()) * inv, (origin.y() - grid.origin.y()) * inv,
-                       (origin.z() - grid.origin.z()) * inv};
-  const double d[3] = {(end.x() - origin.x()) * inv, (end.y() - origin.y()) * inv, (end.z() - origin.z()) * inv};
-  const int n[3] = {grid.nx, grid.ny, grid.nz};
-
-  // Clip to the box (slabs), remembering through which face the ray enters.
-  double t_in = 0.0, t_out = 1.0;
-  int entry_dim = -1;
   for (int i = 0; i < 3; ++i) {
-    if (std::abs(d[i]) < 1e-12) {
-      if (o[i] < 0.0 || o[i] >= n[i]) { ++stats.missed_box; return; }
+    k.o[i] = (origin[i] - grid.origin[i]) * inv;
+    k.d[i] = (end[i] - origin[i]) * inv;
+  }
+  const int n[3] = {grid.nx, grid.ny, grid.nz};
+  // Clip to the box (slabs), remembering through which face the ray enters.
+  double t_out = 1.0;
+  for (int i = 0; i < 3; ++i) {
+    if (std::abs(k.d[i]) < 1e-12) {
+      if (k.o[i] < 0.0 || k.o[i] >= n[i]) return k;  // misses the box
       continue;
     }
-    double ta = (0.0 - o[i]) / d[i], tb = (n[i] - o[i]) / d[i];
+    double ta = (0.0 - k.o[i]) / k.d[i], tb = (n[i] - k.o[i]) / k.d[i];
     if (ta > tb) std::swap(ta, tb);
-    if (ta > t_in) { t_in = ta; entry_dim = i; }
+    if (ta > k.t_in) { k.t_in = ta; k.entry_dim = i; }
     t_out = std::min(t_out, tb);
   }
-  if (t_in >= t_out) { ++stats.missed_box; return; }
+  if (k.t_in >= t_out) return k;
   // Entering from outside anywhere but the opening means crossing a wall: the wall stops the ray.
-  if (entry_dim >= 0 && !(entry_dim == 0 && d[0] > 0.0)) { ++stats.blocked_by_wall; return; }
+  k.status = k.entry_dim >= 0 && !(k.entry_dim == 0 && k.d[0] > 0.0) ? Clip::kBlocked : Clip::kInside;
+  return k;
+}
 
+void RayInserter::traverse(const Clip& k, int end_cell, const CabinetGrid& grid) {
+  const double* o = k.o;
+  const double* d = k.d;
+  const double t_in = k.t_in;
+  const int entry_dim = k.entry_dim;
+  const int n[3] = {grid.nx, grid.ny, grid.nz};
   int c[3], step[3];
   double t_max[3], t_delta[3];
   const int64_t stride[3] = {1, grid.nx, static_cast<int64_t>(grid.nx) * grid.ny};

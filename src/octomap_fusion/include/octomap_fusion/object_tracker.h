@@ -1,0 +1,77 @@
+// Objects across views: each object's points (cabinet frame) are accumulated, thinned on a fine
+// lattice so repeated views do not pile up, and refitted to a primitive after every scan. Labelled
+// clouds are segmented by label; clouds without labels by clustering, each cluster joined to the
+// track whose footprint it falls in. Follows rearrangement: a picked object is held (not reported)
+// and a placed one moves with its points.
+#pragma once
+
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "octomap_fusion/segmentation.h"
+#include "retrieval_core/world_model.h"
+
+namespace octomap_fusion {
+
+struct LabelInfo {
+  std::string name;
+  std::string cls;
+};
+
+struct TrackerParams {
+  double point_lattice = 0.002;         // m; one stored point per lattice cell per object
+  int min_points = 30;                  // an object needs this many points to be reported
+  double target_seen_fraction = 0.3;    // the target is reported only once this share of it is seen
+  double association_margin = 0.02;     // m; a cluster joins a track whose footprint (grown by this) holds it
+  ClusterParams clustering;
+};
+
+class ObjectTracker {
+ public:
+  explicit ObjectTracker(const TrackerParams& params = {}) : params_(params) {}
+
+  void setLabelTable(const std::map<uint32_t, LabelInfo>& table) { table_ = table; }
+  // Object classes whose shape is known (e.g. soup_can -> cylinder); others are fitted both ways.
+  void setClassShapes(const std::map<std::string, retrieval_core::ShapeType>& shapes) { shapes_ = shapes; }
+  // The object sought, by name or class from the label table ("" = none).
+  void setTarget(const std::string& name_or_class) { target_ = name_or_class; }
+
+  // Adds one scan's obstacle returns and refits the objects it touched.
+  void update(const FilteredCloud& cloud);
+
+  // The objects to report (held objects, thin tracks and a target not yet seen enough left out).
+  std::vector<retrieval_core::ObjectEstimate> estimates() const;
+  // Every track by label, reported or not.
+  const retrieval_core::ObjectEstimate* find(int label) const;
+  const Points* points(int label) const;
+
+  // Rearrangement: false (and no change) for an unknown or wrongly held label.
+  bool picked(int label);
+  bool placed(int label, const retrieval_core::Pose2D& pose);
+  bool held(int label) const;
+
+  void clear() { tracks_.clear(); next_cluster_label_ = 1; }
+
+ private:
+  struct Track {
+    retrieval_core::ObjectEstimate estimate;
+    Points points;
+    std::unordered_set<uint64_t> lattice;  // occupied point lattice cells
+    bool held = false;
+  };
+  void addPoints(Track& track, const Points& pts);
+  void refit(Track& track);
+  bool isTarget(const retrieval_core::ObjectEstimate& e) const;
+
+  TrackerParams params_;
+  std::map<uint32_t, LabelInfo> table_;
+  std::map<std::string, retrieval_core::ShapeType> shapes_;
+  std::string target_;
+  std::map<int, Track> tracks_;
+  int next_cluster_label_ = 1;
+};
+
+}  // namespace octomap_fusion

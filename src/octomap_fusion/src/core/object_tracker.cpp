@@ -1,0 +1,128 @@
+#include "octomap_fusion/object_tracker.h"
+
+#include <cmath>
+
+#include "octomap_fusion/primitive_fit.h"
+
+namespace octomap_fusion {
+
+using retrieval_core::ObjectEstimate;
+
+void ObjectTracker::addPoints(Track& t, const Points& pts) {
+  const float inv = static_cast<float>(1.0 / params_.point_lattice);
+  for (const auto& p : pts) {
+    const auto axis = [inv](float v) { return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v * inv)) + (1 << 20)) & 0x1FFFFF; };
+    const uint64_t key = (axis(p.z()) << 42) | (axis(p.y()) << 21) | axis(p.x());
+    if (t.lattice.insert(key).second) t.points.push_back(p);
+  }
+}
+
+void ObjectTracker::refit(Track& t) {
+  ObjectEstimate& e = t.estimate;
+  std::optional<retrieval_core::ShapeType> shape;
+  const auto known = shapes_.find(e.model.cls);
+  if (known != shapes_.end()) shape = known->second;
+  const PrimitiveFit fit = fitPrimitive(t.points, shape);
+  e.num_points = t.points.size();
+  if (!fit.valid) return;
+  e.model.shape = fit.model.shape;
+  e.model.size = fit.model.size;
+  e.model.pose = fit.model.pose;
+  e.seen_fraction = seenFraction(e.model, t.points);
+}
+
+bool ObjectTracker::isTarget(const ObjectEstimate& e) const {
+  return !target_.empty() && (e.model.name == target_ || e.model.cls == target_);
+}
+
+void ObjectTracker::update(const FilteredCloud& cloud) {
+  if (cloud.has_labels) {
+    for (const auto& [label, pts] : segmentByLabel(cloud)) {
+      Track& t = tracks_[static_cast<int>(label)];
+      if (t.held) continue;  // an object in the gripper is not part of the scene
+      ObjectEstimate& e = t.estimate;
+      e.label = static_cast<int>(label);
+      const auto row = table_.find(label);
+      e.model.name = row != table_.end() ? row->second.name : "object_" + std::to_string(label);
+      e.model.cls = row != table_.end() ? row->second.cls : "unknown";
+      e.model.target = isTarget(e);
+      addPoints(t, pts);
+      refit(t);
+    }
+    return;
+  }
+  for (const Points& cluster : clusterEuclidean(cloud, params_.clustering)) {
+    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+    for (const auto& p : cluster) mean += p;
+    mean /= static_cast<float>(cluster.size());
+    Track* owner = nullptr;
+    for (auto& [label, t] : tracks_)
+      if (!t.held && t.estimate.model.footprintContains(mean.x(), mean.y(), params_.association_margin)) {
+        owner = &t;
+        break;
+      }
+    if (!owner) {
+      const int label = next_cluster_label_++;
+      owner = &tracks_[label];
+      owner->estimate.label = label;
+      owner->estimate.model.name = "cluster_" + std::to_string(label);
+      owner->estimate.model.cls = "unknown";
+    }
+    addPoints(*owner, cluster);
+    refit(*owner);
+  }
+}
+
+std::vector<ObjectEstimate> ObjectTracker::estimates() const {
+  std::vector<ObjectEstimate> out;
+  for (const auto& [label, t] : tracks_) {
+    if (t.held || static_cast<int>(t.points.size()) < params_.min_points) continue;
+    if (t.estimate.model.target && t.estimate.seen_fraction < params_.target_seen_fraction) continue;
+    out.push_back(t.estimate);
+  }
+  return out;
+}
+
+const ObjectEstimate* ObjectTracker::find(int label) const {
+  const auto it = tracks_.find(label);
+  return it == tracks_.end() ? nullptr : &it->second.estimate;
+}
+
+const Points* ObjectTracker::points(int label) const {
+  const auto it = tracks_.find(label);
+  return it == tracks_.end() ? nullptr : &it->second.points;
+}
+
+bool ObjectTracker::held(int label) const {
+  const auto it = tracks_.find(label);
+  return it != tracks_.end() && it->second.held;
+}
+
+bool ObjectTracker::picked(int label) {
+  const auto it = tracks_.find(label);
+  if (it == tracks_.end() || it->second.held) return false;
+  it->second.held = true;
+  return true;
+}
+
+bool ObjectTracker::placed(int label, const retrieval_core::Pose2D& pose) {
+  const auto it = tracks_.find(label);
+  if (it == tracks_.end() || !it->second.held) return false;
+  Track& t = it->second;
+  const retrieval_core::Pose2D old = t.estimate.model.pose;
+  const double dyaw = pose.yaw - old.yaw, c = std::cos(dyaw), s = std::sin(dyaw);
+  Points moved;
+  moved.reserve(t.points.size());
+  for (const auto& p : t.points) {
+    const double dx = p.x() - old.x, dy = p.y() - old.y;
+    moved.emplace_back(static_cast<float>(pose.x + c * dx - s * dy), static_cast<float>(pose.y + s * dx + c * dy), p.z());
+  }
+  t.points.clear();
+  t.lattice.clear();
+  addPoints(t, moved);
+  t.estimate.model.pose = pose;
+  t.held = false;
+  return true;
+}
+
+}  // namespace octomap_fusion

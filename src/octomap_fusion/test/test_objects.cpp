@@ -1,0 +1,163 @@
+// Segmentation (label field, clustering), primitive fitting from partial views, object tracking.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "octomap_fusion/cloud_filter.h"
+#include "octomap_fusion/object_tracker.h"
+#include "octomap_fusion/primitive_fit.h"
+#include "octomap_fusion/segmentation.h"
+#include "synthetic_camera.h"
+
+using namespace octomap_fusion;
+using retrieval_core::Scene;
+using retrieval_core::SceneObject;
+using retrieval_core::ShapeType;
+
+namespace {
+
+Scene twoObjects() {
+  Scene s;
+  s.cabinet.depth = 0.6;
+  s.cabinet.width = 0.8;
+  s.cabinet.height = 0.4;
+  SceneObject can;
+  can.name = "can";
+  can.cls = "soup_can";
+  can.shape = ShapeType::kCylinder;
+  can.size = {0.068, 0.068, 0.10};
+  can.pose = {0.25, 0.12, 0.0};
+  SceneObject box;
+  box.name = "crackers";
+  box.cls = "cracker_box";
+  box.shape = ShapeType::kBox;
+  box.size = {0.16, 0.06, 0.21};
+  box.pose = {0.35, -0.12, 0.5};
+  s.objects = {can, box};
+  return s;
+}
+
+// One view from in front of the opening, above the objects (a partial view: backs unseen).
+FilteredCloud view(const Scene& s, bool labels = true) {
+  const Eigen::Isometry3d sensor = octomap_fusion_test::lookAt({-0.15, 0.0, 0.35}, {0.3, 0.0, 0.05});
+  retrieval_core::LabelledCloud cloud = octomap_fusion_test::render(s, sensor);
+  if (!labels) cloud.labels.clear();
+  return filterCloud(cloud, sensor, s.cabinet, {});
+}
+
+double yawDiffModQuarter(double a, double b) { return std::abs(std::remainder(a - b, M_PI / 2)); }
+
+}  // namespace
+
+TEST(Segmentation, ByLabelSplitsObjectsAndDropsWalls) {
+  const Scene s = twoObjects();
+  const auto segs = segmentByLabel(view(s));
+  ASSERT_EQ(segs.size(), 2u);
+  ASSERT_TRUE(segs.count(1) && segs.count(2));
+  for (const auto& p : segs.at(1)) EXPECT_LT(std::hypot(p.x() - 0.25, p.y() - 0.12), 0.035 + 1e-3);
+  for (const auto& p : segs.at(2)) EXPECT_LT(std::hypot(p.x() - 0.35, p.y() + 0.12), 0.09);
+}
+
+TEST(Segmentation, ClusteringWithoutLabelsFindsEachObject) {
+  const Scene s = twoObjects();
+  const FilteredCloud f = view(s, false);
+  EXPECT_FALSE(f.has_labels);
+  EXPECT_TRUE(segmentByLabel(f).empty());
+  const auto clusters = clusterEuclidean(f, {});
+  ASSERT_EQ(clusters.size(), 2u);
+  int near_can = 0, near_box = 0;
+  for (const auto& c : clusters) {
+    Eigen::Vector3f m = Eigen::Vector3f::Zero();
+    for (const auto& p : c) m += p;
+    m /= c.size();
+    near_can += std::hypot(m.x() - 0.25, m.y() - 0.12) < 0.05;
+    near_box += std::hypot(m.x() - 0.35, m.y() + 0.12) < 0.08;
+  }
+  EXPECT_EQ(near_can, 1);
+  EXPECT_EQ(near_box, 1);
+}
+
+TEST(PrimitiveFit, CylinderFromPartialViewWithinOneCentimetre) {
+  const Scene s = twoObjects();
+  const auto pts = segmentByLabel(view(s)).at(1);
+  const PrimitiveFit f = fitPrimitive(pts);  // shape chosen by residual
+  ASSERT_TRUE(f.valid);
+  EXPECT_EQ(f.model.shape, ShapeType::kCylinder);
+  EXPECT_NEAR(f.model.pose.x, 0.25, 0.01);
+  EXPECT_NEAR(f.model.pose.y, 0.12, 0.01);
+  EXPECT_NEAR(f.model.radius(), 0.034, 0.01);
+  EXPECT_NEAR(f.model.height(), 0.10, 0.01);
+  const double seen = seenFraction(f.model, pts);
+  EXPECT_GT(seen, 0.3);  // front half and top
+  EXPECT_LT(seen, 0.9);  // not the back
+}
+
+TEST(PrimitiveFit, BoxFromPartialViewWithinOneCentimetre) {
+  const Scene s = twoObjects();
+  const auto pts = segmentByLabel(view(s)).at(2);
+  const PrimitiveFit f = fitPrimitive(pts);
+  ASSERT_TRUE(f.valid);
+  EXPECT_EQ(f.model.shape, ShapeType::kBox);
+  EXPECT_NEAR(f.model.pose.x, 0.35, 0.01);
+  EXPECT_NEAR(f.model.pose.y, -0.12, 0.01);
+  EXPECT_NEAR(f.model.height(), 0.21, 0.01);
+  // Yaw and sizes are defined up to quarter turns (sizes swap).
+  EXPECT_LT(yawDiffModQuarter(f.model.pose.yaw, 0.5), 0.05);
+  const bool swapped = std::abs(std::remainder(f.model.pose.yaw - 0.5, M_PI)) > 0.5;
+  EXPECT_NEAR(swapped ? f.model.size.y() : f.model.size.x(), 0.16, 0.01);
+  EXPECT_NEAR(swapped ? f.model.size.x() : f.model.size.y(), 0.06, 0.01);
+}
+
+TEST(PrimitiveFit, TooFewPointsIsInvalid) {
+  EXPECT_FALSE(fitCylinder({{0.1f, 0.1f, 0.1f}}).valid);
+  EXPECT_FALSE(fitBox({}).valid);
+}
+
+TEST(ObjectTracker, LabelTableGivesClassAndTargetNeedsEnoughSeen) {
+  const Scene s = twoObjects();
+  ObjectTracker t;
+  t.setLabelTable({{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}});
+  t.setTarget("crackers");
+  TrackerParams strict;
+  strict.target_seen_fraction = 0.99;  // nobody sees the back of a box from the front
+  ObjectTracker picky(strict);
+  picky.setLabelTable({{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}});
+  picky.setTarget("crackers");
+  const FilteredCloud f = view(s);
+  t.update(f);
+  picky.update(f);
+  const auto est = t.estimates();
+  ASSERT_EQ(est.size(), 2u);
+  EXPECT_EQ(est[0].model.cls, "soup_can");
+  EXPECT_EQ(est[1].model.cls, "cracker_box");
+  EXPECT_TRUE(est[1].model.target);
+  EXPECT_FALSE(est[0].model.target);
+  const auto few = picky.estimates();
+  ASSERT_EQ(few.size(), 1u);  // the target is held back until enough of it is seen
+  EXPECT_EQ(few[0].label, 1);
+}
+
+TEST(ObjectTracker, AccumulatesViewsWithoutPilingUpRepeats) {
+  const Scene s = twoObjects();
+  ObjectTracker t;
+  const FilteredCloud f = view(s);
+  t.update(f);
+  const size_t once = t.find(1)->num_points;
+  t.update(f);
+  EXPECT_EQ(t.find(1)->num_points, once);  // the same view adds nothing
+  const Eigen::Isometry3d side = octomap_fusion_test::lookAt({-0.1, 0.35, 0.3}, {0.3, 0.1, 0.05});
+  t.update(filterCloud(octomap_fusion_test::render(s, side), side, s.cabinet, {}));
+  EXPECT_GT(t.find(1)->num_points, once);
+  EXPECT_GE(t.find(1)->seen_fraction, 0.3);
+  EXPECT_NEAR(t.find(1)->model.pose.x, 0.25, 0.01);
+}
+
+TEST(ObjectTracker, ClustersWithoutLabelsJoinTheirTracks) {
+  const Scene s = twoObjects();
+  ObjectTracker t;
+  t.update(view(s, false));
+  t.update(view(s, false));
+  const auto est = t.estimates();
+  ASSERT_EQ(est.size(), 2u);  // the second view joined the same two tracks
+  for (const auto& e : est) EXPECT_EQ(e.model.cls, "unknown");
+}
