@@ -9,7 +9,7 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS retrieval_core retrieval_msgs roscpp actionlib sensor_msgs geometry_msgs
-  trajectory_msgs tf2_ros)
+  trajectory_msgs tf2_ros roslib)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(Threads REQUIRED)
@@ -31,10 +31,15 @@ add_library(ur5e_bullet_sim_core
 target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE})
 target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads)
 
+# The driver node: a thin ROS shell.
+add_executable(ur5e_bullet_sim_node src/sim_node.cpp src/sim_driver.cpp src/ros_conversions.cpp)
+add_dependencies(ur5e_bullet_sim_node ${catkin_EXPORTED_TARGETS})
+target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${catkin_LIBRARIES})
+
 add_executable(ur5e_bullet_sim_bench src/bench.cpp)
 target_link_libraries(ur5e_bullet_sim_bench ur5e_bullet_sim_core ${catkin_LIBRARIES})
 
-install(TARGETS ur5e_bullet_sim_core ur5e_bullet_sim_bench
+install(TARGETS ur5e_bullet_sim_core ur5e_bullet_sim_node ur5e_bullet_sim_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

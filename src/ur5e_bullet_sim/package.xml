@@ -16,6 +16,7 @@
   <depend>geometry_msgs</depend>
   <depend>trajectory_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>roslib</depend>
   <depend>bullet</depend>
   <depend>eigen</depend>
   <exec_depend>robot_state_publisher</exec_depend>
