@@ -37,3 +37,7 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(vs_${test_name} gtest_main viewpoint_selection_core)
   endforeach()
 endif()
+
+# Benchmark (DESIGN.md §8): rosrun viewpoint_selection viewpoint_selection_bench
+add_executable(viewpoint_selection_bench bench/viewpoint_selection_bench.cpp)
+target_link_libraries(viewpoint_selection_bench viewpoint_selection_core)

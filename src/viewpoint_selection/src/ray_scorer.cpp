@@ -13,21 +13,86 @@ using retrieval_core::WorldModel;
 
 namespace {
 
-// Per-cell code for the inner loop: one byte lookup decides pass / count / stop.
-enum Code : uint8_t { kPass = 0, kCount = 1, kStop = 2 };
+// Per-cell code for the inner loop: one byte lookup decides pass / count / stop. kCounted marks a
+// cell already counted for the current pose (it passes like kPass).
+enum Code : uint8_t { kPass = 0, kCount = 1, kStop = 2, kCounted = 3 };
 
-std::vector<uint8_t> codes(const WorldModel& map, const VoxelSet* region) {
-  const size_t n = map.grid().size();
-  std::vector<uint8_t> out(n, kPass);
-  for (uint32_t c = 0; c < n; ++c) {
-    const CellState s = map.state(c);
-    if (s == CellState::kOccupied) out[c] = kStop;
-    else if (s == CellState::kUnobserved && region == nullptr) out[c] = kCount;
-  }
-  if (region != nullptr)
+// The codes on a grid padded by one cell of kStop all round: a ray leaving the inner box (a wall,
+// or back out of the opening) stops on the border, so the inner loop needs no bounds checks.
+struct PaddedCodes {
+  int px = 0, py = 0;  // padded sizes along x, y
+  std::vector<uint8_t> code;
+  long index(int i, int j, int k) const { return (static_cast<long>(k + 1) * py + (j + 1)) * px + (i + 1); }
+};
+
+PaddedCodes codes(const WorldModel& map, const VoxelSet* region) {
+  const CabinetGrid& g = map.grid();
+  PaddedCodes out;
+  out.px = g.nx + 2;
+  out.py = g.ny + 2;
+  out.code.assign(static_cast<size_t>(out.px) * out.py * (g.nz + 2), kStop);
+  std::vector<char> in_region;
+  if (region != nullptr) {
+    in_region.assign(g.size(), 0);
     for (uint32_t c : region->cells())
-      if (c < n && map.state(c) == CellState::kUnobserved) out[c] = kCount;
+      if (c < g.size()) in_region[c] = 1;
+  }
+  for (int k = 0; k < g.nz; ++k)
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const uint32_t c = g.linear(i, j, k);
+        const CellState s = map.state(c);
+        out.code[out.index(i, j, k)] = s == CellState::kOccupied ? kStop
+                                       : s == CellState::kUnobserved && (region == nullptr || in_region[c]) ? kCount
+                                                                                                            : kPass;
+      }
   return out;
+}
+
+// One ray by 3-D DDA over the padded codes, counting kCount cells (marking them kCounted and
+// remembering them in `counted`). The axis choice is branch-free: along a ray it is close to
+// random, and mispredicted branches would dominate the loop.
+void castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
+                  const Eigen::Vector3d& d, double max_range, std::vector<uint32_t>& counted) {
+  const double t0 = gridEntry(g, o, d);
+  if (t0 < 0.0 || t0 > max_range) return;
+  const Eigen::Vector3d u = (o + t0 * d - g.origin) / g.resolution;
+  const int n[3] = {g.nx, g.ny, g.nz};
+  const long stride[3] = {1, pad.px, static_cast<long>(pad.px) * pad.py};
+  int cell[3];
+  long step[3];
+  double t_next[3], t_delta[3];
+  for (int a = 0; a < 3; ++a) {
+    cell[a] = std::min(std::max(static_cast<int>(std::floor(u[a])), 0), n[a] - 1);
+    step[a] = d[a] > 0 ? stride[a] : -stride[a];
+    t_delta[a] = d[a] != 0.0 ? std::abs(g.resolution / d[a]) : 1e300;
+    t_next[a] = d[a] != 0.0 ? t0 + (d[a] > 0 ? cell[a] + 1 - u[a] : u[a] - cell[a]) * t_delta[a] : 1e300;
+  }
+  long idx = pad.index(cell[0], cell[1], cell[2]);
+  // Distances in fixed point (2^-32 m): integer min/compare/add have the shortest latency, and the
+  // loop is one long dependency chain through these three values.
+  constexpr double kScale = 4294967296.0;
+  constexpr int64_t kFar = int64_t(1) << 62;
+  auto fixed = [&](double t) { return t * kScale < static_cast<double>(kFar) ? static_cast<int64_t>(t * kScale) : kFar; };
+  int64_t tx = fixed(t_next[0]), ty = fixed(t_next[1]), tz = fixed(t_next[2]);
+  const int64_t dx = fixed(t_delta[0]), dy = fixed(t_delta[1]), dz = fixed(t_delta[2]);
+  const int64_t t_end = fixed(max_range);
+  const long sx = step[0], sy = step[1], sz = step[2];
+  while (true) {
+    const uint8_t k = code[idx];
+    if (k == kStop) return;
+    if (k == kCount) {
+      code[idx] = kCounted;
+      counted.push_back(static_cast<uint32_t>(idx));
+    }
+    const int64_t t = std::min(tx, std::min(ty, tz));
+    if (t > t_end) return;
+    const bool cx = tx == t, cy = !cx && ty == t, cz = !cx && !cy;
+    idx += (cx ? sx : 0) + (cy ? sy : 0) + (cz ? sz : 0);
+    tx += cx ? dx : 0;
+    ty += cy ? dy : 0;
+    tz += cz ? dz : 0;
+  }
 }
 
 }  // namespace
@@ -75,26 +140,20 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
                                      const VoxelSet* region, int threads) const {
   std::vector<double> gains(cameras.size(), 0.0);
   if (cameras.empty()) return gains;
-  const std::vector<uint8_t> code = codes(map, region);
+  const PaddedCodes pad = codes(map, region);
   const int workers = std::max(1, std::min<int>(threads, static_cast<int>(cameras.size())));
   auto work = [&](int w) {
-    // Each worker marks counted cells with the pose's stamp, so no per-pose clearing is needed.
-    std::vector<uint32_t> stamp(code.size(), 0);
+    // Each worker marks counted cells in its own copy of the codes and undoes the marks after each
+    // pose: one byte array per step (cache friendlier than a separate visited set).
+    std::vector<uint8_t> local = pad.code;
+    std::vector<uint32_t> counted;
     for (size_t i = w; i < cameras.size(); i += workers) {
-      const uint32_t mark = static_cast<uint32_t>(i + 1);
       const Eigen::Vector3d o = cameras[i].translation();
       const Eigen::Matrix3d R = cameras[i].linear();
-      size_t gain = 0;
-      for (const Eigen::Vector3d& d : directions_)
-        traverse(map, o, R * d, max_range_, [&](uint32_t c) {
-          const uint8_t k = code[c];
-          if (k == kCount && stamp[c] != mark) {
-            stamp[c] = mark;
-            ++gain;
-          }
-          return k != kStop;
-        });
-      gains[i] = static_cast<double>(gain);
+      counted.clear();
+      for (const Eigen::Vector3d& d : directions_) castCounting(map.grid(), pad, local.data(), o, R * d, max_range_, counted);
+      gains[i] = static_cast<double>(counted.size());
+      for (uint32_t c : counted) local[c] = kCount;
     }
   };
   std::vector<std::thread> pool;
@@ -105,12 +164,13 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
 }
 
 VoxelSet RayScorer::reachedCells(const WorldModel& map, const Eigen::Isometry3d& camera, const VoxelSet* region) const {
-  const std::vector<uint8_t> code = codes(map, region);
+  // The plain visitor walk (not the scoring loop above), so tests can hold one against the other.
   std::vector<uint32_t> out;
   for (const Eigen::Vector3d& d : directions_)
     traverse(map, camera.translation(), camera.linear() * d, max_range_, [&](uint32_t c) {
-      if (code[c] == kCount) out.push_back(c);
-      return code[c] != kStop;
+      const CellState s = map.state(c);
+      if (s == CellState::kUnobserved && (region == nullptr || region->contains(c))) out.push_back(c);
+      return s != CellState::kOccupied;
     });
   return VoxelSet(std::move(out));
 }

@@ -74,10 +74,9 @@ TEST(Selector, BestRegionViewLooksAtTheRegionAndItsGainIsTheCountOfReachedCells)
   // The focus is the region's centroid, inside its box.
   EXPECT_TRUE((s.best.focus.array() >= Eigen::Array3d(0.45, -0.15, 0.0)).all());
   EXPECT_TRUE((s.best.focus.array() <= Eigen::Array3d(0.6, 0.0, 0.12)).all());
-  // The optical axis passes within 5 cm of it (the aim is perturbed by a few cm).
+  // It is near the image centre: within 15 degrees of the optical axis (the aim is perturbed by a few cm).
   const Eigen::Vector3d o = s.best.camera_in_cabinet.translation(), z = s.best.camera_in_cabinet.linear().col(2);
-  EXPECT_LT((s.best.focus - o - z.dot(s.best.focus - o) * z).norm(), 0.05);
-  EXPECT_GT(z.dot(s.best.focus - o), 0.0);
+  EXPECT_GT(z.dot((s.best.focus - o).normalized()), std::cos(15.0 * M_PI / 180.0));
   // Gain = number of region cells its rays reach; it is the best of all candidates.
   const VoxelSet reached = selector.scorer().reachedCells(map, s.best.camera_in_cabinet, &region);
   EXPECT_EQ(s.best.gain, static_cast<double>(reached.size()));

@@ -75,13 +75,16 @@ bool RayScorer::traverse(const retrieval_core::WorldModel& map, const Eigen::Vec
     t_max[a] = dir[a] != 0.0 ? t0 + boundary * inv : 1e300;
   }
   const long stride[3] = {step[0], static_cast<long>(step[1]) * g.nx, static_cast<long>(step[2]) * g.nx * g.ny};
+  // Axis of the nearest boundary from three comparisons through a table: branch-free, since the
+  // choice is close to random along a ray and mispredicted branches would dominate the loop.
+  static constexpr int kAxis[8] = {2, 1, 2, 1, 2, 2, 0, 0};  // index b01 << 2 | b02 << 1 | b12
   long index = g.linear(cell[0], cell[1], cell[2]);
   while (true) {
     if (!visit(static_cast<uint32_t>(index))) return true;
-    const int a = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    const int a = kAxis[(t_max[0] < t_max[1]) << 2 | (t_max[0] < t_max[2]) << 1 | (t_max[1] < t_max[2])];
     if (t_max[a] > max_range) return true;
     cell[a] += step[a];
-    if (cell[a] < 0 || cell[a] >= n[a]) return true;  // a wall, or back out through the opening
+    if (static_cast<unsigned>(cell[a]) >= static_cast<unsigned>(n[a])) return true;  // a wall, or out of the opening
     index += stride[a];
     t_max[a] += t_delta[a];
   }
