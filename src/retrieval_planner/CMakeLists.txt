@@ -1,0 +1,47 @@
+cmake_minimum_required(VERSION 3.10)
+project(retrieval_planner)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS retrieval_core)
+find_package(Eigen3 REQUIRED)
+find_package(ompl REQUIRED)
+find_package(fcl REQUIRED)
+find_package(octomap REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES retrieval_planner_core
+  CATKIN_DEPENDS retrieval_core
+  DEPENDS EIGEN3
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS}
+                    ${FCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
+
+# Every src/*.cpp is part of the ROS-free core (no ros/ include allowed here).
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+add_library(retrieval_planner_core ${CORE_SOURCES})
+target_link_libraries(retrieval_planner_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} fcl ${OCTOMAP_LIBRARIES})
+
+install(TARGETS retrieval_planner_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Tests replay plans in the simulator core (never the planner library itself: DESIGN.md §3).
+  find_package(ur5e_bullet_sim REQUIRED)
+  # One gtest binary per test/test_*.cpp.
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS test/test_*.cpp)
+  foreach(test_source ${TEST_SOURCES})
+    get_filename_component(test_name ${test_source} NAME_WE)
+    catkin_add_gtest(${test_name} ${test_source} test/hand_scenes.cpp)
+    target_include_directories(${test_name} PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
+    target_link_libraries(${test_name} gtest_main retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES})
+  endforeach()
+endif()

@@ -1,0 +1,90 @@
+// FCL collision world for motion validity: the cabinet walls as boxes, the map's static obstacles
+// (unobserved cells, and occupied cells no known object explains) as an fcl::OcTree, the movable
+// objects as primitives that can be switched off one by one, and the robot's link shapes (capsules,
+// boxes) plus an optional held object. The OMPL state validity checker calls valid().
+#pragma once
+
+#include <fcl/fcl.h>
+
+#include <memory>
+#include <vector>
+
+#include "retrieval_core/scene.h"
+#include "retrieval_core/types.h"
+#include "retrieval_core/ur5e_model.h"
+#include "retrieval_core/world_model.h"
+
+namespace retrieval_planner {
+
+using retrieval_core::JointPath;
+using retrieval_core::JointVector;
+using retrieval_core::SceneObject;
+
+// An object carried by the gripper: its model and the object frame (centre of its bottom face) in
+// the grasp frame.
+struct HeldObject {
+  SceneObject model;
+  Eigen::Isometry3d object_in_grasp = Eigen::Isometry3d::Identity();
+};
+
+struct CollisionWorldOptions {
+  bool unobserved_is_obstacle = true;
+  // Occupied cells within this distance of a known object's primitive belong to that object
+  // (they move with it) rather than to the static obstacles.
+  double object_cell_margin = 0.015;
+  // The held object is checked lifted and shrunk by this much, so that sliding it out over the floor
+  // it stood on is not a collision.
+  double held_clearance = 0.004;
+};
+
+class CollisionWorld {
+ public:
+  CollisionWorld(const retrieval_core::UR5eModel& robot, const retrieval_core::WorldModel& map,
+                 const CollisionWorldOptions& options = {});
+
+  // Movable objects (cabinet frame), all enabled; replaces any previous set.
+  void setObjects(const std::vector<SceneObject>& objects);
+  size_t numObjects() const { return objects_.size(); }
+  void setEnabled(size_t index, bool enabled);
+  void setAllEnabled(bool enabled);
+  // Moves object `index` (the search moves objects; the map's static part stays).
+  void setObjectPose(size_t index, const retrieval_core::Pose2D& pose);
+
+  // Robot (and held object) at q: inside the joint limits and free of walls, static obstacles and
+  // enabled objects.
+  bool valid(const JointVector& q, const HeldObject* held = nullptr) const;
+  // What makes q invalid, for messages ("" when valid): "limits", or "<shape index> vs <obstacle>".
+  std::string firstCollision(const JointVector& q, const HeldObject* held = nullptr) const;
+  // Every configuration along the linear joint interpolation, at most `max_step` rad apart.
+  bool segmentValid(const JointVector& a, const JointVector& b, const HeldObject* held = nullptr,
+                    double max_step = 0.02) const;
+  bool pathValid(const JointPath& path, const HeldObject* held = nullptr, double max_step = 0.02) const;
+
+  const retrieval_core::UR5eModel& robot() const { return robot_; }
+  const retrieval_core::Cabinet& cabinet() const { return cabinet_; }
+  size_t numStaticCells() const { return num_static_cells_; }
+
+ private:
+  struct Obstacle {
+    std::shared_ptr<fcl::CollisionObjectd> object;
+    bool enabled = true;
+  };
+  std::shared_ptr<fcl::CollisionObjectd> makeObjectShape(const SceneObject& object, double shrink) const;
+  // Index of the first obstacle hit: walls/static first, then objects offset by walls_.size(); -1: none.
+  int collidesWithWorld(fcl::CollisionObjectd& shape) const;
+
+  const retrieval_core::UR5eModel& robot_;
+  retrieval_core::Cabinet cabinet_;
+  Eigen::Isometry3d cabinet_pose_;
+  CollisionWorldOptions options_;
+  std::vector<Obstacle> walls_;  // walls and the static octree: always enabled
+  std::vector<Obstacle> objects_;
+  std::vector<SceneObject> object_models_;
+  mutable std::vector<std::shared_ptr<fcl::CollisionObjectd>> robot_shapes_;
+  size_t num_static_cells_ = 0;
+};
+
+// The object's FCL geometry (centred, as FCL wants) and the offset of its centre above its base.
+std::shared_ptr<fcl::CollisionGeometryd> objectGeometry(const SceneObject& object, double shrink = 0.0);
+
+}  // namespace retrieval_planner

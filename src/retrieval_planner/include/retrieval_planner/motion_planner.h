@@ -1,0 +1,53 @@
+// Joint-space motion planning for the UR5e: OMPL RRTConnect with path simplification, state
+// validity from a CollisionWorld, bounded by a Budget (time and cancel token) through a
+// PlannerTerminationCondition; plus the straight Cartesian insertion through the cabinet opening,
+// which is tried before any sampling-based plan.
+#pragma once
+
+#include <optional>
+
+#include "retrieval_core/scene.h"
+#include "retrieval_planner/cancel.h"
+#include "retrieval_planner/collision_world.h"
+
+namespace retrieval_planner {
+
+struct MotionPlannerOptions {
+  double max_time = 2.0;           // per call, seconds (also bounded by the budget)
+  double check_step = 0.02;        // rad between validity checks along a motion
+  double simplify_time = 0.2;      // seconds of path simplification
+  double cartesian_step = 0.01;    // m between IK samples along a straight insertion
+  double max_joint_jump = 0.25;    // rad between consecutive IK samples (a larger jump = a branch flip)
+  double pregrasp_outside = 0.03;  // the pre-grasp TCP stands this far outside the opening (cabinet x)
+};
+
+class MotionPlanner {
+ public:
+  MotionPlanner(const CollisionWorld& world, const MotionPlannerOptions& options = {});
+
+  // RRTConnect + simplification from start to goal; nullopt when no path is found in time.
+  std::optional<JointPath> plan(const JointVector& start, const JointVector& goal, const HeldObject* held,
+                                const Budget& budget) const;
+  // The straight joint segment when it is valid, otherwise plan().
+  std::optional<JointPath> connect(const JointVector& start, const JointVector& goal, const HeldObject* held,
+                                   const Budget& budget) const;
+
+  // Straight-line insertion along the grasp's approach axis (z), from the pre-grasp pose outside
+  // the opening to the grasp: IK at every sample, the IK branch followed from the pre-grasp, every
+  // sample and segment checked (with `held` when not null). Returns pre-grasp ... grasp.
+  std::optional<JointPath> straightInsertion(const Eigen::Isometry3d& grasp_in_cabinet, const HeldObject* held,
+                                             const JointVector& seed) const;
+  // The pre-grasp pose (cabinet frame) of a grasp.
+  Eigen::Isometry3d preGrasp(const Eigen::Isometry3d& grasp_in_cabinet) const;
+  // IK solutions of a grasp-frame pose in the cabinet frame, nearest to `seed` first.
+  std::vector<JointVector> graspIK(const Eigen::Isometry3d& grasp_in_cabinet, const JointVector& seed) const;
+
+  const CollisionWorld& world() const { return world_; }
+  const MotionPlannerOptions& options() const { return options_; }
+
+ private:
+  const CollisionWorld& world_;
+  MotionPlannerOptions options_;
+};
+
+}  // namespace retrieval_planner

@@ -1,0 +1,70 @@
+// f_orp (paper Eq. 4): the target's reach-and-retrieve path and swept volume V_target (the grasp
+// with the smallest one), the objects O that meet V_target, their pick paths and swept volumes V^i,
+// and which cells of each swept volume are still unobserved (the input of SAS).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "retrieval_core/world_model.h"
+#include "retrieval_planner/grasp_generator.h"
+#include "retrieval_planner/motion_planner.h"
+#include "retrieval_planner/swept_volume.h"
+
+namespace retrieval_planner {
+
+// A reach to a grasp and the retreat carrying the object back out along the same path.
+struct GraspMotion {
+  int object = -1;                       // index into WorldModel::objects
+  Eigen::Isometry3d grasp_in_cabinet = Eigen::Isometry3d::Identity();
+  HeldObject held;                       // the object as carried with this grasp
+  JointPath reach;                       // pre-grasp ... grasp; the retreat is its reverse, carrying `held`
+  VoxelSet swept;                        // robot along the reach + robot and object along the retreat
+  VoxelSet unobserved;                   // cells of `swept` still unobserved in the map
+  bool straight = true;                  // false when RRTConnect planned the reach
+};
+
+struct ReachabilityOptions {
+  // The paper plans the target path "without considering other objects"; the blocking objects are
+  // what the rearrangement is for.
+  bool ignore_movable_for_target = true;
+  // False: paths may cross unobserved cells (they are what SAS will look at); the search treats
+  // any still-unobserved swept cell as blocked.
+  bool unobserved_blocks_paths = false;
+  bool ompl_fallback = true;             // RRTConnect when the straight insertion fails
+  MotionPlannerOptions motion;
+};
+
+struct ReachabilityResult {
+  bool ok = false;
+  std::string message;                   // why not, when !ok
+  GraspMotion target;
+  std::vector<int> blocking;             // O: indices into WorldModel::objects meeting V_target
+  std::vector<std::optional<GraspMotion>> picks;  // per blocking object; nullopt = no pick motion found
+};
+
+// One grasp's motion: straight insertion first, RRTConnect from the pre-grasp otherwise. `world`
+// must have the object itself (and whatever should be ignored) disabled.
+std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                                           const retrieval_core::WorldModel& map, int object_index,
+                                           const retrieval_core::SceneObject& object,
+                                           const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
+                                           const Budget& budget);
+
+// Of all grasps the one with the smallest swept volume.
+std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                                           const GraspGenerator& grasps, const retrieval_core::WorldModel& map,
+                                           int object_index, bool ompl_fallback, const Budget& budget);
+
+ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const retrieval_core::WorldModel& map,
+                                    const GraspGenerator& grasps, const ReachabilityOptions& options,
+                                    const Budget& budget);
+
+// Index of the target in map.objects (model.target), -1 when none or several are flagged.
+int targetIndex(const retrieval_core::WorldModel& map);
+
+// Objects (indices into map.objects, the target excluded) whose cells meet `volume`.
+std::vector<int> objectsIn(const retrieval_core::WorldModel& map, const VoxelSet& volume, int exclude);
+
+}  // namespace retrieval_planner

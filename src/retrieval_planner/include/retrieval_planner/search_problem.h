@@ -1,0 +1,138 @@
+// The rearrangement problem every planner searches, built once from the map and f_orp's output.
+// A state is where each object stands: its original pose or a slot of a placement lattice on the
+// cabinet floor, plus the grasp it is held by (an object keeps the grasp it was picked with, so
+// its place motion and a later re-pick use the same straight insertion). Everything the search
+// asks ("which objects are in V_target", "is this object's pick free", "can it stand here") is a
+// scan of cached 2-D footprints against ColumnMaps; the only geometry is the lazily computed,
+// cached straight insertion + swept volume of each (object, slot, grasp).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include "retrieval_core/random.h"
+#include "retrieval_core/world_model.h"
+#include "retrieval_planner/reachability.h"
+
+namespace retrieval_planner {
+
+using retrieval_core::Pose2D;
+
+struct SearchOptions {
+  double lattice_step = 0.02;    // spacing of candidate placements (m)
+  double place_margin = 0.01;    // clearance of a placed footprint from objects, obstacles and walls
+  int max_dependency_depth = 4;  // blockers of blockers ... followed this deep
+};
+
+struct ObjectSlot {
+  int slot = -1;   // -1: the object's pose in the map; otherwise a lattice slot
+  int grasp = -1;  // index into the object's grasps; -1 at the original pose (the best pick is used)
+  bool operator==(const ObjectSlot& o) const { return slot == o.slot && grasp == o.grasp; }
+  bool operator<(const ObjectSlot& o) const { return slot != o.slot ? slot < o.slot : grasp < o.grasp; }
+};
+using SearchState = std::vector<ObjectSlot>;  // one per WorldModel object
+
+struct Move {
+  int object = -1;
+  ObjectSlot from, to;
+  double distance = 0.0;  // Euclidean pick-to-place distance of the object's centre
+};
+
+class SearchProblem {
+ public:
+  enum class Region { kOutsideTarget, kAnywhere };
+
+  SearchProblem(const retrieval_core::UR5eModel& robot, const retrieval_core::WorldModel& map,
+                const ReachabilityResult& reach, const GraspGenerator& grasps, const SearchOptions& options = {});
+
+  size_t numObjects() const { return models_.size(); }
+  int target() const { return target_; }
+  const retrieval_core::WorldModel& map() const { return map_; }
+  const ReachabilityResult& reachability() const { return reach_; }
+  const SearchOptions& options() const { return options_; }
+  const retrieval_core::SceneObject& model(int obj) const { return models_[obj]; }
+  int numSlots() const { return static_cast<int>(lattice_.size()); }
+
+  SearchState initial() const { return SearchState(models_.size()); }
+  Pose2D pose(int obj, const ObjectSlot& s) const;
+  retrieval_core::SceneObject modelAt(int obj, const ObjectSlot& s) const;
+
+  // Non-target objects meeting V_target.
+  std::vector<int> inTarget(const SearchState& s) const;
+  bool terminal(const SearchState& s) const { return inTarget(s).empty(); }
+  // V_target has no unobserved cell (otherwise nothing can clear it).
+  bool targetSweptObserved() const { return reach_.ok && reach_.target.unobserved.empty(); }
+
+  // The pick motion of an object where it stands (nullptr: no collision-free, fully observed one).
+  const GraspMotion* pickMotion(int obj, const ObjectSlot& s) const;
+  int pickGrasp(int obj, const ObjectSlot& s) const;
+  // Objects in the way of the pick (the target included); `has_motion` false when there is no pick.
+  std::vector<int> pickBlockers(const SearchState& s, int obj, bool* has_motion) const;
+  bool accessible(const SearchState& s, int obj) const;
+
+  // The objects worth moving now: those in V_target whose pick is free, and, following the
+  // dependency, the free blockers of those whose pick is blocked. `keep_clear` receives every
+  // object whose pick still matters (their swept volumes are kept free by normal placements);
+  // `unreachable` the objects of V_target that have no pick motion at all.
+  std::vector<int> candidates(const SearchState& s, std::vector<int>* keep_clear = nullptr,
+                              std::vector<int>* unreachable = nullptr) const;
+
+  // Is slot `slot` a feasible place for `obj` in state `s`: footprint inside the cabinet and clear
+  // (by the margin) of static obstacles, unobserved cells and the other objects; in the region; off
+  // the picks of `keep_clear`; and its place motion (insertion carrying it) free of the others.
+  // With `check_motion` false only the footprint tests run (no geometry call).
+  bool placementFeasible(const SearchState& s, int obj, int slot, Region region,
+                         const std::vector<int>& keep_clear, bool check_motion = true) const;
+  // Up to `count` feasible slots, closest first; with `rng`, the first 3*count feasible ones are
+  // shuffled before `count` are kept (the authors' diversification). Stops when the budget ends.
+  std::vector<int> closestPlacements(const SearchState& s, int obj, size_t count, Region region,
+                                     const std::vector<int>& keep_clear, const Budget& budget,
+                                     retrieval_core::Random* rng = nullptr) const;
+  // All lattice slots, nearest to the object's current pose first.
+  const std::vector<int>& slotsByDistance(int obj, const ObjectSlot& from) const;
+
+  Move move(const SearchState& s, int obj, int slot) const;
+  SearchState apply(const SearchState& s, const Move& m) const;
+
+  // Footprint columns (exact cells, or grown by the margin) and the height in cells.
+  const std::vector<uint32_t>& footprint(int obj, const ObjectSlot& s, bool grown) const;
+  int heightCells(int obj, bool grown) const;
+  bool footprintInTarget(int obj, const ObjectSlot& s) const;
+  // Does the footprint of obj at s meet the (grid) cell set given as a ColumnMap.
+  const ColumnMap& staticColumns() const { return static_cols_; }
+  const ColumnMap& targetColumns() const { return target_cols_; }
+
+  size_t motionsComputed() const { return motions_computed_; }
+  const SweptVolumeBuilder& sweeper() const { return sweeper_; }
+  const MotionPlanner& motionPlanner() const { return *planner_; }
+
+ private:
+  struct MotionEntry {
+    std::optional<GraspMotion> motion;
+    int grasp = -1;
+    ColumnMap columns;
+  };
+  const MotionEntry& entry(int obj, const ObjectSlot& s) const;
+  bool objectsOverlap(int a, const ObjectSlot& sa, int b, const ObjectSlot& sb) const;
+
+  const retrieval_core::UR5eModel& robot_;
+  const retrieval_core::WorldModel& map_;
+  ReachabilityResult reach_;
+  SearchOptions options_;
+  int target_ = -1;
+  std::vector<retrieval_core::SceneObject> models_;
+  std::vector<std::vector<Eigen::Isometry3d>> grasps_;  // per object: grasp frame in the object frame
+  std::vector<Eigen::Vector2d> lattice_;
+  SweptVolumeBuilder sweeper_;
+  std::unique_ptr<CollisionWorld> world_;  // static obstacles + walls; objects off (columns handle them)
+  std::unique_ptr<MotionPlanner> planner_;
+  ColumnMap static_cols_, target_cols_;
+  mutable std::map<std::pair<int, ObjectSlot>, MotionEntry> motions_;
+  mutable std::map<std::tuple<int, int, bool>, std::vector<uint32_t>> footprints_;
+  mutable std::map<std::pair<int, int>, std::vector<int>> by_distance_;
+  mutable size_t motions_computed_ = 0;
+};
+
+}  // namespace retrieval_planner

@@ -1,0 +1,62 @@
+// Swept volumes as voxel sets over the map's CabinetGrid (DESIGN.md §5): the robot's collision
+// shapes, plus the held object when carrying, voxelised along a joint path that is subdivided until
+// no shape point moves more than half a cell between samples, so no cell is skipped. A cell belongs
+// to a shape when its centre lies within the shape grown by half a cell.
+//
+// ColumnMap is the 2-D view the search uses: per floor column, the lowest cell of the volume. An
+// upright object standing on the floor meets the volume exactly when one of its footprint columns
+// has that lowest cell below the object's top, so "is this object in V" becomes a footprint scan.
+#pragma once
+
+#include <vector>
+
+#include "retrieval_core/cabinet_grid.h"
+#include "retrieval_core/ur5e_model.h"
+#include "retrieval_core/voxel_set.h"
+#include "retrieval_planner/collision_world.h"
+
+namespace retrieval_planner {
+
+using retrieval_core::CabinetGrid;
+using retrieval_core::VoxelSet;
+
+class SweptVolumeBuilder {
+ public:
+  SweptVolumeBuilder(const retrieval_core::UR5eModel& robot, const retrieval_core::Cabinet& cabinet,
+                     const CabinetGrid& grid);
+
+  VoxelSet sweep(const JointPath& path, const HeldObject* held = nullptr) const;
+  // Cells of the robot (and held object) at one configuration.
+  VoxelSet at(const JointVector& q, const HeldObject* held = nullptr) const;
+
+ private:
+  // Key points of every shape, in the cabinet frame (for the sampling density).
+  std::vector<Eigen::Vector3d> keyPoints(const JointVector& q, const HeldObject* held) const;
+  void mark(const JointVector& q, const HeldObject* held, std::vector<uint8_t>& marks,
+            std::vector<uint32_t>& cells) const;
+  void sweepSegment(const JointVector& a, const JointVector& b, const std::vector<Eigen::Vector3d>& ka,
+                    const std::vector<Eigen::Vector3d>& kb, const HeldObject* held, int depth,
+                    std::vector<uint8_t>& marks, std::vector<uint32_t>& cells) const;
+
+  const retrieval_core::UR5eModel& robot_;
+  Eigen::Isometry3d base_to_cabinet_;
+  CabinetGrid grid_;
+};
+
+// Per floor column (i, j), the lowest k of a cell set; `none` where the column is empty.
+class ColumnMap {
+ public:
+  static constexpr int16_t kNone = 32767;
+  ColumnMap() = default;
+  ColumnMap(const VoxelSet& cells, const CabinetGrid& grid);
+
+  bool empty() const { return minz_.empty(); }
+  int16_t lowest(uint32_t column) const { return minz_.empty() ? kNone : minz_[column]; }
+  // True when some column of `columns` has a cell below `height_cells`.
+  bool blocks(const std::vector<uint32_t>& columns, int height_cells) const;
+
+ private:
+  std::vector<int16_t> minz_;
+};
+
+}  // namespace retrieval_planner

@@ -1,0 +1,17 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>retrieval_planner</name>
+  <version>0.1.0</version>
+  <description>ROS-free retrieval planning core (paper §III-B): reachability planning f_orp with OMPL
+    RRTConnect and FCL, voxel swept volumes, OR-MCTS, feedback-based active sensing (FAS), the
+    baselines SS-MCTS, TSAD and WTL, an exhaustive oracle, and retrieval_planner_bench.</description>
+  <maintainer email="maintainers@retrieval.example.org">Retrieval maintainers</maintainer>
+  <license>BSD</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>retrieval_core</depend>
+  <depend>eigen</depend>
+  <depend>libfcl-dev</depend>
+  <depend>ompl</depend>
+  <depend>octomap</depend>
+  <test_depend>ur5e_bullet_sim</test_depend>
+</package>

@@ -1,0 +1,193 @@
+#include "retrieval_planner/collision_world.h"
+
+#include <octomap/OcTree.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace retrieval_planner {
+
+using retrieval_core::CellState;
+using retrieval_core::LinkShape;
+using retrieval_core::VoxelSet;
+
+std::shared_ptr<fcl::CollisionGeometryd> objectGeometry(const SceneObject& object, double shrink) {
+  if (object.shape == retrieval_core::ShapeType::kCylinder)
+    return std::make_shared<fcl::Cylinderd>(std::max(object.radius() - shrink, 1e-3),
+                                            std::max(object.height() - 2 * shrink, 1e-3));
+  return std::make_shared<fcl::Boxd>(std::max(object.size.x() - 2 * shrink, 1e-3),
+                                     std::max(object.size.y() - 2 * shrink, 1e-3),
+                                     std::max(object.size.z() - 2 * shrink, 1e-3));
+}
+
+namespace {
+
+std::shared_ptr<fcl::CollisionObjectd> boxObject(const Eigen::Vector3d& size, const Eigen::Isometry3d& pose) {
+  auto obj = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::Boxd>(size.x(), size.y(), size.z()));
+  obj->setTransform(pose);
+  obj->computeAABB();
+  return obj;
+}
+
+// Centre of an object's primitive (FCL shapes are centred) in the cabinet frame.
+Eigen::Isometry3d objectCentre(const SceneObject& o) {
+  Eigen::Isometry3d t = o.poseInCabinet();
+  t.translation().z() += 0.5 * o.height();
+  return t;
+}
+
+}  // namespace
+
+CollisionWorld::CollisionWorld(const retrieval_core::UR5eModel& robot, const retrieval_core::WorldModel& map,
+                               const CollisionWorldOptions& options)
+    : robot_(robot), cabinet_(map.cabinet()), cabinet_pose_(map.cabinet().pose()), options_(options) {
+  const auto& c = cabinet_;
+  const double t = c.wall_thickness, d = c.depth, w = c.width, h = c.height;
+  // The simulator's cabinet (ur5e_bullet_sim::cabinetPrimitives): parts from the opening plane
+  // x = 0 backwards, as min/max corners in the cabinet frame.
+  auto wall = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    Eigen::Isometry3d p = cabinet_pose_ * Eigen::Translation3d(0.5 * (lo + hi));
+    walls_.push_back({boxObject(hi - lo, p), true});
+  };
+  wall({0, -w / 2 - t, -t}, {d + t, w / 2 + t, 0});     // floor
+  wall({0, -w / 2 - t, h}, {d + t, w / 2 + t, h + t});  // top
+  wall({0, w / 2, 0}, {d, w / 2 + t, h});               // left
+  wall({0, -w / 2 - t, 0}, {d, -w / 2, h});             // right
+  wall({d, -w / 2 - t, 0}, {d + t, w / 2 + t, h});      // back
+
+  // Static obstacles: cells that are unobserved, or occupied by nothing we know of.
+  const auto& grid = map.grid();
+  std::vector<uint8_t> belongs(grid.size(), 0);
+  for (const auto& e : map.objects) {
+    const VoxelSet cells = map.objectCells(e.model, options_.object_cell_margin);
+    for (uint32_t cell : cells.cells()) belongs[cell] = 1;
+  }
+  auto tree = std::make_shared<octomap::OcTree>(grid.resolution);
+  for (uint32_t cell = 0; cell < grid.size(); ++cell) {
+    const CellState s = map.state(cell);
+    const bool obstacle = (s == CellState::kUnobserved && options_.unobserved_is_obstacle) ||
+                          (s == CellState::kOccupied && !belongs[cell]);
+    if (!obstacle) continue;
+    const Eigen::Vector3d p = grid.centre(cell);
+    tree->updateNode(octomap::point3d(p.x(), p.y(), p.z()), true, true);
+    ++num_static_cells_;
+  }
+  if (num_static_cells_ > 0) {
+    tree->updateInnerOccupancy();
+    tree->prune();
+    auto obj = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(tree));
+    obj->setTransform(cabinet_pose_);
+    obj->computeAABB();
+    walls_.push_back({obj, true});
+  }
+
+  for (const LinkShape& s : robot_.collisionShapes()) {
+    std::shared_ptr<fcl::CollisionGeometryd> g;
+    if (s.type == LinkShape::Type::kCapsule)
+      g = std::make_shared<fcl::Capsuled>(s.radius, s.length);
+    else
+      g = std::make_shared<fcl::Boxd>(s.box_size.x(), s.box_size.y(), s.box_size.z());
+    robot_shapes_.push_back(std::make_shared<fcl::CollisionObjectd>(g));
+  }
+  std::vector<SceneObject> models;
+  for (const auto& e : map.objects) models.push_back(e.model);
+  setObjects(models);
+}
+
+std::shared_ptr<fcl::CollisionObjectd> CollisionWorld::makeObjectShape(const SceneObject& object, double shrink) const {
+  auto obj = std::make_shared<fcl::CollisionObjectd>(objectGeometry(object, shrink));
+  obj->setTransform(cabinet_pose_ * objectCentre(object));
+  obj->computeAABB();
+  return obj;
+}
+
+void CollisionWorld::setObjects(const std::vector<SceneObject>& objects) {
+  object_models_ = objects;
+  objects_.clear();
+  for (const auto& o : objects) objects_.push_back({makeObjectShape(o, 0.0), true});
+}
+
+void CollisionWorld::setEnabled(size_t index, bool enabled) {
+  if (index >= objects_.size()) throw std::out_of_range("CollisionWorld::setEnabled: no object " + std::to_string(index));
+  objects_[index].enabled = enabled;
+}
+
+void CollisionWorld::setAllEnabled(bool enabled) {
+  for (auto& o : objects_) o.enabled = enabled;
+}
+
+void CollisionWorld::setObjectPose(size_t index, const retrieval_core::Pose2D& pose) {
+  if (index >= objects_.size()) throw std::out_of_range("CollisionWorld::setObjectPose: no object " + std::to_string(index));
+  object_models_[index].pose = pose;
+  objects_[index].object->setTransform(cabinet_pose_ * objectCentre(object_models_[index]));
+  objects_[index].object->computeAABB();
+}
+
+int CollisionWorld::collidesWithWorld(fcl::CollisionObjectd& shape) const {
+  const fcl::AABBd& box = shape.getAABB();
+  fcl::CollisionRequestd request;
+  auto hit = [&](const Obstacle& o) {
+    if (!o.enabled || !box.overlap(o.object->getAABB())) return false;
+    fcl::CollisionResultd result;
+    return fcl::collide(&shape, o.object.get(), request, result) > 0;
+  };
+  for (size_t i = 0; i < walls_.size(); ++i)
+    if (hit(walls_[i])) return static_cast<int>(i);
+  for (size_t i = 0; i < objects_.size(); ++i)
+    if (hit(objects_[i])) return static_cast<int>(walls_.size() + i);
+  return -1;
+}
+
+bool CollisionWorld::valid(const JointVector& q, const HeldObject* held) const {
+  return firstCollision(q, held).empty();
+}
+
+std::string CollisionWorld::firstCollision(const JointVector& q, const HeldObject* held) const {
+  if (!q.allFinite() || !robot_.withinLimits(q)) return "limits";
+  auto name = [&](int obstacle) {
+    static const char* kWalls[] = {"floor", "top", "left wall", "right wall", "back wall", "static cells"};
+    if (obstacle < static_cast<int>(walls_.size())) return std::string(kWalls[std::min(obstacle, 5)]);
+    return "object " + std::to_string(obstacle - static_cast<int>(walls_.size()));
+  };
+  const std::vector<Eigen::Isometry3d> poses = robot_.shapePoses(q);
+  const auto& shapes = robot_.collisionShapes();
+  for (size_t i = 0; i < poses.size() && i < robot_shapes_.size(); ++i) {
+    if (shapes[i].frame == 0) continue;  // the base never moves; it stands clear of the cabinet
+    robot_shapes_[i]->setTransform(poses[i]);
+    robot_shapes_[i]->computeAABB();
+    const int hit = collidesWithWorld(*robot_shapes_[i]);
+    if (hit >= 0) return shapes[i].link + " (shape " + std::to_string(i) + ") vs " + name(hit);
+  }
+  if (held != nullptr) {
+    const Eigen::Isometry3d grasp = robot_.forward(q) * robot_.tool0ToGrasp();
+    const double s = options_.held_clearance;
+    fcl::CollisionObjectd obj(objectGeometry(held->model, s));
+    Eigen::Isometry3d centre = grasp * held->object_in_grasp;
+    centre.translation() += centre.linear() * Eigen::Vector3d(0, 0, 0.5 * held->model.height() + s);
+    obj.setTransform(centre);
+    obj.computeAABB();
+    const int hit = collidesWithWorld(obj);
+    if (hit >= 0) return "held object vs " + name(hit);
+  }
+  return "";
+}
+
+bool CollisionWorld::segmentValid(const JointVector& a, const JointVector& b, const HeldObject* held,
+                                  double max_step) const {
+  const double dist = (b - a).cwiseAbs().maxCoeff();
+  const int n = std::max(1, static_cast<int>(std::ceil(dist / std::max(max_step, 1e-4))));
+  for (int i = 1; i <= n; ++i)
+    if (!valid(a + (b - a) * (static_cast<double>(i) / n), held)) return false;
+  return true;
+}
+
+bool CollisionWorld::pathValid(const JointPath& path, const HeldObject* held, double max_step) const {
+  if (path.empty()) return false;
+  if (!valid(path.front(), held)) return false;
+  for (size_t i = 1; i < path.size(); ++i)
+    if (!segmentValid(path[i - 1], path[i], held, max_step)) return false;
+  return true;
+}
+
+}  // namespace retrieval_planner

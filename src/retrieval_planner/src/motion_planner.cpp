@@ -1,0 +1,146 @@
+#include "retrieval_planner/motion_planner.h"
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathSimplifier.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace retrieval_planner {
+
+namespace {
+
+void quietOmplOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(7);  // deterministic sampling for a fixed call sequence
+  });
+}
+
+class Validity : public ob::StateValidityChecker {
+ public:
+  Validity(const ob::SpaceInformationPtr& si, const CollisionWorld& world, const HeldObject* held)
+      : ob::StateValidityChecker(si), world_(world), held_(held) {}
+  bool isValid(const ob::State* state) const override {
+    const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
+    JointVector q;
+    for (int i = 0; i < retrieval_core::kNumJoints; ++i) q[i] = s->values[i];
+    return world_.valid(q, held_);
+  }
+
+ private:
+  const CollisionWorld& world_;
+  const HeldObject* held_;
+};
+
+}  // namespace
+
+MotionPlanner::MotionPlanner(const CollisionWorld& world, const MotionPlannerOptions& options)
+    : world_(world), options_(options) {
+  quietOmplOnce();
+}
+
+std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const JointVector& goal, const HeldObject* held,
+                                             const Budget& budget) const {
+  if (!world_.valid(start, held) || !world_.valid(goal, held) || budget.stopRequested()) return std::nullopt;
+  const auto& lim = world_.robot().limits();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(retrieval_core::kNumJoints);
+  ob::RealVectorBounds bounds(retrieval_core::kNumJoints);
+  for (int i = 0; i < retrieval_core::kNumJoints; ++i) {
+    // The arm never needs more than one turn around the start to reach into the cabinet.
+    bounds.setLow(i, std::max(lim.lower[i], std::min(start[i], goal[i]) - M_PI));
+    bounds.setHigh(i, std::min(lim.upper[i], std::max(start[i], goal[i]) + M_PI));
+  }
+  space->setBounds(bounds);
+  og::SimpleSetup ss(space);
+  auto si = ss.getSpaceInformation();
+  ss.setStateValidityChecker(std::make_shared<Validity>(si, world_, held));
+  si->setStateValidityCheckingResolution(options_.check_step / space->getMaximumExtent());
+  ss.setPlanner(std::make_shared<og::RRTConnect>(si));
+  ob::ScopedState<> s(space), g(space);
+  for (int i = 0; i < retrieval_core::kNumJoints; ++i) {
+    s[i] = start[i];
+    g[i] = goal[i];
+  }
+  ss.setStartAndGoalStates(s, g);
+  const double limit = std::min(options_.max_time, budget.remaining());
+  const Clock::time_point until =
+      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(limit, 0.0)));
+  ob::PlannerTerminationCondition ptc([&] { return budget.stopRequested() || Clock::now() >= until; });
+  if (ss.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
+  og::PathGeometric& path = ss.getSolutionPath();
+  og::PathSimplifier simplifier(si);
+  const double st = std::min(options_.simplify_time, std::max(budget.remaining(), 0.0));
+  simplifier.simplify(path, st);
+  JointPath out;
+  for (size_t k = 0; k < path.getStateCount(); ++k) {
+    const auto* st8 = path.getState(k)->as<ob::RealVectorStateSpace::StateType>();
+    JointVector q;
+    for (int i = 0; i < retrieval_core::kNumJoints; ++i) q[i] = st8->values[i];
+    out.push_back(q);
+  }
+  // The simplifier checks motions at the space's resolution; make sure of the result at ours.
+  if (!world_.pathValid(out, held, options_.check_step)) return std::nullopt;
+  return out;
+}
+
+std::optional<JointPath> MotionPlanner::connect(const JointVector& start, const JointVector& goal,
+                                                const HeldObject* held, const Budget& budget) const {
+  if (world_.valid(start, held) && world_.segmentValid(start, goal, held, options_.check_step))
+    return JointPath{start, goal};
+  return plan(start, goal, held, budget);
+}
+
+Eigen::Isometry3d MotionPlanner::preGrasp(const Eigen::Isometry3d& grasp) const {
+  const Eigen::Vector3d approach = grasp.linear().col(2);
+  // Back out along the approach until the TCP stands outside the opening (x < -pregrasp_outside).
+  const double ax = std::max(approach.x(), 0.2);
+  const double back = (grasp.translation().x() + options_.pregrasp_outside) / ax;
+  Eigen::Isometry3d pre = grasp;
+  pre.translation() -= approach * std::max(back, 0.0);
+  return pre;
+}
+
+std::vector<JointVector> MotionPlanner::graspIK(const Eigen::Isometry3d& grasp_in_cabinet, const JointVector& seed) const {
+  const auto& robot = world_.robot();
+  const Eigen::Isometry3d tool0 = world_.cabinet().pose() * grasp_in_cabinet * robot.tool0ToGrasp().inverse();
+  std::vector<JointVector> sols = robot.inverse(tool0, seed);
+  std::sort(sols.begin(), sols.end(), [&](const JointVector& a, const JointVector& b) {
+    return (a - seed).squaredNorm() < (b - seed).squaredNorm();
+  });
+  return sols;
+}
+
+std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3d& grasp, const HeldObject* held,
+                                                          const JointVector& seed) const {
+  const Eigen::Isometry3d pre = preGrasp(grasp);
+  const Eigen::Vector3d d = grasp.translation() - pre.translation();
+  const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / options_.cartesian_step)));
+  for (const JointVector& first : graspIK(pre, seed)) {
+    if (!world_.valid(first, held)) continue;
+    JointPath path{first};
+    bool ok = true;
+    for (int i = 1; i <= n && ok; ++i) {
+      Eigen::Isometry3d p = grasp;
+      p.translation() = pre.translation() + d * (static_cast<double>(i) / n);
+      const auto sols = graspIK(p, path.back());
+      ok = !sols.empty() && (sols.front() - path.back()).cwiseAbs().maxCoeff() <= options_.max_joint_jump &&
+           world_.segmentValid(path.back(), sols.front(), held, options_.check_step);
+      if (ok) path.push_back(sols.front());
+    }
+    if (ok) return path;
+  }
+  return std::nullopt;
+}
+
+}  // namespace retrieval_planner

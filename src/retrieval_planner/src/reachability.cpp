@@ -1,0 +1,110 @@
+#include "retrieval_planner/reachability.h"
+
+#include <algorithm>
+
+namespace retrieval_planner {
+
+using retrieval_core::CellState;
+using retrieval_core::WorldModel;
+
+int targetIndex(const WorldModel& map) {
+  int found = -1;
+  for (size_t i = 0; i < map.objects.size(); ++i)
+    if (map.objects[i].model.target) {
+      if (found >= 0) return -1;
+      found = static_cast<int>(i);
+    }
+  return found;
+}
+
+std::vector<int> objectsIn(const WorldModel& map, const VoxelSet& volume, int exclude) {
+  std::vector<int> out;
+  for (size_t i = 0; i < map.objects.size(); ++i)
+    if (static_cast<int>(i) != exclude && map.objectCells(map.objects[i].model).intersects(volume))
+      out.push_back(static_cast<int>(i));
+  return out;
+}
+
+std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                                           const WorldModel& map, int object_index,
+                                           const retrieval_core::SceneObject& object,
+                                           const Eigen::Isometry3d& grasp, bool ompl_fallback, const Budget& budget) {
+  GraspMotion m;
+  m.object = object_index;
+  m.grasp_in_cabinet = grasp;
+  m.held.model = object;
+  m.held.object_in_grasp = grasp.inverse() * object.poseInCabinet();
+  const JointVector home = planner.world().robot().homeConfiguration();
+  // The straight insertion is checked carrying the object: the retreat is the same line.
+  if (auto line = planner.straightInsertion(grasp, &m.held, home)) {
+    m.reach = std::move(*line);
+  } else {
+    if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
+    const auto pre = planner.graspIK(planner.preGrasp(grasp), home);
+    if (pre.empty()) return std::nullopt;
+    std::optional<JointPath> found;
+    for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
+      if (!planner.world().valid(goal, &m.held)) continue;
+      found = planner.plan(pre.front(), goal, &m.held, budget);
+      if (found) break;
+      if (budget.stopRequested()) return std::nullopt;
+    }
+    if (!found) return std::nullopt;
+    m.reach = std::move(*found);
+    m.straight = false;
+  }
+  m.swept = sweeper.sweep(m.reach, nullptr).unionWith(sweeper.sweep(m.reach, &m.held));
+  m.unobserved = map.cellsInState(CellState::kUnobserved, m.swept);
+  return m;
+}
+
+std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                                           const GraspGenerator& grasps, const WorldModel& map, int object_index,
+                                           bool ompl_fallback, const Budget& budget) {
+  const auto& object = map.objects[object_index].model;
+  std::optional<GraspMotion> best;
+  for (const auto& g : grasps.grasps(object)) {
+    if (budget.stopRequested()) break;
+    auto m = planGraspMotion(planner, sweeper, map, object_index, object, g.grasp_in_cabinet, ompl_fallback, budget);
+    if (m && (!best || m->swept.size() < best->swept.size())) best = std::move(m);
+  }
+  return best;
+}
+
+ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const WorldModel& map,
+                                    const GraspGenerator& grasps, const ReachabilityOptions& options,
+                                    const Budget& budget) {
+  ReachabilityResult r;
+  const int target = targetIndex(map);
+  if (target < 0) {
+    r.message = "the world model flags no target object, or more than one";
+    return r;
+  }
+  CollisionWorldOptions wopt;
+  wopt.unobserved_is_obstacle = options.unobserved_blocks_paths;
+  CollisionWorld world(robot, map, wopt);
+  MotionPlanner planner(world, options.motion);
+  SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid());
+
+  world.setAllEnabled(!options.ignore_movable_for_target);
+  world.setEnabled(target, false);
+  auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.ompl_fallback, budget);
+  if (!t) {
+    r.message = budget.stopRequested() ? "stopped before a target path was found"
+                                       : "no collision-free reach-and-retrieve path to any target grasp";
+    return r;
+  }
+  r.target = std::move(*t);
+  r.blocking = objectsIn(map, r.target.swept, target);
+
+  // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)
+  // but keep clear of the target, which never moves.
+  world.setAllEnabled(false);
+  world.setEnabled(target, true);
+  for (int b : r.blocking)
+    r.picks.push_back(bestGraspMotion(planner, sweeper, grasps, map, b, options.ompl_fallback, budget));
+  r.ok = true;
+  return r;
+}
+
+}  // namespace retrieval_planner

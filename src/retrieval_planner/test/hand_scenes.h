@@ -1,0 +1,31 @@
+// Hand-built scenes and the f_orp + search problem bundle the planner tests share.
+#pragma once
+
+#include <memory>
+
+#include "retrieval_core/scene.h"
+#include "retrieval_core/world_model.h"
+#include "retrieval_planner/search_problem.h"
+
+namespace retrieval_planner_test {
+
+using namespace retrieval_core;
+using namespace retrieval_planner;
+
+Scene emptyCabinet(double depth = 0.5, double width = 0.8, double height = 0.4);
+SceneObject cylinder(const std::string& name, double x, double y, double r = 0.034, double h = 0.12, bool target = false);
+SceneObject box(const std::string& name, double x, double y, double sx, double sy, double h, double yaw = 0.0);
+
+const UR5eModel& robot();
+const GraspGenerator& grasps();
+
+// The map, f_orp and the search problem on it.
+struct Bundle {
+  WorldModel map;
+  ReachabilityResult reach;
+  std::unique_ptr<SearchProblem> problem;
+};
+std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const SearchOptions& options = {});
+std::unique_ptr<Bundle> makeBundle(const Scene& scene, double resolution = 0.01);
+
+}  // namespace retrieval_planner_test
