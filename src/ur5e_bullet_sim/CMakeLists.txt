@@ -55,4 +55,13 @@ if(CATKIN_ENABLE_TESTING)
     target_compile_definitions(${test_name} PRIVATE SIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
     target_link_libraries(${test_name} gtest_main ur5e_bullet_sim_core)
   endforeach()
+
+  # rostests: the driver through its ROS interfaces.
+  find_package(rostest REQUIRED)
+  find_package(tf2_sensor_msgs REQUIRED)
+  add_rostest_gtest(sim_driver_rostest test/sim_driver.test test/driver_rostest.cpp)
+  target_include_directories(sim_driver_rostest PRIVATE ${tf2_sensor_msgs_INCLUDE_DIRS})
+  target_link_libraries(sim_driver_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES} ${tf2_sensor_msgs_LIBRARIES})
+  add_dependencies(sim_driver_rostest ur5e_bullet_sim_node)
+  add_rostest(test/sim_hz.test DEPENDENCIES ur5e_bullet_sim_node)
 endif()
