@@ -28,6 +28,25 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(viewpoint_selection_core ${CORE_SOURCES})
 target_link_libraries(viewpoint_selection_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES} Threads::Threads)
 
+# Benchmark (DESIGN.md §8): rosrun viewpoint_selection viewpoint_selection_bench
+add_executable(viewpoint_selection_bench bench/viewpoint_selection_bench.cpp)
+target_link_libraries(viewpoint_selection_bench viewpoint_selection_core)
+
+# The ROS shell: one server class, a nodelet and a node around it.
+add_library(viewpoint_selection_nodelet src/ros/viewpoint_selection_server.cpp src/ros/viewpoint_selection_nodelet.cpp)
+target_link_libraries(viewpoint_selection_nodelet viewpoint_selection_core ${catkin_LIBRARIES})
+add_dependencies(viewpoint_selection_nodelet ${catkin_EXPORTED_TARGETS})
+add_executable(viewpoint_selection_node src/ros/viewpoint_selection_node.cpp src/ros/viewpoint_selection_server.cpp)
+target_link_libraries(viewpoint_selection_node viewpoint_selection_core ${catkin_LIBRARIES})
+add_dependencies(viewpoint_selection_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS viewpoint_selection_core viewpoint_selection_nodelet viewpoint_selection_node viewpoint_selection_bench
+        ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 if(CATKIN_ENABLE_TESTING)
   # One gtest binary per test/test_*.cpp (fake camera and scenes in test/*.h).
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS test/test_*.cpp)
@@ -37,7 +56,3 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(vs_${test_name} gtest_main viewpoint_selection_core)
   endforeach()
 endif()
-
-# Benchmark (DESIGN.md §8): rosrun viewpoint_selection viewpoint_selection_bench
-add_executable(viewpoint_selection_bench bench/viewpoint_selection_bench.cpp)
-target_link_libraries(viewpoint_selection_bench viewpoint_selection_core)

@@ -1,0 +1,12 @@
+# Defaults of the viewpoint_selection nodelet / node (private parameters).
+candidates: 100              # feasible candidate views scored per request
+max_attempts: 3000           # raw poses sampled at most per request
+ray_cols: 64                 # ray grid over the camera image (subsampled real intrinsics)
+ray_rows: 36
+camera_resolution_scale: 0.25  # CameraIntrinsics::wristCamera(scale), as the simulator renders
+seed: 1                      # same seed + same requests on the same map = same answers
+threads: 2
+collision_margin: 0.01       # m, clearance of every link shape from walls and non-free cells
+min_frontier_cluster: 5      # cells; smaller frontier clusters are not used as foci
+resolution: 0.01             # m, grid the /octomap_binary tree is sampled into
+world_frame: world

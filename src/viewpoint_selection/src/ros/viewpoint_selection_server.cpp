@@ -1,0 +1,271 @@
+#include "viewpoint_selection_server.h"
+
+#include <visualization_msgs/MarkerArray.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "viewpoint_selection/octree_conversion.h"
+
+namespace viewpoint_selection {
+
+using retrieval_core::CellState;
+using retrieval_core::VoxelSet;
+
+namespace {
+
+template <class T>
+T positive(ros::NodeHandle& pnh, const std::string& name, T fallback) {
+  T value = fallback;
+  pnh.param(name, value, fallback);
+  if (!(value > 0)) throw std::invalid_argument("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
+  return value;
+}
+
+geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
+  geometry_msgs::Point m;
+  m.x = p.x();
+  m.y = p.y();
+  m.z = p.z();
+  return m;
+}
+
+}  // namespace
+
+ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  SelectorParams p;
+  p.sampler.candidates = positive(pnh_, "candidates", p.sampler.candidates);
+  p.sampler.max_attempts = positive(pnh_, "max_attempts", p.sampler.max_attempts);
+  p.sampler.threads = positive(pnh_, "threads", p.sampler.threads);
+  pnh_.param("collision_margin", p.sampler.collision_margin, p.sampler.collision_margin);
+  p.ray_cols = positive(pnh_, "ray_cols", p.ray_cols);
+  p.ray_rows = positive(pnh_, "ray_rows", p.ray_rows);
+  int seed = static_cast<int>(p.seed), min_cluster = static_cast<int>(p.min_frontier_cluster);
+  pnh_.param("seed", seed, seed);
+  pnh_.param("min_frontier_cluster", min_cluster, min_cluster);
+  if (seed < 0 || min_cluster < 1) throw std::invalid_argument("~seed must be >= 0 and ~min_frontier_cluster >= 1");
+  p.seed = static_cast<uint64_t>(seed);
+  p.min_frontier_cluster = static_cast<size_t>(min_cluster);
+  resolution_ = positive(pnh_, "resolution", resolution_);
+  const double scale = positive(pnh_, "camera_resolution_scale", 0.25);
+  pnh_.param("world_frame", world_frame_, world_frame_);
+  // Throws with the offending parameter named (SelectorParams::validate).
+  selector_ = std::make_unique<ViewpointSelector>(model_, retrieval_core::CameraIntrinsics::wristCamera(scale), p);
+
+  cabinet_sub_ = nh_.subscribe("cabinet", 1, &ViewpointSelectionServer::cabinetCallback, this);
+  octomap_sub_ = nh_.subscribe("octomap_binary", 1, &ViewpointSelectionServer::octomapCallback, this);
+  joint_sub_ = nh_.subscribe("joint_states", 10, &ViewpointSelectionServer::jointStateCallback, this);
+  marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
+  select_srv_ = pnh_.advertiseService("select_viewpoint", &ViewpointSelectionServer::selectService, this);
+  ROS_INFO("viewpoint_selection: %d candidates, %dx%d rays, seed %d; waiting for /cabinet and /octomap_binary",
+           p.sampler.candidates, p.ray_cols, p.ray_rows, seed);
+}
+
+void ViewpointSelectionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
+  if (!(msg->depth > 0 && msg->width > 0 && msg->height > 0 && msg->wall_thickness >= 0)) {
+    ROS_ERROR("viewpoint_selection: /cabinet refused: sizes must be > 0 (depth %.3f width %.3f height %.3f)",
+              msg->depth, msg->width, msg->height);
+    return;
+  }
+  retrieval_core::Cabinet c;
+  c.x = msg->pose.position.x;
+  c.y = msg->pose.position.y;
+  c.z = msg->pose.position.z;
+  const auto& q = msg->pose.orientation;
+  c.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  c.depth = msg->depth;
+  c.width = msg->width;
+  c.height = msg->height;
+  c.wall_thickness = msg->wall_thickness;
+  std::lock_guard<std::mutex> lock(mutex_);
+  cabinet_ = c;
+  cabinet_frame_ = msg->header.frame_id.empty() ? "cabinet" : msg->header.frame_id;
+  have_cabinet_ = true;
+  map_dirty_ = octomap_ != nullptr;
+}
+
+void ViewpointSelectionServer::octomapCallback(const retrieval_msgs::Octomap::ConstPtr& msg) {
+  // Conversion is deferred to the next request: maps may arrive faster than views are asked for.
+  std::lock_guard<std::mutex> lock(mutex_);
+  octomap_ = msg;
+  map_dirty_ = true;
+}
+
+void ViewpointSelectionServer::jointStateCallback(const sensor_msgs::JointState::ConstPtr& msg) {
+  if (msg->name.size() != msg->position.size()) return;
+  const auto& names = retrieval_core::UR5eModel::jointNames();
+  retrieval_core::JointVector q;
+  for (int j = 0; j < retrieval_core::kNumJoints; ++j) {
+    size_t i = 0;
+    while (i < msg->name.size() && msg->name[i] != names[j]) ++i;
+    if (i == msg->name.size() || !std::isfinite(msg->position[i])) return;  // not the arm's full state
+    q[j] = msg->position[i];
+  }
+  std::lock_guard<std::mutex> lock(mutex_);
+  joints_ = q;
+  have_joints_ = true;
+}
+
+bool ViewpointSelectionServer::refreshMap(std::string* error) {
+  if (!octomap_) {
+    *error = "no map received yet on " + octomap_sub_.getTopic();
+    return false;
+  }
+  if (!have_cabinet_) {
+    *error = "no cabinet received yet on " + cabinet_sub_.getTopic();
+    return false;
+  }
+  if (!map_dirty_) return true;
+  Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
+  const std::string& frame = octomap_->header.frame_id;
+  if (frame == world_frame_ || frame == "base_link") {
+    tree_in_cabinet = cabinet_.pose().inverse();
+  } else if (!frame.empty() && frame != cabinet_frame_) {
+    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame_ + "' nor '" + world_frame_ + "'";
+    return false;
+  }
+  if (!octomap_->binary || (octomap_->id != "OcTree" && !octomap_->id.empty())) {
+    *error = "octomap must be a binary OcTree (got id '" + octomap_->id + "', binary " + (octomap_->binary ? "true" : "false") + ")";
+    return false;
+  }
+  const std::string bytes(octomap_->data.begin(), octomap_->data.end());
+  const auto tree = readBinaryTree(bytes, octomap_->resolution, error);
+  if (!tree) return false;
+  map_ = std::make_unique<retrieval_core::WorldModel>(worldModelFromOcTree(*tree, cabinet_, tree_in_cabinet, resolution_));
+  map_dirty_ = false;
+  return true;
+}
+
+bool ViewpointSelectionServer::buildRegion(const retrieval_msgs::SelectViewpoint::Request& req, VoxelSet* region,
+                                           std::string* error) const {
+  if (req.box_min.size() != req.box_max.size()) {
+    *error = "box_min and box_max must pair up (" + std::to_string(req.box_min.size()) + " vs " +
+             std::to_string(req.box_max.size()) + ")";
+    return false;
+  }
+  const auto& g = map_->grid();
+  std::vector<uint32_t> cells;
+  for (size_t b = 0; b < req.box_min.size(); ++b) {
+    const Eigen::Vector3d lo(req.box_min[b].x, req.box_min[b].y, req.box_min[b].z);
+    const Eigen::Vector3d hi(req.box_max[b].x, req.box_max[b].y, req.box_max[b].z);
+    if (!lo.allFinite() || !hi.allFinite() || (lo.array() > hi.array()).any()) {
+      *error = "box " + std::to_string(b) + ": min must be <= max and finite";
+      return false;
+    }
+    const Eigen::Vector3i a = g.cellOf(lo).cwiseMax(Eigen::Vector3i::Zero());
+    const Eigen::Vector3i z = g.cellOf(hi).cwiseMin(Eigen::Vector3i(g.nx - 1, g.ny - 1, g.nz - 1));
+    for (int k = a.z(); k <= z.z(); ++k)
+      for (int j = a.y(); j <= z.y(); ++j)
+        for (int i = a.x(); i <= z.x(); ++i) {
+          const Eigen::Vector3d c = g.centre(i, j, k);
+          if ((c.array() >= lo.array()).all() && (c.array() <= hi.array()).all()) cells.push_back(g.linear(i, j, k));
+        }
+  }
+  for (size_t n = 0; n < req.cell_centres.size(); ++n) {
+    const Eigen::Vector3d p(req.cell_centres[n].x, req.cell_centres[n].y, req.cell_centres[n].z);
+    const Eigen::Vector3i c = g.cellOf(p);
+    if (!p.allFinite() || !g.inside(c)) {
+      *error = "cell_centres[" + std::to_string(n) + "] lies outside the cabinet grid";
+      return false;
+    }
+    cells.push_back(g.linear(c));
+  }
+  if (cells.empty()) {
+    *error = "region mode needs a non-empty region (boxes inside the cabinet or cell centres)";
+    return false;
+  }
+  *region = VoxelSet(std::move(cells));
+  return true;
+}
+
+bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Request& req,
+                                             retrieval_msgs::SelectViewpoint::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.success = false;
+  if (req.mode != "coverage" && req.mode != "region") {
+    res.message = "mode must be 'coverage' or 'region' (got '" + req.mode + "')";
+    return true;
+  }
+  if (!refreshMap(&res.message)) return true;
+  const retrieval_core::JointVector seed = have_joints_ ? joints_ : model_.homeConfiguration();
+  Selection s;
+  if (req.mode == "coverage") {
+    s = selector_->selectCoverage(*map_, seed);
+  } else {
+    VoxelSet region;
+    if (!buildRegion(req, &region, &res.message)) return true;
+    s = selector_->selectRegion(*map_, region, seed);
+  }
+  publishMarkers(s, req.mode);
+  res.candidates = static_cast<uint32_t>(s.candidates.size());
+  res.message = s.message + (have_joints_ ? "" : " (no /joint_states yet: IK seeded at the home configuration)");
+  if (!s.ok) return true;
+  res.success = true;
+  res.predicted_gain = s.best.gain;
+  res.focus = toPoint(s.best.focus);
+  res.camera_pose.header.stamp = ros::Time::now();
+  res.camera_pose.header.frame_id = world_frame_;
+  res.camera_pose.pose.position = toPoint(s.best.camera_in_base.translation());
+  const Eigen::Quaterniond q(s.best.camera_in_base.linear());
+  res.camera_pose.pose.orientation.x = q.x();
+  res.camera_pose.pose.orientation.y = q.y();
+  res.camera_pose.pose.orientation.z = q.z();
+  res.camera_pose.pose.orientation.w = q.w();
+  res.joint_solution.header.stamp = res.camera_pose.header.stamp;
+  for (int j = 0; j < retrieval_core::kNumJoints; ++j) {
+    res.joint_solution.name.push_back(retrieval_core::UR5eModel::jointNames()[j]);
+    res.joint_solution.position.push_back(s.best.joints[j]);
+  }
+  return true;
+}
+
+void ViewpointSelectionServer::publishMarkers(const Selection& s, const std::string& mode) {
+  auto array = boost::make_shared<visualization_msgs::MarkerArray>();
+  visualization_msgs::Marker clear;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  array->markers.push_back(clear);
+  const ros::Time stamp = ros::Time::now();
+  auto base = [&](const std::string& ns, int id, int type) {
+    visualization_msgs::Marker m;
+    m.header.frame_id = cabinet_frame_;
+    m.header.stamp = stamp;
+    m.ns = ns;
+    m.id = id;
+    m.type = type;
+    m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    return m;
+  };
+  const double res = map_->grid().resolution;
+  for (size_t i = 0; i < s.frontiers.size(); ++i) {
+    visualization_msgs::Marker m = base("frontiers", static_cast<int>(i), visualization_msgs::Marker::CUBE_LIST);
+    m.scale.x = m.scale.y = m.scale.z = res;
+    // Golden-ratio hues keep neighbouring cluster colours apart.
+    const double h = std::fmod(0.618034 * i, 1.0);
+    m.color.r = static_cast<float>(0.5 + 0.5 * std::cos(2 * M_PI * h));
+    m.color.g = static_cast<float>(0.5 + 0.5 * std::cos(2 * M_PI * (h - 1.0 / 3)));
+    m.color.b = static_cast<float>(0.5 + 0.5 * std::cos(2 * M_PI * (h - 2.0 / 3)));
+    m.color.a = 0.8f;
+    for (uint32_t c : s.frontiers[i].cells.cells()) m.points.push_back(toPoint(map_->grid().centre(c)));
+    array->markers.push_back(m);
+  }
+  visualization_msgs::Marker cands = base("candidates", 0, visualization_msgs::Marker::SPHERE_LIST);
+  cands.scale.x = cands.scale.y = cands.scale.z = 0.01;
+  cands.color.g = cands.color.b = 0.8f;
+  cands.color.a = 0.6f;
+  for (const Viewpoint& v : s.candidates) cands.points.push_back(toPoint(v.camera_in_cabinet.translation()));
+  if (!cands.points.empty()) array->markers.push_back(cands);
+  if (s.ok) {
+    visualization_msgs::Marker view = base("viewpoint_" + mode, 0, visualization_msgs::Marker::ARROW);
+    view.scale.x = 0.01;
+    view.scale.y = 0.02;
+    view.color.r = view.color.a = 1.0f;
+    const Eigen::Vector3d o = s.best.camera_in_cabinet.translation();
+    view.points.push_back(toPoint(o));
+    view.points.push_back(toPoint(o + 0.15 * s.best.camera_in_cabinet.linear().col(2)));
+    array->markers.push_back(view);
+  }
+  marker_pub_.publish(array);
+}
+
+}  // namespace viewpoint_selection
