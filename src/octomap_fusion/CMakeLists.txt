@@ -32,21 +32,32 @@ target_include_directories(octomap_fusion_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS
 target_compile_definitions(octomap_fusion_core PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(octomap_fusion_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
 
-# The simulator's camera is used by the benchmark and tests when it is in the workspace.
-find_package(ur5e_bullet_sim QUIET)
+# ROS shell: one server class, used by the node and by the nodelet.
+add_library(octomap_fusion_server src/octomap_fusion_server.cpp src/cloud_conversion.cpp src/marker_builder.cpp)
+add_dependencies(octomap_fusion_server ${catkin_EXPORTED_TARGETS})
+target_link_libraries(octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
+
+add_executable(octomap_fusion_node src/octomap_fusion_node.cpp)
+target_link_libraries(octomap_fusion_node octomap_fusion_server ${catkin_LIBRARIES})
+
+add_library(octomap_fusion_nodelet src/octomap_fusion_nodelet.cpp)
+target_link_libraries(octomap_fusion_nodelet octomap_fusion_server ${catkin_LIBRARIES})
+
+# The simulator's camera is used by the benchmark (and tests) when it is in the workspace: its core
+# target exists then, since ur5e_bullet_sim is a test dependency and so configured first.
 
 add_executable(octomap_fusion_bench bench/octomap_fusion_bench.cpp test/synthetic_camera.cpp)
 target_include_directories(octomap_fusion_bench PRIVATE test)
 target_link_libraries(octomap_fusion_bench octomap_fusion_core ${OCTOMAP_LIBRARIES})
-if(ur5e_bullet_sim_FOUND)
+if(TARGET ur5e_bullet_sim_core)
   target_compile_definitions(octomap_fusion_bench PRIVATE OCTOMAP_FUSION_HAVE_SIM=1)
-  target_include_directories(octomap_fusion_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
-  target_link_libraries(octomap_fusion_bench ${ur5e_bullet_sim_LIBRARIES})
+  target_include_directories(octomap_fusion_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../ur5e_bullet_sim/include)
+  target_link_libraries(octomap_fusion_bench ur5e_bullet_sim_core)
 endif()
 
-install(TARGETS octomap_fusion_core
+install(TARGETS octomap_fusion_core octomap_fusion_server octomap_fusion_nodelet
         ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
-install(TARGETS octomap_fusion_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS octomap_fusion_node octomap_fusion_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -58,6 +69,6 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source} test/synthetic_camera.cpp)
     target_include_directories(${test_name} PRIVATE test)
-    target_link_libraries(${test_name} gtest_main octomap_fusion_core ${catkin_LIBRARIES})
+    target_link_libraries(${test_name} gtest_main octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
   endforeach()
 endif()

@@ -13,6 +13,11 @@
 #include "octomap_fusion/ray_inserter.h"
 #include "synthetic_camera.h"
 
+#ifdef OCTOMAP_FUSION_HAVE_SIM
+#include "ur5e_bullet_sim/floating_arm.h"
+#include "ur5e_bullet_sim/sim_world.h"
+#endif
+
 using namespace octomap_fusion;
 using retrieval_core::CellState;
 using retrieval_core::WorldModel;
@@ -51,9 +56,23 @@ int main() {
   const int repeats = 7;
   const retrieval_core::Scene scene = octomap_fusion_test::benchScene(true);
   // Sensor in front of the opening, about 0.45 m from the nearest objects.
-  const Eigen::Isometry3d sensor = octomap_fusion_test::lookAt({-0.12, 0.0, 0.32}, {0.40, 0.0, 0.08});
-  const retrieval_core::LabelledCloud cloud = octomap_fusion_test::render(scene, sensor);
+  const Eigen::Isometry3d view = octomap_fusion_test::lookAt({-0.12, 0.0, 0.32}, {0.40, 0.0, 0.08});
+  retrieval_core::LabelledCloud cloud;
   const char* source = "synthetic ray caster";
+#ifdef OCTOMAP_FUSION_HAVE_SIM
+  try {
+    // A free-flying camera puts the simulator's wrist camera exactly at `sensor`.
+    auto arm = std::make_shared<ur5e_bullet_sim::FloatingArm>();
+    ur5e_bullet_sim::SimWorld world(scene, arm);
+    world.setJoints(ur5e_bullet_sim::FloatingArm::toJoints(scene.cabinet.pose() * view));
+    cloud = world.capture(retrieval_core::CameraIntrinsics::wristCamera(0.25));
+    source = "simulator (SimWorld::capture)";
+  } catch (const std::exception& e) {
+    std::printf("simulator unavailable for this scene (%s): using the synthetic ray caster\n", e.what());
+  }
+#endif
+  if (cloud.points.empty()) cloud = octomap_fusion_test::render(scene, view);
+  const Eigen::Isometry3d sensor = scene.cabinet.pose().inverse() * cloud.sensor_in_base;
 
   // Stock OctoMap gets the very same points, in the cabinet frame so that both grids align.
   octomap::Pointcloud pc;
@@ -130,18 +149,18 @@ int main() {
   // Map memory: one float log-odds and one state byte per cell, plus the inserter's scan stamps.
   const double memory_mb = (g.size() * (sizeof(float) + sizeof(uint8_t)) + inserter.memoryBytes()) / 1048576.0;
 
-  std::printf("cloud: %zu points from the %s, large cabinet %.2f x %.2f x %.2f m, %d x %d x %d cells at %.0f cm\n",
+  std::printf("cloud: %zu points from the %s (sensor pose from the cloud), large cabinet %.2f x %.2f x %.2f m, %d x %d x %d cells at %.0f cm\n",
               cloud.points.size(), source, scene.cabinet.depth, scene.cabinet.width, scene.cabinet.height, g.nx,
               g.ny, g.nz, res * 100);
-  std::printf("\n%-40s %10s %12s %9s %10s %10s %10s\n", "method (median of 7 runs)", "time [ms]", "points/s",
+  std::printf("\n%-46s %10s %12s %9s %10s %10s %10s\n", "method (median of 7 runs)", "time [ms]", "points/s",
               "speedup", "rays cast", "agreement", "(observed)");
-  std::printf("%-40s %10.2f %12.0f %9.2f %10zu %10s %10s\n", "octomap insertPointCloud", 1e3 * t_stock,
+  std::printf("%-46s %10.2f %12.0f %9.2f %10zu %10s %10s\n", "octomap insertPointCloud", 1e3 * t_stock,
               cloud.points.size() / t_stock, 1.0, pc.size(), "1", "1");
-  std::printf("%-40s %10.2f %12.0f %9.2f %10s %10.5f %10s\n", "octomap insertPointCloud (discretize)",
+  std::printf("%-46s %10.2f %12.0f %9.2f %10s %10.5f %10s\n", "octomap insertPointCloud (discretize)",
               1e3 * t_stock_discrete, cloud.points.size() / t_stock_discrete, t_stock / t_stock_discrete, "-",
               static_cast<double>(agree_discrete) / g.size(), "-");
   for (const Row& row : rows)
-    std::printf("%-40s %10.2f %12.0f %9.2f %10zu %10.5f %10.5f\n", row.name, 1e3 * row.seconds,
+    std::printf("%-46s %10.2f %12.0f %9.2f %10zu %10.5f %10.5f\n", row.name, 1e3 * row.seconds,
                 cloud.points.size() / row.seconds, t_stock / row.seconds, row.istats.cast, row.agreement,
                 row.agreement_observed);
   const char* names[3] = {"unobserved", "free", "occupied"};

@@ -1,0 +1,334 @@
+#include "octomap_fusion/octomap_fusion_server.h"
+
+#include <octomap/OcTree.h>
+#include <tf2_eigen/tf2_eigen.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "octomap_fusion/cloud_conversion.h"
+#include "octomap_fusion/marker_builder.h"
+#include "octomap_fusion/octree_export.h"
+#include "retrieval_msgs/DetectedObjectArray.h"
+#include "retrieval_msgs/Octomap.h"
+
+namespace octomap_fusion {
+
+using retrieval_core::ShapeType;
+
+OctomapFusionServer::OctomapFusionServer(ros::NodeHandle nh, ros::NodeHandle private_nh)
+    : nh_(nh), pnh_(private_nh), tf_listener_(tf_buffer_) {
+  readParameters();
+
+  octomap_pub_ = nh_.advertise<retrieval_msgs::Octomap>("octomap_binary", 1, true);
+  objects_pub_ = nh_.advertise<retrieval_msgs::DetectedObjectArray>("detected_objects", 1, true);
+  markers_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("octomap/markers", 1, true);
+  stats_pub_ = pnh_.advertise<retrieval_msgs::FusionStats>("stats", 1, true);
+
+  cloud_sub_.subscribe(nh_, "camera/depth/points", 2);
+  tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(
+      cloud_sub_, tf_buffer_, cabinet_frame_, static_cast<uint32_t>(tf_queue_size_), nh_);
+  tf_filter_->registerCallback(&OctomapFusionServer::cloudCallback, this);
+  tf_filter_->registerFailureCallback(
+      [this](const sensor_msgs::PointCloud2::ConstPtr& msg, tf2_ros::FilterFailureReason reason) { cloudDropped(msg, reason); });
+  cabinet_sub_ = nh_.subscribe("cabinet", 1, &OctomapFusionServer::cabinetCallback, this);
+  label_sub_ = nh_.subscribe("label_table", 1, &OctomapFusionServer::labelTableCallback, this);
+
+  reset_srv_ = pnh_.advertiseService("reset", &OctomapFusionServer::resetService, this);
+  coverage_srv_ = pnh_.advertiseService("coverage", &OctomapFusionServer::coverageService, this);
+  picked_srv_ = pnh_.advertiseService("object_picked", &OctomapFusionServer::pickedService, this);
+  placed_srv_ = pnh_.advertiseService("object_placed", &OctomapFusionServer::placedService, this);
+  if (marker_rate_ > 0.0)
+    marker_timer_ = nh_.createTimer(ros::Duration(1.0 / marker_rate_), &OctomapFusionServer::markerTimer, this);
+  publishStats();
+  ROS_INFO("octomap_fusion: waiting for /cabinet; resolution %.3f m, target '%s'", params_.resolution, target_.c_str());
+}
+
+void OctomapFusionServer::readParameters() {
+  auto& p = params_;
+  pnh_.param("resolution", p.resolution, 0.01);
+  pnh_.param("sensor_model/hit", p.occupancy.prob_hit, 0.7);
+  pnh_.param("sensor_model/miss", p.occupancy.prob_miss, 0.4);
+  pnh_.param("sensor_model/min", p.occupancy.clamping_thres_min, 0.12);
+  pnh_.param("sensor_model/max", p.occupancy.clamping_thres_max, 0.97);
+  pnh_.param("occupancy_thres", p.occupancy.occupancy_thres, 0.5);
+  pnh_.param("sensor_model/min_range", p.filter.min_range, 0.05);
+  pnh_.param("sensor_model/max_range", p.filter.max_range, -1.0);
+  pnh_.param("filter/crop_margin", p.filter.crop_margin, 0.05);
+  pnh_.param("filter/voxel_leaf", p.filter.voxel_leaf, 0.0);
+  pnh_.param("filter/surface_tolerance", p.filter.surface_tolerance, 0.004);
+  pnh_.param("insert/dedupe_subdivision", p.insert.dedupe_subdivision, 1);
+  pnh_.param("objects/target_seen_fraction", p.tracker.target_seen_fraction, 0.3);
+  pnh_.param("objects/min_points", p.tracker.min_points, 30);
+  pnh_.param("objects/point_lattice", p.tracker.point_lattice, 0.002);
+  pnh_.param("objects/association_margin", p.tracker.association_margin, 0.02);
+  pnh_.param("objects/cluster_tolerance", p.tracker.clustering.tolerance, 0.012);
+  pnh_.param("objects/cluster_min_points", p.tracker.clustering.min_points, 30);
+  pnh_.param("objects/floor_margin", p.tracker.clustering.floor_margin, 0.008);
+  pnh_.param("objects/target", target_, std::string());
+  pnh_.param("cabinet_frame", cabinet_frame_, std::string("cabinet"));
+  pnh_.param("max_cloud_age", max_cloud_age_, 10.0);
+  pnh_.param("tf_queue_size", tf_queue_size_, 5);
+  pnh_.param("marker_rate", marker_rate_, 1.0);
+  pnh_.param("markers/unobserved_stride", unobserved_stride_, 4);
+  pnh_.param("warn_period", warn_period_, 5.0);
+
+  std::string err = validate(p);
+  // class -> shape ("cylinder" or "box"), e.g. {soup_can: cylinder, cracker_box: box}
+  std::map<std::string, std::string> shapes;
+  pnh_.getParam("objects/class_shapes", shapes);
+  for (const auto& [cls, shape] : shapes) {
+    if (shape == "cylinder") class_shapes_[cls] = ShapeType::kCylinder;
+    else if (shape == "box") class_shapes_[cls] = ShapeType::kBox;
+    else err += "objects/class_shapes/" + cls + " must be 'cylinder' or 'box' (got '" + shape + "'); ";
+  }
+  if (!(max_cloud_age_ >= 0.0)) err += "max_cloud_age must be >= 0 (0 = no limit); ";
+  if (tf_queue_size_ < 1) err += "tf_queue_size must be >= 1; ";
+  if (!(marker_rate_ >= 0.0 && marker_rate_ <= 100.0)) err += "marker_rate must lie in [0, 100] Hz (0 = off); ";
+  if (unobserved_stride_ < 1) err += "markers/unobserved_stride must be >= 1; ";
+  if (!(warn_period_ >= 0.0)) err += "warn_period must be >= 0; ";
+  if (cabinet_frame_.empty()) err += "cabinet_frame must not be empty; ";
+  if (!err.empty()) {
+    ROS_FATAL("octomap_fusion: refusing to start: %s", err.c_str());
+    throw std::invalid_argument("octomap_fusion: " + err);
+  }
+}
+
+void OctomapFusionServer::refuse(uint64_t& counter, const std::string& why) {
+  ++counter;
+  const ros::WallTime now = ros::WallTime::now();
+  auto it = last_warn_.find(&counter);
+  if (it == last_warn_.end() || (now - it->second).toSec() >= warn_period_) {
+    ROS_WARN("octomap_fusion: cloud refused (%lu so far for this reason): %s", static_cast<unsigned long>(counter),
+             why.c_str());
+    last_warn_[&counter] = now;
+  }
+  publishStats();
+}
+
+void OctomapFusionServer::cloudDropped(const sensor_msgs::PointCloud2::ConstPtr& msg,
+                                       tf2_ros::FilterFailureReason reason) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.clouds_received;
+  if (reason == tf2_ros::filter_failure_reasons::OutTheBack)
+    refuse(stats_.refused_stale, "stamp older than the tf buffer (frame '" + msg->header.frame_id + "')");
+  else
+    refuse(stats_.refused_unknown_frame, "no transform from '" + msg->header.frame_id + "' to '" + cabinet_frame_ + "'");
+}
+
+void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ++stats_.clouds_received;
+  if (!fusion_) return refuse(stats_.refused_no_cabinet, "no /cabinet received yet");
+  if (max_cloud_age_ > 0.0 && (ros::Time::now() - msg->header.stamp).toSec() > max_cloud_age_)
+    return refuse(stats_.refused_stale, "stamp " + std::to_string((ros::Time::now() - msg->header.stamp).toSec()) +
+                                            " s old (max_cloud_age " + std::to_string(max_cloud_age_) + ")");
+  retrieval_core::LabelledCloud cloud;
+  std::string why;
+  switch (toLabelledCloud(*msg, &cloud, &why)) {
+    case CloudProblem::kNone: break;
+    case CloudProblem::kEmpty: return refuse(stats_.refused_empty, why);
+    case CloudProblem::kSizeMismatch:
+    case CloudProblem::kBigEndian: return refuse(stats_.refused_size_mismatch, why);
+    case CloudProblem::kMissingFields: return refuse(stats_.refused_missing_fields, why);
+    case CloudProblem::kLabelWrongType: return refuse(stats_.refused_label_type, why);
+  }
+  Eigen::Isometry3d sensor_in_cabinet;
+  try {
+    sensor_in_cabinet = tf2::transformToEigen(tf_buffer_.lookupTransform(cabinet_frame_, msg->header.frame_id, msg->header.stamp));
+  } catch (const tf2::TransformException& e) {
+    return refuse(stats_.refused_unknown_frame, e.what());
+  }
+  const InsertReport r = fusion_->insert(cloud, sensor_in_cabinet);
+  stats_.points_non_finite += r.filter.non_finite;
+  if (!r.accepted) {
+    if (r.error == "empty cloud") return refuse(stats_.refused_empty, r.error);
+    return refuse(stats_.refused_no_valid_points, r.error);
+  }
+  if (r.filter.non_finite > 0)
+    ROS_WARN_THROTTLE(warn_period_, "octomap_fusion: %zu NaN/inf points filtered out (%lu so far)", r.filter.non_finite,
+                      static_cast<unsigned long>(stats_.points_non_finite));
+  ++stats_.clouds_inserted;
+  ROS_DEBUG("octomap_fusion: %zu points, %zu rays cast, coverage %.3f", cloud.points.size(), r.rays.cast,
+            fusion_->map().coverage());
+  publishAll(msg->header.stamp);
+}
+
+void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto same = [](const retrieval_msgs::Cabinet& a, const retrieval_msgs::Cabinet& b) {
+    return a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
+           a.pose.position.x == b.pose.position.x && a.pose.position.y == b.pose.position.y &&
+           a.pose.position.z == b.pose.position.z && a.pose.orientation.z == b.pose.orientation.z &&
+           a.pose.orientation.w == b.pose.orientation.w;
+  };
+  if (fusion_ && cabinet_msg_ && same(*msg, *cabinet_msg_)) return;  // a repeat of the latched message
+  retrieval_core::Cabinet c;
+  c.x = msg->pose.position.x;
+  c.y = msg->pose.position.y;
+  c.z = msg->pose.position.z;
+  const auto& q = msg->pose.orientation;
+  c.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+  c.depth = msg->depth;
+  c.width = msg->width;
+  c.height = msg->height;
+  c.wall_thickness = msg->wall_thickness;
+  try {
+    auto fusion = std::make_unique<Fusion>(c, params_);
+    fusion_ = std::move(fusion);
+  } catch (const std::invalid_argument& e) {
+    ROS_ERROR("octomap_fusion: /cabinet refused, map %s: %s", fusion_ ? "kept" : "not created", e.what());
+    return;
+  }
+  cabinet_msg_ = msg;
+  if (!msg->header.frame_id.empty() && msg->header.frame_id != cabinet_frame_) {
+    cabinet_frame_ = msg->header.frame_id;
+    tf_filter_->setTargetFrame(cabinet_frame_);
+  }
+  fusion_->setClassShapes(class_shapes_);
+  fusion_->setTarget(target_);
+  fusion_->setLabelTable(label_table_);
+  stats_.coverage = 0.0;
+  ROS_INFO("octomap_fusion: cabinet %.2f x %.2f x %.2f m in frame '%s': %d x %d x %d cells", c.depth, c.width, c.height,
+           cabinet_frame_.c_str(), fusion_->map().grid().nx, fusion_->map().grid().ny, fusion_->map().grid().nz);
+  publishAll(ros::Time::now());
+}
+
+void OctomapFusionServer::labelTableCallback(const retrieval_msgs::LabelTable::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  label_table_.clear();
+  for (const auto& l : msg->labels) label_table_[l.label] = {l.name, l.object_class};
+  if (fusion_) {
+    fusion_->setLabelTable(label_table_);
+    publishAll(ros::Time::now());
+  }
+}
+
+bool OctomapFusionServer::resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  stats_ = retrieval_msgs::FusionStats();
+  if (!fusion_) {
+    res.success = true;
+    res.message = "no map yet (waiting for /cabinet); counters reset";
+    publishStats();
+    return true;
+  }
+  fusion_->reset();
+  res.success = true;
+  res.message = "map and objects cleared";
+  publishAll(ros::Time::now());
+  return true;
+}
+
+bool OctomapFusionServer::coverageService(retrieval_msgs::RegionCoverage::Request& req,
+                                          retrieval_msgs::RegionCoverage::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fusion_) {
+    res.success = false;
+    res.message = "no map yet (waiting for /cabinet)";
+    return true;
+  }
+  const auto& map = fusion_->map();
+  if (req.whole_cabinet) {
+    res.coverage = map.coverage();
+    res.cells = map.grid().size();
+  } else {
+    const Eigen::Vector3d lo(req.min.x, req.min.y, req.min.z), hi(req.max.x, req.max.y, req.max.z);
+    if (!lo.allFinite() || !hi.allFinite() || (lo.array() > hi.array()).any()) {
+      res.success = false;
+      res.message = "box must be finite with min <= max";
+      return true;
+    }
+    res.coverage = map.coverage(lo, hi);
+    // Cells whose centres lie in the box (as WorldModel::coverage counts them).
+    const auto& g = map.grid();
+    uint64_t cells = 1;
+    for (int i = 0; i < 3; ++i) {
+      const int n = i == 0 ? g.nx : i == 1 ? g.ny : g.nz;
+      const int a = std::max(0, static_cast<int>(std::ceil((lo[i] - g.origin[i]) / g.resolution - 0.5)));
+      const int b = std::min(n - 1, static_cast<int>(std::floor((hi[i] - g.origin[i]) / g.resolution - 0.5)));
+      cells *= b >= a ? static_cast<uint64_t>(b - a + 1) : 0;
+    }
+    res.cells = cells;
+  }
+  res.success = true;
+  return true;
+}
+
+bool OctomapFusionServer::pickedService(retrieval_msgs::ObjectPicked::Request& req,
+                                        retrieval_msgs::ObjectPicked::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fusion_) {
+    res.success = false;
+    res.message = "no map yet (waiting for /cabinet)";
+    return true;
+  }
+  res.success = fusion_->objectPicked(static_cast<int>(req.label), &res.message);
+  if (res.success) publishAll(ros::Time::now());
+  return true;
+}
+
+bool OctomapFusionServer::placedService(retrieval_msgs::ObjectPlaced::Request& req,
+                                        retrieval_msgs::ObjectPlaced::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fusion_) {
+    res.success = false;
+    res.message = "no map yet (waiting for /cabinet)";
+    return true;
+  }
+  res.success = fusion_->objectPlaced(static_cast<int>(req.label), {req.pose.x, req.pose.y, req.pose.theta}, &res.message);
+  if (res.success) publishAll(ros::Time::now());
+  return true;
+}
+
+void OctomapFusionServer::markerTimer(const ros::TimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fusion_ || markers_pub_.getNumSubscribers() == 0) return;
+  markers_pub_.publish(boost::make_shared<visualization_msgs::MarkerArray>(
+      buildMarkers(fusion_->map(), cabinet_frame_, ros::Time::now(), unobserved_stride_)));
+}
+
+void OctomapFusionServer::publishAll(const ros::Time& stamp) {
+  const auto& map = fusion_->map();
+  auto octo = boost::make_shared<retrieval_msgs::Octomap>();
+  octo->header.frame_id = cabinet_frame_;
+  octo->header.stamp = stamp;
+  octo->binary = true;
+  octo->id = "OcTree";
+  octo->resolution = map.grid().resolution;
+  octo->data = binaryData(*toOcTree(map));
+  octomap_pub_.publish(octo);
+
+  auto objs = boost::make_shared<retrieval_msgs::DetectedObjectArray>();
+  objs->header = octo->header;
+  for (const auto& e : map.objects) {
+    retrieval_msgs::DetectedObject o;
+    o.label = static_cast<uint32_t>(e.label);
+    o.name = e.model.name;
+    o.object_class = e.model.cls;
+    o.shape = retrieval_core::shapeName(e.model.shape);
+    o.pose.position.x = e.model.pose.x;
+    o.pose.position.y = e.model.pose.y;
+    o.pose.orientation.z = std::sin(0.5 * e.model.pose.yaw);
+    o.pose.orientation.w = std::cos(0.5 * e.model.pose.yaw);
+    o.size.x = e.model.size.x();
+    o.size.y = e.model.size.y();
+    o.size.z = e.model.size.z();
+    o.seen_fraction = e.seen_fraction;
+    o.num_points = static_cast<uint32_t>(e.num_points);
+    o.is_target = e.model.target;
+    objs->objects.push_back(o);
+  }
+  objects_pub_.publish(objs);
+  stats_.coverage = map.coverage();
+  stats_.objects = static_cast<uint32_t>(map.objects.size());
+  publishStats();
+}
+
+void OctomapFusionServer::publishStats() {
+  auto s = boost::make_shared<retrieval_msgs::FusionStats>(stats_);
+  s->header.stamp = ros::Time::now();
+  stats_pub_.publish(s);
+}
+
+}  // namespace octomap_fusion
