@@ -1,12 +1,14 @@
 <!-- The simulated UR5e + wrist camera + cabinet: robot_description, robot_state_publisher (tf from
-     /joint_states) and the driver `sim`. The URDF lives at the repository's top-level urdf/. -->
+     /joint_states; the URDF's root publishes world -> base_link) and the driver `sim` (which adds the
+     static world -> cabinet). The URDF lives at the repository's top-level urdf/.
+     Parameters not given as args take the node's defaults, or those of `config` (a YAML of ~params,
+     e.g. retrieval_bringup/config/sim.yaml). -->
 <launch>
   <arg name="urdf" default="$(dirname)/../../../urdf/ur5e_gripper_camera.urdf"/>
+  <arg name="config" default=""/>
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>            <!-- "small" / "large": generate a scene from `seed` instead -->
   <arg name="seed" default="0"/>
-  <arg name="resolution_scale" default="0.25"/>
-  <arg name="joint_state_rate" default="100"/>
   <arg name="time_scale" default="1.0"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
@@ -14,11 +16,10 @@
     <param name="publish_frequency" value="50"/>
   </node>
   <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen" required="true">
+    <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
     <param name="scene_file" value="$(arg scene_file)"/>
     <param name="size" value="$(arg size)"/>
     <param name="seed" value="$(arg seed)"/>
-    <param name="resolution_scale" value="$(arg resolution_scale)"/>
-    <param name="joint_state_rate" value="$(arg joint_state_rate)"/>
     <param name="time_scale" value="$(arg time_scale)"/>
   </node>
 </launch>

@@ -1,0 +1,18 @@
+<!-- The simulated robot, camera and cabinet with the project's default parameters (config/sim.yaml).
+     roslaunch retrieval_bringup sim.launch [scene_file:=...] [size:=small|large seed:=N] [rviz:=true] -->
+<launch>
+  <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
+  <arg name="size" default=""/>
+  <arg name="seed" default="0"/>
+  <arg name="time_scale" default="1.0"/>
+  <arg name="rviz" default="false"/>
+
+  <include file="$(find ur5e_bullet_sim)/launch/sim.launch">
+    <arg name="config" value="$(dirname)/../config/sim.yaml"/>
+    <arg name="scene_file" value="$(arg scene_file)"/>
+    <arg name="size" value="$(arg size)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="time_scale" value="$(arg time_scale)"/>
+  </include>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../../../rviz/retrieval.rviz"/>
+</launch>
