@@ -1,0 +1,23 @@
+<!-- The whole robot side of a retrieval: simulator (driver + robot_state_publisher), map fusion and
+     viewpoint selection (a nodelet in its own manager). Used by launch_scripts/retrieve.sh.
+     roslaunch retrieval_bringup retrieve.launch [scene_file:=...] [size:=small|large seed:=N] [rviz:=true] -->
+<launch>
+  <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
+  <arg name="size" default=""/>
+  <arg name="seed" default="0"/>
+  <arg name="time_scale" default="1.0"/>
+  <arg name="rviz" default="false"/>
+  <arg name="target" default=""/>
+
+  <include file="$(dirname)/sim.launch">
+    <arg name="scene_file" value="$(arg scene_file)"/>
+    <arg name="size" value="$(arg size)"/>
+    <arg name="seed" value="$(arg seed)"/>
+    <arg name="time_scale" value="$(arg time_scale)"/>
+    <arg name="rviz" value="$(arg rviz)"/>
+  </include>
+  <include file="$(find octomap_fusion)/launch/octomap_fusion.launch">
+    <arg name="target" value="$(arg target)"/>
+  </include>
+  <include file="$(find viewpoint_selection)/launch/viewpoint_selection.launch"/>
+</launch>
