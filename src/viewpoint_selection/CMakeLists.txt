@@ -55,4 +55,10 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(vs_${test_name} ${test_source})
     target_link_libraries(vs_${test_name} gtest_main viewpoint_selection_core)
   endforeach()
+
+  # rostests: the nodelet's service contract on its own.
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(vs_nodelet_rostest test/rostest/nodelet.test test/rostest/test_nodelet.cpp)
+  target_link_libraries(vs_nodelet_rostest viewpoint_selection_core ${catkin_LIBRARIES} gtest)
+  add_dependencies(vs_nodelet_rostest viewpoint_selection_nodelet)
 endif()
