@@ -71,4 +71,12 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${test_name} PRIVATE test)
     target_link_libraries(${test_name} gtest_main octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
   endforeach()
+
+  # rostests: the node and the nodelet against good and bad clouds (own main: needs ros::init).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(rostest_fusion_node test/fusion_node.test test/rostest_fusion_node.cpp test/synthetic_camera.cpp)
+  target_include_directories(rostest_fusion_node PRIVATE test)
+  target_link_libraries(rostest_fusion_node octomap_fusion_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  add_dependencies(rostest_fusion_node octomap_fusion_node octomap_fusion_nodelet)
+  add_rostest(test/fusion_nodelet.test DEPENDENCIES rostest_fusion_node)
 endif()
