@@ -105,17 +105,22 @@ int main() {
   std::printf("scene %s: %zu objects, image %dx%d (%ld pixels hit)\n", scene.name.c_str(), scene.objects.size(),
               k.width, k.height, hits);
   std::printf("%-40s %12s %12s %10s\n", "method", "time [ms]", "Mrays/s", "speedup");
-  std::printf("%-40s %12.2f %12.3f %10.1f\n", "btCollisionWorld::rayTest loop (stock)", 1e3 * t_stock, rays / t_stock / 1e6, 1.0);
-  std::printf("%-40s %12.2f %12.3f %10.1f\n", "analytic primitives, 1 thread", 1e3 * t_fast1, rays / t_fast1 / 1e6, t_stock / t_fast1);
-  std::printf("%-40s %12.2f %12.3f %10.1f\n", "analytic primitives, 2 threads", 1e3 * t_fast2, rays / t_fast2 / 1e6, t_stock / t_fast2);
+  std::printf("%-40s %12.2f %12.3f %10.1f\n", "btCollisionWorld::rayTest loop (stock)", 1e3 * t_stock,
+              rays / t_stock / 1e6, 1.0);
+  std::printf("%-40s %12.2f %12.3f %10.1f\n", "analytic primitives, 1 thread", 1e3 * t_fast1, rays / t_fast1 / 1e6,
+              t_stock / t_fast1);
+  std::printf("%-40s %12.2f %12.3f %10.1f\n", "analytic primitives, 2 threads", 1e3 * t_fast2, rays / t_fast2 / 1e6,
+              t_stock / t_fast2);
   std::printf("%-40s %12.2f %12s %10s\n", "capture (2 threads + cloud)", 1e3 * t_cloud, "-", "-");
-  std::printf("agreement with the stock loop: %ld of %zu pixels differ in label or hit/miss; where both see the same\n"
-              "  thing, max depth difference %.6f m and %ld pixels off by more than 1 mm\n",
-              mismatch, stock.depth.size(), max_diff, depth_off);
+  std::printf(
+      "agreement with the stock loop: %ld of %zu pixels differ in label or hit/miss; where both see the same\n"
+      "  thing, max depth difference %.6f m and %ld pixels off by more than 1 mm\n",
+      mismatch, stock.depth.size(), max_diff, depth_off);
   std::printf("fast camera: every hit within %.2e m of its primitive's surface; 1 vs 2 threads: %ld pixels differ\n",
               surface_err, thread_diff);
-  std::printf("RESULT speedup=%.2f capture_s=%.5f max_depth_diff_m=%.6f label_mismatch=%ld depth_off_1mm=%ld "
-              "fast_surface_err_m=%.2e stock_s=%.5f\n",
-              t_stock / t_fast2, t_cloud, max_diff, mismatch, depth_off, surface_err, t_stock);
+  std::printf(
+      "RESULT speedup=%.2f capture_s=%.5f max_depth_diff_m=%.6f label_mismatch=%ld depth_off_1mm=%ld "
+      "fast_surface_err_m=%.2e stock_s=%.5f\n",
+      t_stock / t_fast2, t_cloud, max_diff, mismatch, depth_off, surface_err, t_stock);
   return 0;
 }

@@ -26,11 +26,11 @@ struct SimWorld::Bullet {
   btCollisionDispatcher dispatcher{&config};
   btDbvtBroadphase broadphase;
   btCollisionWorld world{&dispatcher, &broadphase, &config};
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;    // parallel to SimWorld::primitives_
-  std::vector<std::unique_ptr<btCollisionObject>> bodies;   // parallel to SimWorld::primitives_
+  std::vector<std::unique_ptr<btCollisionShape>> shapes;   // parallel to SimWorld::primitives_
+  std::vector<std::unique_ptr<btCollisionObject>> bodies;  // parallel to SimWorld::primitives_
   std::vector<std::unique_ptr<btCollisionShape>> link_shapes;
-  std::vector<std::unique_ptr<btCollisionObject>> links;    // parallel to ArmKinematics::shapes()
-  btCollisionObject held_probe;                             // the held object at a checked configuration
+  std::vector<std::unique_ptr<btCollisionObject>> links;  // parallel to ArmKinematics::shapes()
+  btCollisionObject held_probe;                           // the held object at a checked configuration
 
   ~Bullet() {
     for (auto& b : bodies) world.removeCollisionObject(b.get());

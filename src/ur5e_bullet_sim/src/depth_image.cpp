@@ -11,7 +11,8 @@ retrieval_core::LabelledCloud toCloud(const DepthImage& image, const retrieval_c
       const size_t i = static_cast<size_t>(v) * image.width + u;
       const float z = image.depth[i];
       if (z <= 0.0f) continue;
-      cloud.points.emplace_back(static_cast<float>((u - k.cx) / k.fx) * z, static_cast<float>((v - k.cy) / k.fy) * z, z);
+      cloud.points.emplace_back(static_cast<float>((u - k.cx) / k.fx) * z, static_cast<float>((v - k.cy) / k.fy) * z,
+                                z);
       cloud.labels.push_back(image.label[i]);
     }
   return cloud;

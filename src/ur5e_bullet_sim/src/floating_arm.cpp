@@ -2,7 +2,8 @@
 
 namespace ur5e_bullet_sim {
 
-FloatingArm::FloatingArm(double wrist_radius, double wrist_length, double camera_offset) : camera_offset_(camera_offset) {
+FloatingArm::FloatingArm(double wrist_radius, double wrist_length, double camera_offset)
+    : camera_offset_(camera_offset) {
   retrieval_core::LinkShape wrist;
   wrist.link = "floating_wrist";
   wrist.frame = 6;

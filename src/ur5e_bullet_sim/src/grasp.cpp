@@ -96,13 +96,14 @@ ReleaseResult SimWorld::release() {
   result.name = held.name;
   result.pose = held.pose;
   if (!footprintInside(held, scene_.cabinet)) {
-    result.message = held.name + " would not stand inside the cabinet at x=" + fmt(held.pose.x) + " y=" + fmt(held.pose.y);
+    result.message =
+        held.name + " would not stand inside the cabinet at x=" + fmt(held.pose.x) + " y=" + fmt(held.pose.y);
     return result;
   }
   for (size_t i = 0; i < scene_.objects.size(); ++i) {
     if (static_cast<int>(i) == held_ || !retrieval_core::footprintsOverlap(held, scene_.objects[i])) continue;
-    result.message = held.name + " would overlap " + scene_.objects[i].name + " at x=" + fmt(held.pose.x) +
-                     " y=" + fmt(held.pose.y);
+    result.message =
+        held.name + " would overlap " + scene_.objects[i].name + " at x=" + fmt(held.pose.x) + " y=" + fmt(held.pose.y);
     return result;
   }
   const size_t index = held_;

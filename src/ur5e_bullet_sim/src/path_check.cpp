@@ -19,7 +19,8 @@ struct DeepestContact : btCollisionWorld::ContactResultCallback {
   }
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int,
                            const btCollisionObjectWrapper* w1, int, int) override {
-    const btCollisionObject* other = w0->getCollisionObject() == self ? w1->getCollisionObject() : w0->getCollisionObject();
+    const btCollisionObject* other =
+        w0->getCollisionObject() == self ? w1->getCollisionObject() : w0->getCollisionObject();
     const double d = -cp.getDistance() / kBulletScale;
     if (d > depth) depth = d, other_index = other->getUserIndex();
     return 0;
@@ -83,7 +84,8 @@ PathCheckReport SimWorld::checkPath(const retrieval_core::JointPath& path, doubl
     const double travel = arm_->maxLeverArm() * delta.cwiseAbs().sum();
     const int steps = std::max(1, static_cast<int>(std::ceil(travel / resolution)));
     for (int s = 1; s <= steps; ++s) {
-      PathCheckReport r = checkConfiguration(s == steps ? path[i] : JointVector(path[i - 1] + delta * (double(s) / steps)));
+      PathCheckReport r =
+          checkConfiguration(s == steps ? path[i] : JointVector(path[i - 1] + delta * (double(s) / steps)));
       if (!r.ok) return fail(r, static_cast<int>(i));
     }
   }

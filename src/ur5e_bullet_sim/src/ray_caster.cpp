@@ -54,11 +54,12 @@ namespace {
 struct Prepared {
   const Primitive* primitive;
   Eigen::Vector3d origin, dir0, du, dv;
-  double min_depth;           // no point of the primitive is nearer (along the optical axis)
-  int u0, u1, v0, v1;         // pixel rectangle its bounding box covers (inclusive)
+  double min_depth;    // no point of the primitive is nearer (along the optical axis)
+  int u0, u1, v0, v1;  // pixel rectangle its bounding box covers (inclusive)
 };
 
-Prepared prepare(const Primitive& p, const Eigen::Isometry3d& camera_in_base, const retrieval_core::CameraIntrinsics& k) {
+Prepared prepare(const Primitive& p, const Eigen::Isometry3d& camera_in_base,
+                 const retrieval_core::CameraIntrinsics& k) {
   Prepared out;
   out.primitive = &p;
   const Eigen::Isometry3d camera_in_prim = p.pose.inverse() * camera_in_base;
@@ -145,7 +146,8 @@ DepthImage castPrimitives(const std::vector<Primitive>& primitives, const Eigen:
 
   threads = std::max(1, std::min(threads, k.height));
   std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t) workers.emplace_back(castRows, std::cref(prims), std::cref(k), t, threads, std::ref(image));
+  for (int t = 1; t < threads; ++t)
+    workers.emplace_back(castRows, std::cref(prims), std::cref(k), t, threads, std::ref(image));
   castRows(prims, k, 0, threads, image);
   for (auto& w : workers) w.join();
   return image;

@@ -38,8 +38,7 @@ Scene generate(uint64_t seed, const std::string& size) {
 
 }  // namespace
 
-SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh)
-    : nh_(nh), pnh_(pnh), arm_(std::make_shared<UR5eArm>()) {
+SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), arm_(std::make_shared<UR5eArm>()) {
   std::string scene_file, size;
   int seed = 0;
   pnh_.param("scene_file", scene_file, ros::package::getPath("ur5e_bullet_sim") + "/scenes/default.yaml");
@@ -54,7 +53,8 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh)
   if (!(resolution_scale_ > 0.0 && resolution_scale_ <= 1.0))
     throw std::runtime_error("~resolution_scale must be in (0, 1] (got " + std::to_string(resolution_scale_) + ")");
   if (!(joint_state_rate_ >= 1.0 && joint_state_rate_ <= 1000.0))
-    throw std::runtime_error("~joint_state_rate must be in [1, 1000] Hz (got " + std::to_string(joint_state_rate_) + ")");
+    throw std::runtime_error("~joint_state_rate must be in [1, 1000] Hz (got " + std::to_string(joint_state_rate_) +
+                             ")");
   if (!(time_scale_ > 0.0 && time_scale_ <= 100.0))
     throw std::runtime_error("~time_scale must be in (0, 100] (got " + std::to_string(time_scale_) + ")");
   if (!(start_tolerance_ > 0.0)) throw std::runtime_error("~start_tolerance must be > 0");
@@ -91,9 +91,9 @@ void SimDriver::start() {
   const ros::WallDuration period(1.0 / joint_state_rate_);
   joint_state_timer_ = nh_.createWallTimer(period, &SimDriver::onJointStateTimer, this);
   control_timer_ = nh_.createWallTimer(period, &SimDriver::onControlTimer, this);
-  action_server_ = std::make_unique<ActionServer>(nh_, "arm/follow_joint_trajectory",
-                                                  [this](GoalHandle g) { onGoal(g); },
-                                                  [this](GoalHandle g) { onCancel(g); }, false);
+  action_server_ = std::make_unique<ActionServer>(
+      nh_, "arm/follow_joint_trajectory", [this](GoalHandle g) { onGoal(g); }, [this](GoalHandle g) { onCancel(g); },
+      false);
   action_server_->start();
 }
 
@@ -115,7 +115,8 @@ bool SimDriver::setScene(const Scene& scene, std::string& message) {
     world_ = std::move(world);
     setJoints(world_->joints());
   }
-  if (!home.ok) ROS_WARN_STREAM("sim: the home configuration is in collision in scene '" << scene.name << "': " << home.message);
+  if (!home.ok)
+    ROS_WARN_STREAM("sim: the home configuration is in collision in scene '" << scene.name << "': " << home.message);
   publishSceneTopics();
   message = "loaded scene '" + scene.name + "' (" + std::to_string(scene.objects.size()) + " objects); arm at home";
   return true;

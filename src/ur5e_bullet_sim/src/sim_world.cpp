@@ -1,9 +1,9 @@
 #include "ur5e_bullet_sim/sim_world.h"
 
+#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
+
 #include <cmath>
 #include <stdexcept>
-
-#include <BulletCollision/NarrowPhaseCollision/btRaycastCallback.h>
 
 #include "bullet_world.h"
 #include "retrieval_core/scene_file.h"
@@ -99,7 +99,8 @@ SimWorld::SimWorld(const Scene& scene, std::shared_ptr<const ArmKinematics> arm)
   }
   for (const auto& s : arm_->shapes()) {
     if (s.type == retrieval_core::LinkShape::Type::kCapsule)
-      bullet_->link_shapes.push_back(std::make_unique<btCapsuleShapeZ>(kBulletScale * s.radius, kBulletScale * s.length));
+      bullet_->link_shapes.push_back(
+          std::make_unique<btCapsuleShapeZ>(kBulletScale * s.radius, kBulletScale * s.length));
     else
       bullet_->link_shapes.push_back(std::make_unique<btBoxShape>(toBullet(0.5 * s.box_size)));
     auto link = std::make_unique<btCollisionObject>();

@@ -28,9 +28,9 @@ std::string num(double v) {
 
 }  // namespace
 
-TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names, const std::vector<TrajectoryPointIn>& points,
-                                const JointVector& current, const retrieval_core::JointLimits& limits,
-                                double start_tolerance) {
+TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names,
+                                const std::vector<TrajectoryPointIn>& points, const JointVector& current,
+                                const retrieval_core::JointLimits& limits, double start_tolerance) {
   const auto& model_names = UR5eModel::jointNames();
   // goal column -> model joint
   std::vector<int> to_model;
@@ -61,7 +61,8 @@ TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names, con
     JointVector q;
     for (size_t j = 0; j < to_model.size(); ++j) {
       const int m = to_model[j];
-      if (!std::isfinite(p.positions[j])) return reject(kInvalidGoal, where + model_names[m] + " position is not finite");
+      if (!std::isfinite(p.positions[j]))
+        return reject(kInvalidGoal, where + model_names[m] + " position is not finite");
       if (!p.velocities.empty() && !std::isfinite(p.velocities[j]))
         return reject(kInvalidGoal, where + model_names[m] + " velocity is not finite");
       q[m] = p.positions[j];
@@ -83,7 +84,8 @@ TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names, con
       continue;
     }
     if (p.time <= prev_t)
-      return reject(kInvalidGoal, where + "time_from_start " + num(p.time) + " s not after the previous " + num(prev_t) + " s");
+      return reject(kInvalidGoal,
+                    where + "time_from_start " + num(p.time) + " s not after the previous " + num(prev_t) + " s");
     const JointVector speed = (q - out.path.points.back()).cwiseAbs() / (p.time - prev_t);
     for (int m = 0; m < retrieval_core::kNumJoints; ++m)
       if (speed[m] > limits.max_velocity[m] * (1.0 + 1e-9))

@@ -2,6 +2,13 @@
 // joint_trajectory_controller tests: wait helpers with timeouts, every terminal state asserted.
 #include <actionlib/client/simple_action_client.h>
 #include <gtest/gtest.h>
+#include <retrieval_msgs/Cabinet.h>
+#include <retrieval_msgs/Capture.h>
+#include <retrieval_msgs/FollowJointTrajectoryAction.h>
+#include <retrieval_msgs/Grasp.h>
+#include <retrieval_msgs/GroundTruth.h>
+#include <retrieval_msgs/LabelTable.h>
+#include <retrieval_msgs/LoadScene.h>
 #include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/point_cloud2_iterator.h>
@@ -12,14 +19,6 @@
 #include <functional>
 #include <mutex>
 #include <set>
-
-#include <retrieval_msgs/Cabinet.h>
-#include <retrieval_msgs/Capture.h>
-#include <retrieval_msgs/FollowJointTrajectoryAction.h>
-#include <retrieval_msgs/Grasp.h>
-#include <retrieval_msgs/GroundTruth.h>
-#include <retrieval_msgs/LabelTable.h>
-#include <retrieval_msgs/LoadScene.h>
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/ur5e_model.h"
@@ -129,15 +128,20 @@ class SimDriverTest : public ::testing::Test {
 };
 
 TEST_F(SimDriverTest, ComesUpWithLatchedTopicsAndServices) {
-  ASSERT_TRUE(waitFor([this] { std::lock_guard<std::mutex> l(mutex_); return have_labels_ && have_cabinet_; }, 10.0));
+  ASSERT_TRUE(waitFor(
+      [this] {
+        std::lock_guard<std::mutex> l(mutex_);
+        return have_labels_ && have_cabinet_;
+      },
+      10.0));
   std::lock_guard<std::mutex> lock(mutex_);
   EXPECT_EQ(cabinet_.header.frame_id, "cabinet");
   EXPECT_GT(cabinet_.depth, 0.0);
   ASSERT_FALSE(labels_.labels.empty());
   EXPECT_EQ(labels_.labels[0].label, 1u);
   EXPECT_FALSE(labels_.labels[0].object_class.empty());
-  for (const char* s : {"/sim/capture", "/sim/grasp", "/sim/release", "/sim/load_scene", "/sim/generate_scene",
-                        "/sim/ground_truth"})
+  for (const char* s :
+       {"/sim/capture", "/sim/grasp", "/sim/release", "/sim/load_scene", "/sim/generate_scene", "/sim/ground_truth"})
     EXPECT_TRUE(ros::service::waitForService(s, ros::Duration(5.0))) << s;
 }
 
@@ -160,8 +164,8 @@ TEST_F(SimDriverTest, TrajectorySucceedsAndTheFinalStateMatches) {
   client_->sendGoal(goal, Client::SimpleDoneCallback(), Client::SimpleActiveCallback(),
                     [&](const retrieval_msgs::FollowJointTrajectoryFeedbackConstPtr&) { ++feedback; });
   ASSERT_TRUE(client_->waitForResult(ros::Duration(20.0)));
-  EXPECT_EQ(client_->getState(), State::SUCCEEDED) << client_->getState().getText() << " "
-                                                    << client_->getResult()->error_string;
+  EXPECT_EQ(client_->getState(), State::SUCCEEDED)
+      << client_->getState().getText() << " " << client_->getResult()->error_string;
   EXPECT_EQ(client_->getResult()->error_code, 0);
   EXPECT_GT(feedback, 5u);
   EXPECT_TRUE(freshJoints().isApprox(q1, 1e-9));

@@ -20,8 +20,8 @@ TEST(RayPrimitive, BoxEntryAndMiss) {
 
 TEST(RayPrimitive, CylinderSideCapsAndMiss) {
   EXPECT_NEAR(intersectCylinder(0.05, 0.1, {-1, 0, 0}, {1, 0, 0}), 0.95, 1e-12);
-  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {0.03, 0, 1}, {0, 0, -1}), 0.9, 1e-12);     // top cap
-  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {0.0, 0, -0.5}, {0, 0, 1}), 0.4, 1e-12);    // bottom cap
+  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {0.03, 0, 1}, {0, 0, -1}), 0.9, 1e-12);   // top cap
+  EXPECT_NEAR(intersectCylinder(0.05, 0.1, {0.0, 0, -0.5}, {0, 0, 1}), 0.4, 1e-12);  // bottom cap
   EXPECT_LT(intersectCylinder(0.05, 0.1, {-1, 0.051, 0}, {1, 0, 0}), 0.0);
   EXPECT_LT(intersectCylinder(0.05, 0.1, {-1, 0, 0.11}, {1, 0, 0}), 0.0);
   // Diagonal through the rim region: enters the side below the top.
@@ -31,7 +31,7 @@ TEST(RayPrimitive, CylinderSideCapsAndMiss) {
 
 TEST(Camera, BoxAtKnownDistanceHasExactDepthAndLabel) {
   auto s = smallScene();
-  s.objects[0].pose.y = 0.25;  // out of the way
+  s.objects[0].pose.y = 0.25;                                             // out of the way
   addBox(s, "wall_box_2", "cracker_box", {0.10, 0.10, 0.20}, 0.40, 0.0);  // front face at cabinet x = 0.35
   auto world = makeWorld(s);
   world->setJoints(lookFrom(inCabinet(s, 0.10, 0.0, 0.10), inCabinet(s, 1.0, 0.0, 0.10)));

@@ -4,12 +4,6 @@
 #pragma once
 
 #include <actionlib/server/action_server.h>
-#include <ros/ros.h>
-#include <tf2_ros/static_transform_broadcaster.h>
-
-#include <memory>
-#include <mutex>
-
 #include <retrieval_msgs/Capture.h>
 #include <retrieval_msgs/FollowJointTrajectoryAction.h>
 #include <retrieval_msgs/GenerateScene.h>
@@ -17,6 +11,11 @@
 #include <retrieval_msgs/GroundTruth.h>
 #include <retrieval_msgs/LoadScene.h>
 #include <retrieval_msgs/Release.h>
+#include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+
+#include <memory>
+#include <mutex>
 
 #include "retrieval_core/camera_model.h"
 #include "ur5e_bullet_sim/sim_world.h"

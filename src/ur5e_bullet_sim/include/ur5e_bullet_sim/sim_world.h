@@ -25,15 +25,15 @@ struct GraspResult {
 struct ReleaseResult {
   bool ok = false;
   std::string message;
-  std::string name;                // the object placed
-  retrieval_core::Pose2D pose;     // where, in the cabinet frame
+  std::string name;             // the object placed
+  retrieval_core::Pose2D pose;  // where, in the cabinet frame
 };
 
 struct PathCheckReport {
   bool ok = true;
-  int waypoint = -1;   // first waypoint at or after the first colliding configuration (-1 when ok)
+  int waypoint = -1;  // first waypoint at or after the first colliding configuration (-1 when ok)
   retrieval_core::JointVector q = retrieval_core::JointVector::Zero();  // that configuration
-  std::string link;    // arm link (or "held:<object>") that hit ...
+  std::string link;                                                     // arm link (or "held:<object>") that hit ...
   std::string object;  // ... this: an object name or "cabinet_floor", "cabinet_left_wall", ...
   double depth = 0.0;  // penetration depth (m)
   std::string message;
@@ -97,7 +97,7 @@ class SimWorld {
   retrieval_core::JointVector q_;
   std::vector<Primitive> primitives_;  // cabinet parts first, then objects in scene order
   size_t first_object_ = 0;
-  int held_ = -1;                      // index into scene_.objects
+  int held_ = -1;  // index into scene_.objects
   Eigen::Isometry3d grasp_to_object_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Bullet> bullet_;
 };

@@ -39,7 +39,8 @@ constexpr int kInvalidJoints = -2;
 // outside the joint limits, segment speeds or given velocities above the velocity limits, and a
 // first point at time 0 farther than `start_tolerance` (rad, any joint) from `current`. A first
 // point at t > 0 is reached from `current` by a straight segment, velocity-checked like the others.
-TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names, const std::vector<TrajectoryPointIn>& points,
+TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names,
+                                const std::vector<TrajectoryPointIn>& points,
                                 const retrieval_core::JointVector& current, const retrieval_core::JointLimits& limits,
                                 double start_tolerance = 0.01);
 
