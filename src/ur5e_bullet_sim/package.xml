@@ -22,5 +22,4 @@
   <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_sensor_msgs</test_depend>
-  <test_depend>tf2_eigen</test_depend>
 </package>

@@ -42,6 +42,7 @@ struct PathCheckReport {
 // Names of the cabinet parts, as collision reports give them. Left = +y of the cabinet frame.
 std::vector<Primitive> cabinetPrimitives(const retrieval_core::Cabinet& cabinet);
 
+// Not thread-safe, not even the const queries (they move scratch Bullet objects): callers serialise.
 class SimWorld {
  public:
   // Throws retrieval_core::SceneError when the scene is invalid (validateScene). Starts at arm.home().
