@@ -173,6 +173,20 @@ std::string CollisionWorld::firstCollision(const JointVector& q, const HeldObjec
   return "";
 }
 
+bool CollisionWorld::robotClearOf(const JointVector& q, const SceneObject& object) const {
+  auto obj = makeObjectShape(object, 0.0);
+  const std::vector<Eigen::Isometry3d> poses = robot_.shapePoses(q);
+  fcl::CollisionRequestd request;
+  for (size_t i = 0; i < poses.size() && i < robot_shapes_.size(); ++i) {
+    robot_shapes_[i]->setTransform(poses[i]);
+    robot_shapes_[i]->computeAABB();
+    if (!robot_shapes_[i]->getAABB().overlap(obj->getAABB())) continue;
+    fcl::CollisionResultd result;
+    if (fcl::collide(robot_shapes_[i].get(), obj.get(), request, result) > 0) return false;
+  }
+  return true;
+}
+
 bool CollisionWorld::segmentValid(const JointVector& a, const JointVector& b, const HeldObject* held,
                                   double max_step) const {
   const double dist = (b - a).cwiseAbs().maxCoeff();

@@ -101,6 +101,17 @@ std::optional<JointPath> MotionPlanner::connect(const JointVector& start, const 
   return plan(start, goal, held, budget);
 }
 
+std::optional<Eigen::Isometry3d> MotionPlanner::seatGrasp(const Eigen::Isometry3d& grasp, const SceneObject& object,
+                                                          const JointVector& seed) const {
+  for (double back = 0.0; back <= options_.max_seat_back + 1e-9; back += options_.seat_step) {
+    Eigen::Isometry3d g = grasp;
+    g.translation() -= grasp.linear().col(2) * back;
+    for (const JointVector& q : graspIK(g, seed))
+      if (world_.robotClearOf(q, object)) return g;
+  }
+  return std::nullopt;
+}
+
 Eigen::Isometry3d MotionPlanner::preGrasp(const Eigen::Isometry3d& grasp) const {
   const Eigen::Vector3d approach = grasp.linear().col(2);
   // Back out along the approach until the TCP stands outside the opening (x < -pregrasp_outside).

@@ -28,15 +28,21 @@ std::vector<int> objectsIn(const WorldModel& map, const VoxelSet& volume, int ex
 std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const WorldModel& map, int object_index,
                                            const retrieval_core::SceneObject& object,
-                                           const Eigen::Isometry3d& grasp, bool ompl_fallback, const Budget& budget) {
+                                           const Eigen::Isometry3d& nominal, bool ompl_fallback, const Budget& budget,
+                                           bool seat) {
+  const JointVector home = planner.world().robot().homeConfiguration();
+  const auto seated = seat ? planner.seatGrasp(nominal, object, home) : std::optional<Eigen::Isometry3d>(nominal);
+  if (!seated) return std::nullopt;
+  const Eigen::Isometry3d grasp = *seated;
   GraspMotion m;
   m.object = object_index;
   m.grasp_in_cabinet = grasp;
   m.held.model = object;
   m.held.object_in_grasp = grasp.inverse() * object.poseInCabinet();
-  const JointVector home = planner.world().robot().homeConfiguration();
   // The straight insertion is checked carrying the object: the retreat is the same line.
-  if (auto line = planner.straightInsertion(grasp, &m.held, home)) {
+  auto line = planner.straightInsertion(grasp, &m.held, home);
+  if (line && !planner.world().robotClearOf(line->back(), object)) line.reset();  // another IK branch cut in
+  if (line) {
     m.reach = std::move(*line);
   } else {
     if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
@@ -44,7 +50,7 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
     if (pre.empty()) return std::nullopt;
     std::optional<JointPath> found;
     for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
-      if (!planner.world().valid(goal, &m.held)) continue;
+      if (!planner.world().valid(goal, &m.held) || !planner.world().robotClearOf(goal, object)) continue;
       found = planner.plan(pre.front(), goal, &m.held, budget);
       if (found) break;
       if (budget.stopRequested()) return std::nullopt;

@@ -129,11 +129,16 @@ const SearchProblem::MotionEntry& SearchProblem::entry(int obj, const ObjectSlot
   }
   for (int g : order) {
     ++motions_computed_;
-    auto motion = planGraspMotion(*planner_, sweeper_, map_, obj, m, m.poseInCabinet() * grasps_[obj][g], false, unlimited);
+    auto motion = planGraspMotion(*planner_, sweeper_, map_, obj, m, m.poseInCabinet() * grasps_[obj][g], false, unlimited,
+                                  s.slot < 0);
     if (motion) {
       e.columns = ColumnMap(motion->swept, map_.grid());
-      e.motion = std::move(motion);
       e.grasp = g;
+      if (s.slot < 0) {  // carried from here on with the seated grasp
+        grasps_[obj].push_back(m.poseInCabinet().inverse() * motion->grasp_in_cabinet);
+        e.grasp = static_cast<int>(grasps_[obj].size()) - 1;
+      }
+      e.motion = std::move(motion);
       break;
     }
   }

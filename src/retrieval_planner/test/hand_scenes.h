@@ -5,7 +5,7 @@
 
 #include "retrieval_core/scene.h"
 #include "retrieval_core/world_model.h"
-#include "retrieval_planner/search_problem.h"
+#include "retrieval_planner/planner.h"
 
 namespace retrieval_planner_test {
 
@@ -27,5 +27,15 @@ struct Bundle {
 };
 std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const SearchOptions& options = {});
 std::unique_ptr<Bundle> makeBundle(const Scene& scene, double resolution = 0.01);
+
+}  // namespace retrieval_planner_test
+
+namespace retrieval_planner_test {
+
+// Replays a successful plan on the true scene in the simulator core: every path collision-free,
+// every grasp and release accepted, each object released within 1 cm of its planned place, the
+// target grasped and carried out, and afterwards no other object in V_target. "" when all holds,
+// else what failed.
+std::string replayInSimulator(const Scene& truth, const PlanResult& plan, const SearchProblem& problem);
 
 }  // namespace retrieval_planner_test

@@ -53,6 +53,9 @@ class CollisionWorld {
   // Robot (and held object) at q: inside the joint limits and free of walls, static obstacles and
   // enabled objects.
   bool valid(const JointVector& q, const HeldObject* held = nullptr) const;
+  // The robot at q keeps clear of `object` (cabinet frame), whatever is enabled: a grasp must
+  // surround the object it takes, not cut into it.
+  bool robotClearOf(const JointVector& q, const SceneObject& object) const;
   // What makes q invalid, for messages ("" when valid): "limits", or "<shape index> vs <obstacle>".
   std::string firstCollision(const JointVector& q, const HeldObject* held = nullptr) const;
   // Every configuration along the linear joint interpolation, at most `max_step` rad apart.

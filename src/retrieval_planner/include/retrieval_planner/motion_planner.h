@@ -19,6 +19,8 @@ struct MotionPlannerOptions {
   double cartesian_step = 0.01;    // m between IK samples along a straight insertion
   double max_joint_jump = 0.25;    // rad between consecutive IK samples (a larger jump = a branch flip)
   double pregrasp_outside = 0.03;  // the pre-grasp TCP stands this far outside the opening (cabinet x)
+  double max_seat_back = 0.025;    // a grasp may sit back along its approach this much to clear the object
+  double seat_step = 0.005;
 };
 
 class MotionPlanner {
@@ -36,6 +38,10 @@ class MotionPlanner {
   // the opening to the grasp: IK at every sample, the IK branch followed from the pre-grasp, every
   // sample and segment checked (with `held` when not null). Returns pre-grasp ... grasp.
   std::optional<JointPath> straightInsertion(const Eigen::Isometry3d& grasp_in_cabinet, const HeldObject* held,
+                                             const JointVector& seed) const;
+  // The grasp moved back along its approach (by at most max_seat_back) until some valid IK solution
+  // keeps the robot clear of the object itself; nullopt when none does.
+  std::optional<Eigen::Isometry3d> seatGrasp(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,
                                              const JointVector& seed) const;
   // The pre-grasp pose (cabinet frame) of a grasp.
   Eigen::Isometry3d preGrasp(const Eigen::Isometry3d& grasp_in_cabinet) const;

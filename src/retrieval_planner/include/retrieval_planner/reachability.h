@@ -45,12 +45,14 @@ struct ReachabilityResult {
 };
 
 // One grasp's motion: straight insertion first, RRTConnect from the pre-grasp otherwise. `world`
-// must have the object itself (and whatever should be ignored) disabled.
+// must have the object itself (and whatever should be ignored) disabled. With `seat` the grasp may
+// sit back along its approach until the hand clears the object (MotionPlanner::seatGrasp);
+// without, it is used as given (a carried object keeps the grasp it was picked with).
 std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const retrieval_core::WorldModel& map, int object_index,
                                            const retrieval_core::SceneObject& object,
                                            const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
-                                           const Budget& budget);
+                                           const Budget& budget, bool seat = true);
 
 // Of all grasps the one with the smallest swept volume.
 std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,

@@ -123,7 +123,8 @@ class SearchProblem {
   SearchOptions options_;
   int target_ = -1;
   std::vector<retrieval_core::SceneObject> models_;
-  std::vector<std::vector<Eigen::Isometry3d>> grasps_;  // per object: grasp frame in the object frame
+  // Per object: grasp frames in the object frame (sampled ones, then the seated grasps of picks).
+  mutable std::vector<std::vector<Eigen::Isometry3d>> grasps_;
   std::vector<Eigen::Vector2d> lattice_;
   SweptVolumeBuilder sweeper_;
   std::unique_ptr<CollisionWorld> world_;  // static obstacles + walls; objects off (columns handle them)

@@ -1,0 +1,285 @@
+// Planning scene, FCL validity, OMPL motion planning and swept-volume voxelisation.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "hand_scenes.h"
+#include "retrieval_planner/motion_planner.h"
+#include "retrieval_planner/swept_volume.h"
+#include "ur5e_bullet_sim/sim_world.h"
+#include "ur5e_bullet_sim/ur5e_arm.h"
+
+using namespace retrieval_planner_test;
+
+namespace {
+
+Scene oneTarget(double x = 0.30, double y = 0.0) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", x, y, 0.034, 0.12, true));
+  return s;
+}
+
+// Every cell unobserved except a box (cabinet frame) and the objects' cells.
+WorldModel pocketMap(const Scene& scene, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  WorldModel map = WorldModel::fromScene(scene, 0.01);
+  for (uint32_t c = 0; c < map.grid().size(); ++c) {
+    const Eigen::Vector3d p = map.grid().centre(c);
+    const bool keep = (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
+    if (!keep && map.state(c) == CellState::kFree) map.setState(c, CellState::kUnobserved);
+  }
+  return map;
+}
+
+}  // namespace
+
+TEST(CollisionWorld, HomeIsValidAndWallsAreObstacles) {
+  const Scene s = oneTarget();
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  EXPECT_TRUE(world.valid(robot().homeConfiguration()));
+  EXPECT_EQ(world.numStaticCells(), 0u);
+  // Grasp configurations of the small target hit a large box standing in its place only when the
+  // box (object 1) is enabled.
+  Scene big = s;
+  big.objects.push_back(box("big", 0.30, 0.0, 0.2, 0.3, 0.3));
+  const WorldModel big_map = WorldModel::fromScene(big, 0.01);
+  CollisionWorld big_world(robot(), big_map);
+  big_world.setEnabled(0, false);
+  MotionPlanner planner(big_world);
+  int blocked = 0, free_without = 0;
+  for (const auto& g : grasps().grasps(s.objects[0]))
+    for (const JointVector& q : planner.graspIK(g.grasp_in_cabinet, robot().homeConfiguration())) {
+      big_world.setEnabled(1, true);
+      const bool with = big_world.valid(q);
+      big_world.setEnabled(1, false);
+      const bool without = big_world.valid(q);
+      blocked += !with && without;
+      free_without += without;
+    }
+  EXPECT_GT(free_without, 0);
+  EXPECT_EQ(blocked, free_without) << "every free grasp configuration must hit the enabled box";
+  JointVector bad = robot().homeConfiguration();
+  bad[0] = 100.0;
+  EXPECT_FALSE(world.valid(bad));
+  EXPECT_EQ(world.firstCollision(bad), "limits");
+  EXPECT_THROW(world.setEnabled(5, true), std::out_of_range);
+}
+
+TEST(CollisionWorld, UnobservedCellsBlockOnlyWhenAsked) {
+  const Scene s = oneTarget();
+  WorldModel map = WorldModel::fromScene(s, 0.01);
+  map.clear();  // nothing observed
+  CollisionWorldOptions blocks, ignores;
+  ignores.unobserved_is_obstacle = false;
+  CollisionWorld a(robot(), map, blocks), b(robot(), map, ignores);
+  a.setAllEnabled(false);
+  b.setAllEnabled(false);
+  MotionPlanner planner(b);
+  int checked = 0;
+  for (const auto& g : grasps().grasps(s.objects[0]))
+    for (const JointVector& q : planner.graspIK(g.grasp_in_cabinet, robot().homeConfiguration()))
+      if (b.valid(q)) {
+        ++checked;
+        EXPECT_FALSE(a.valid(q)) << "a gripper inside an unobserved cabinet must collide";
+      }
+  EXPECT_GT(checked, 0);
+  EXPECT_TRUE(a.valid(robot().homeConfiguration()));
+}
+
+// Our FCL checker against the simulator's Bullet checker on the same configurations: whatever we
+// call valid the simulator must accept (we may be stricter, never looser).
+TEST(CollisionWorld, NeverLooserThanTheSimulator) {
+  Random rng(3);
+  int valid = 0, disagree = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Scene s = oneTarget(rng.uniform(0.08, 0.40), rng.uniform(-0.3, 0.3));
+    const WorldModel map = WorldModel::fromScene(s, 0.01);
+    CollisionWorld world(robot(), map);
+    world.setAllEnabled(false);
+    MotionPlanner planner(world);
+    ur5e_bullet_sim::SimWorld sim(s, std::make_shared<ur5e_bullet_sim::UR5eArm>());
+    for (const auto& g : grasps().grasps(s.objects[0]))
+      for (const JointVector& q : planner.graspIK(g.grasp_in_cabinet, robot().homeConfiguration()))
+        if (world.valid(q)) {
+          ++valid;
+          disagree += !sim.checkConfiguration(q).ok;
+        }
+  }
+  EXPECT_GT(valid, 20);
+  EXPECT_EQ(disagree, 0);
+}
+
+TEST(MotionPlanner, StraightInsertionStartsOutsideAndIsSmooth) {
+  const Scene s = oneTarget(0.35, 0.1);
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);
+  MotionPlanner planner(world);
+  int found = 0;
+  for (const auto& g : grasps().grasps(s.objects[0])) {
+    auto path = planner.straightInsertion(g.grasp_in_cabinet, nullptr, robot().homeConfiguration());
+    if (!path) continue;
+    ++found;
+    const Eigen::Isometry3d cab = s.cabinet.pose().inverse();
+    const Eigen::Isometry3d first = cab * robot().forward(path->front()) * robot().tool0ToGrasp();
+    const Eigen::Isometry3d last = cab * robot().forward(path->back()) * robot().tool0ToGrasp();
+    EXPECT_LT(first.translation().x(), 0.0) << "pre-grasp outside the opening";
+    EXPECT_LT((last.translation() - g.grasp_in_cabinet.translation()).norm(), 1e-6);
+    for (size_t i = 1; i < path->size(); ++i)
+      EXPECT_LE(((*path)[i] - (*path)[i - 1]).cwiseAbs().maxCoeff(), planner.options().max_joint_jump + 1e-9);
+    EXPECT_TRUE(world.pathValid(*path));
+  }
+  EXPECT_GT(found, 0);
+}
+
+// OMPL 2denvs style: many seeded trials, each must succeed and validate in the simulator.
+TEST(MotionPlanner, RrtConnectFindsValidPaths) {
+  Random rng(11);
+  int solved = 0;
+  const int trials = 10;
+  for (int trial = 0; trial < trials; ++trial) {
+    const Scene s = oneTarget(rng.uniform(0.1, 0.35), rng.uniform(-0.25, 0.25));
+    const WorldModel map = WorldModel::fromScene(s, 0.01);
+    CollisionWorld world(robot(), map);  // the target is an obstacle: goals are pre-grasps
+    MotionPlanner planner(world);
+    ur5e_bullet_sim::SimWorld sim(s, std::make_shared<ur5e_bullet_sim::UR5eArm>());
+    std::optional<JointVector> goal;
+    for (const auto& g : grasps().grasps(s.objects[0])) {
+      for (const JointVector& q : planner.graspIK(planner.preGrasp(g.grasp_in_cabinet), -robot().homeConfiguration()))
+        if (world.valid(q)) {
+          goal = q;
+          break;
+        }
+      if (goal) break;
+    }
+    ASSERT_TRUE(goal.has_value());
+    auto path = planner.plan(robot().homeConfiguration(), *goal, nullptr, Budget(5.0));
+    if (!path) continue;
+    ++solved;
+    EXPECT_TRUE((path->front() - robot().homeConfiguration()).norm() < 1e-9);
+    EXPECT_TRUE((path->back() - *goal).norm() < 1e-9);
+    EXPECT_TRUE(sim.checkPath(*path).ok) << sim.checkPath(*path).message;
+  }
+  EXPECT_GE(solved, trials - 1);
+}
+
+// The goal sits in a pocket sealed by unobserved cells (only the cells the arm fills at the goal
+// are observed): RRTConnect cannot connect and must stop on the budget (0.1 s -> by 0.2 s) and on
+// a cancel (within 50 ms).
+class SealedPocket : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    scene = oneTarget(0.35, 0.0);
+    const WorldModel full = WorldModel::fromScene(scene, 0.01);
+    CollisionWorld free_world(robot(), full);
+    free_world.setAllEnabled(false);
+    MotionPlanner finder(free_world);
+    SweptVolumeBuilder sweeper(robot(), scene.cabinet, full.grid());
+    for (const auto& g : grasps().grasps(scene.objects[0])) {
+      for (const JointVector& q : finder.graspIK(g.grasp_in_cabinet, robot().homeConfiguration())) {
+        if (!free_world.valid(q)) continue;
+        map = full;
+        const auto& grid = map.grid();
+        std::vector<uint8_t> keep(grid.size(), 0);
+        for (uint32_t c : sweeper.at(q).cells()) {
+          const Eigen::Vector3i ijk = grid.cell(c);
+          for (int dk = -2; dk <= 2; ++dk)
+            for (int dj = -2; dj <= 2; ++dj)
+              for (int di = -2; di <= 2; ++di) {
+                const Eigen::Vector3i n = ijk + Eigen::Vector3i(di, dj, dk);
+                if (grid.inside(n)) keep[grid.linear(n)] = 1;
+              }
+        }
+        for (uint32_t c = 0; c < grid.size(); ++c)
+          if (!keep[c] && map.state(c) == CellState::kFree) map.setState(c, CellState::kUnobserved);
+        world = std::make_unique<CollisionWorld>(robot(), map);
+        world->setAllEnabled(false);
+        MotionPlanner probe(*world);
+        if (world->valid(q) && !probe.straightInsertion(g.grasp_in_cabinet, nullptr, robot().homeConfiguration())) {
+          goal = q;
+          return;
+        }
+      }
+    }
+  }
+  Scene scene;
+  WorldModel map;
+  std::unique_ptr<CollisionWorld> world;
+  std::optional<JointVector> goal;
+};
+
+TEST_F(SealedPocket, BudgetIsHonoured) {
+  ASSERT_TRUE(goal.has_value()) << "a grasp configuration must fit in the pocket";
+  MotionPlanner planner(*world);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Budget budget(0.1);
+    EXPECT_FALSE(planner.plan(robot().homeConfiguration(), *goal, nullptr, budget).has_value());
+    EXPECT_LT(budget.elapsed(), 0.2);
+  }
+}
+
+TEST_F(SealedPocket, CancelStopsWithin50ms) {
+  ASSERT_TRUE(goal.has_value());
+  MotionPlannerOptions opt;
+  opt.max_time = 30.0;
+  MotionPlanner planner(*world, opt);
+  CancelToken token;
+  const Budget budget(30.0, &token);
+  Clock::time_point cancelled_at;
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(150));
+    cancelled_at = Clock::now();
+    token.cancel();
+  });
+  EXPECT_FALSE(planner.plan(robot().homeConfiguration(), *goal, nullptr, budget).has_value());
+  const double latency = std::chrono::duration<double>(Clock::now() - cancelled_at).count();
+  canceller.join();
+  EXPECT_LT(latency, 0.05);
+}
+
+TEST(SweptVolume, DenseSamplingSkipsNoCell) {
+  const Scene s = oneTarget(0.35, -0.1);
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);
+  MotionPlanner planner(world);
+  SweptVolumeBuilder sweeper(robot(), s.cabinet, map.grid());
+  int checked = 0;
+  for (const auto& g : grasps().grasps(s.objects[0])) {
+    auto path = planner.straightInsertion(g.grasp_in_cabinet, nullptr, robot().homeConfiguration());
+    if (!path) continue;
+    // The builder subdivides each segment itself; ten configurations per segment are the reference.
+    const VoxelSet coarse = sweeper.sweep(*path);
+    VoxelSet fine;
+    for (size_t i = 1; i < path->size(); ++i)
+      for (int k = 0; k <= 10; ++k)
+        fine = fine.unionWith(sweeper.at((*path)[i - 1] + ((*path)[i] - (*path)[i - 1]) * (k / 10.0)));
+    EXPECT_GT(fine.size(), 100u);
+    EXPECT_EQ(coarse.intersectionSize(fine), fine.size()) << "coarse " << coarse.size() << " fine " << fine.size();
+    // Carrying the object adds its cells at the grasp.
+    HeldObject held{s.objects[0], g.grasp_in_cabinet.inverse() * s.objects[0].poseInCabinet()};
+    const VoxelSet with = sweeper.sweep(*path, &held);
+    EXPECT_TRUE(with.intersectionSize(map.objectCells(s.objects[0])) > 0.9 * map.objectCells(s.objects[0]).size());
+    if (++checked >= 3) break;
+  }
+  EXPECT_GT(checked, 0);
+}
+
+TEST(SweptVolume, ColumnMapMatchesVoxelIntersection) {
+  const Scene s = oneTarget();
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  const auto& g = map.grid();
+  Random rng(5);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<uint32_t> cells;
+    for (int n = 0; n < 200; ++n) cells.push_back(static_cast<uint32_t>(rng.uniformInt(0, static_cast<int>(g.size()) - 1)));
+    const VoxelSet v(cells);
+    const ColumnMap cols(v, g);
+    SceneObject o = cylinder("o", rng.uniform(0.05, 0.45), rng.uniform(-0.35, 0.35), 0.04, rng.uniform(0.03, 0.3));
+    const VoxelSet oc = map.objectCells(o);
+    std::vector<uint32_t> fp;
+    for (uint32_t c : oc.cells()) fp.push_back(c % static_cast<uint32_t>(g.nx * g.ny));
+    const int hk = static_cast<int>(std::floor(o.height() / g.resolution + 0.5));
+    EXPECT_EQ(cols.blocks(fp, hk), oc.intersects(v));
+  }
+}
