@@ -26,6 +26,7 @@
   <depend>std_srvs</depend>
   <depend>visualization_msgs</depend>
   <test_depend>rostest</test_depend>
+  <test_depend>actionlib</test_depend>
   <!-- the benchmark and tests use the simulator's camera; the core never includes it -->
   <test_depend>ur5e_bullet_sim</test_depend>
   <export>
