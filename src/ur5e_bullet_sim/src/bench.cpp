@@ -2,7 +2,6 @@
 // on the same cluttered large cabinet, same camera pose (DESIGN.md §8). Runs without a roscore.
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -11,6 +10,7 @@
 #include "retrieval_core/camera_model.h"
 #include "ur5e_bullet_sim/example_scenes.h"
 #include "ur5e_bullet_sim/floating_arm.h"
+#include "ur5e_bullet_sim/image_comparison.h"
 #include "ur5e_bullet_sim/sim_world.h"
 #if __has_include("retrieval_core/scene_generator.h")
 #include "retrieval_core/scene_generator.h"
@@ -33,26 +33,6 @@ double medianSeconds(int runs, const std::function<void()>& f) {
   return t[t.size() / 2];
 }
 
-// Distance from a point to the nearest surface of the primitives with this label.
-double surfaceDistance(const std::vector<Primitive>& prims, uint32_t label, const Eigen::Vector3d& p) {
-  double best = 1e9;
-  for (const auto& prim : prims) {
-    if (prim.label != label) continue;
-    const Eigen::Vector3d l = prim.pose.inverse() * p;
-    const Eigen::Vector3d& h = prim.half_extents;
-    double sdf;
-    if (prim.type == Primitive::Type::kBox) {
-      const Eigen::Vector3d q = l.cwiseAbs() - h;
-      sdf = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
-    } else {
-      const double dr = std::hypot(l.x(), l.y()) - h.x(), dz = std::abs(l.z()) - h.z();
-      sdf = std::hypot(std::max(dr, 0.0), std::max(dz, 0.0)) + std::min(std::max(dr, dz), 0.0);
-    }
-    best = std::min(best, std::abs(sdf));
-  }
-  return best;
-}
-
 retrieval_core::Scene benchScene() {
 #ifdef HAVE_SCENE_GENERATOR
   return retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge);
@@ -65,8 +45,7 @@ retrieval_core::Scene benchScene() {
 
 int main() {
   const retrieval_core::Scene scene = benchScene();
-  auto arm = std::make_shared<FloatingArm>();
-  SimWorld world(scene, arm);
+  SimWorld world(scene, std::make_shared<FloatingArm>());
   // The wrist camera's typical first view: just outside the opening, looking in and down.
   const Eigen::Isometry3d cabinet = scene.cabinet.pose();
   const Eigen::Vector3d eye = cabinet * Eigen::Vector3d(-0.10, 0.0, 0.8 * scene.cabinet.height);
@@ -80,27 +59,14 @@ int main() {
   const double t_fast2 = medianSeconds(21, [&] { fast2 = world.render(k, 2); });
   const double t_cloud = medianSeconds(21, [&] { world.capture(k, 2); });
 
-  // Agreement with the stock loop: labels (and hit/miss) per pixel, depth where both see the same thing.
-  double max_diff = 0.0, surface_err = 0.0;
-  long mismatch = 0, hits = 0, thread_diff = 0, depth_off = 0;
-  const Eigen::Isometry3d camera = world.arm().cameraPose(world.joints());
-  for (size_t i = 0; i < stock.depth.size(); ++i) {
-    const bool hs = stock.depth[i] > 0, hf = fast2.depth[i] > 0;
-    hits += hf;
-    if (fast1.depth[i] != fast2.depth[i] || fast1.label[i] != fast2.label[i]) ++thread_diff;
-    if (hf) {
-      const int u = static_cast<int>(i % k.width), v = static_cast<int>(i / k.width);
-      surface_err = std::max(surface_err, surfaceDistance(world.primitives(), fast2.label[i],
-                                                          camera * (double(fast2.depth[i]) * k.ray(u, v))));
-    }
-    if (hs != hf || stock.label[i] != fast2.label[i]) {
-      ++mismatch;
-      continue;
-    }
-    const double diff = std::abs(stock.depth[i] - fast2.depth[i]);
-    max_diff = std::max(max_diff, diff);
-    depth_off += diff > 1e-3;
+  const ImageComparison cmp =
+      compareWithStock(stock, fast2, world.primitives(), world.arm().cameraPose(world.joints()), k);
+  long thread_diff = 0, hits = 0;
+  for (size_t i = 0; i < fast2.depth.size(); ++i) {
+    hits += fast2.depth[i] > 0;
+    thread_diff += fast1.depth[i] != fast2.depth[i] || fast1.label[i] != fast2.label[i];
   }
+
   const double rays = double(k.width) * k.height;
   std::printf("scene %s: %zu objects, image %dx%d (%ld pixels hit)\n", scene.name.c_str(), scene.objects.size(),
               k.width, k.height, hits);
@@ -113,14 +79,19 @@ int main() {
               t_stock / t_fast2);
   std::printf("%-40s %12.2f %12s %10s\n", "capture (2 threads + cloud)", 1e3 * t_cloud, "-", "-");
   std::printf(
-      "agreement with the stock loop: %ld of %zu pixels differ in label or hit/miss; where both see the same\n"
-      "  thing, max depth difference %.6f m and %ld pixels off by more than 1 mm\n",
-      mismatch, stock.depth.size(), max_diff, depth_off);
-  std::printf("fast camera: every hit within %.2e m of its primitive's surface; 1 vs 2 threads: %ld pixels differ\n",
-              surface_err, thread_diff);
+      "agreement with the stock loop over %zu pixels: %zu differ in label or hit/miss; where the labels\n"
+      "  agree, max depth difference %.6f m and %zu pixels off by more than 1 mm\n",
+      cmp.pixels, cmp.label_mismatch, cmp.max_depth_diff, cmp.depth_off);
   std::printf(
-      "RESULT speedup=%.2f capture_s=%.5f max_depth_diff_m=%.6f label_mismatch=%ld depth_off_1mm=%ld "
-      "fast_surface_err_m=%.2e stock_s=%.5f\n",
-      t_stock / t_fast2, t_cloud, max_diff, mismatch, depth_off, surface_err, t_stock);
+      "the %zu disagreements against the true geometry: stock missed a surface %zu, stock hit where its\n"
+      "  ray enters no solid %zu, ties where two surfaces meet %zu, unexplained (fast camera wrong) %zu\n",
+      cmp.label_mismatch + cmp.depth_off, cmp.stock_missed, cmp.stock_off_surface, cmp.seam_ties, cmp.unexplained);
+  std::printf("fast camera: every hit within %.2e m of a surface with its label; 1 vs 2 threads: %ld pixels differ\n",
+              cmp.fast_surface_err, thread_diff);
+  std::printf(
+      "RESULT speedup=%.2f capture_s=%.5f max_depth_diff_m=%.6f label_mismatch=%zu depth_off_1mm=%zu "
+      "unexplained_mismatch=%zu fast_surface_err_m=%.2e stock_s=%.5f\n",
+      t_stock / t_fast2, t_cloud, cmp.max_depth_diff, cmp.label_mismatch, cmp.depth_off, cmp.unexplained,
+      cmp.fast_surface_err, t_stock);
   return 0;
 }

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "sim_test_helpers.h"
+#include "ur5e_bullet_sim/image_comparison.h"
 #include "ur5e_bullet_sim/ray_caster.h"
 
 using namespace ur5e_bullet_sim;
@@ -85,21 +86,28 @@ TEST(Camera, AgreesWithTheBulletRayTestLoop) {
   const DepthImage stock = world->renderWithRayTest(k);
   const DepthImage fast = world->render(k, 2);
   const DepthImage single = world->render(k, 1);
-  size_t label_mismatch = 0, depth_off = 0, same = 0;
-  for (size_t i = 0; i < stock.depth.size(); ++i) {
-    EXPECT_EQ(fast.depth[i], single.depth[i]);  // thread count never changes the image
-    EXPECT_EQ(fast.label[i], single.label[i]);
-    if ((stock.depth[i] > 0) != (fast.depth[i] > 0) || stock.label[i] != fast.label[i]) {
-      ++label_mismatch;
-      continue;
-    }
-    ++same;
-    depth_off += std::abs(stock.depth[i] - fast.depth[i]) > 1e-3f;
-  }
-  // Bullet's GJK ray cast misses a few cylinder silhouette pixels (the bench reports them); the
-  // analytic camera's hits lie on the true surfaces (bench: fast_surface_err_m).
-  EXPECT_LE(label_mismatch, stock.depth.size() / 1000);
-  EXPECT_LE(depth_off, same / 1000);
+  EXPECT_EQ(fast.depth, single.depth);  // the thread count never changes the image
+  EXPECT_EQ(fast.label, single.label);
+  const ImageComparison c =
+      compareWithStock(stock, fast, world->primitives(), world->arm().cameraPose(world->joints()), k);
+  // Bullet's GJK ray cast misses or grazes a few cylinder silhouette pixels; every disagreement must
+  // be one of those (or a tie where two surfaces meet), never a surface the analytic camera missed.
+  EXPECT_EQ(c.unexplained, 0u);
+  EXPECT_LE(c.label_mismatch + c.depth_off, c.pixels / 1000);
+  EXPECT_LT(c.fast_surface_err, 1e-6);
+}
+
+TEST(Camera, ComparisonCatchesAWrongImage) {
+  const auto s = clutteredLargeScene();
+  auto world = makeWorld(s);
+  world->setJoints(lookFrom(inCabinet(s, -0.10, 0.0, 0.44), inCabinet(s, 0.40, 0.0, 0.10)));
+  const auto k = CameraIntrinsics::wristCamera(0.25);
+  const DepthImage truth = world->render(k);
+  DepthImage wrong = truth;
+  for (size_t i = 0; i < wrong.depth.size(); i += 97) wrong.depth[i] = 0.0f;  // missed surfaces
+  const ImageComparison c =
+      compareWithStock(truth, wrong, world->primitives(), world->arm().cameraPose(world->joints()), k);
+  EXPECT_EQ(c.unexplained, (wrong.depth.size() + 96) / 97);
 }
 
 TEST(Camera, SeesAHeldObjectWhereTheGripperTookIt) {
