@@ -29,8 +29,15 @@ add_library(viewpoint_selection_core ${CORE_SOURCES})
 target_link_libraries(viewpoint_selection_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES} Threads::Threads)
 
 # Benchmark (DESIGN.md §8): rosrun viewpoint_selection viewpoint_selection_bench
+# It (and test/test_sim_*.cpp) binds the sensing loops to the simulator and fusion cores; the core
+# library itself links neither.
+find_package(ur5e_bullet_sim REQUIRED)
+find_package(octomap_fusion REQUIRED)
+set(SIM_FUSION_INCLUDE_DIRS ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
+set(SIM_FUSION_LIBRARIES ${ur5e_bullet_sim_LIBRARIES} ${octomap_fusion_LIBRARIES})
 add_executable(viewpoint_selection_bench bench/viewpoint_selection_bench.cpp)
-target_link_libraries(viewpoint_selection_bench viewpoint_selection_core)
+target_include_directories(viewpoint_selection_bench PRIVATE ${SIM_FUSION_INCLUDE_DIRS})
+target_link_libraries(viewpoint_selection_bench viewpoint_selection_core ${SIM_FUSION_LIBRARIES})
 
 # The ROS shell: one server class, a nodelet and a node around it.
 add_library(viewpoint_selection_nodelet src/ros/viewpoint_selection_server.cpp src/ros/viewpoint_selection_nodelet.cpp)
@@ -53,7 +60,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(test_source ${TEST_SOURCES})
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(vs_${test_name} ${test_source})
-    target_link_libraries(vs_${test_name} gtest_main viewpoint_selection_core)
+    target_include_directories(vs_${test_name} PRIVATE ${SIM_FUSION_INCLUDE_DIRS})
+    target_link_libraries(vs_${test_name} gtest_main viewpoint_selection_core ${SIM_FUSION_LIBRARIES})
   endforeach()
 
   # rostests: the nodelet's service contract on its own.

@@ -18,7 +18,12 @@
   <depend>sensor_msgs</depend>
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
+  <!-- The benchmark and tests bind the sensing loops to the simulator and fusion cores. -->
+  <build_depend>ur5e_bullet_sim</build_depend>
+  <build_depend>octomap_fusion</build_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>ur5e_bullet_sim</test_depend>
+  <test_depend>octomap_fusion</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
