@@ -52,8 +52,8 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   pnh_.param("camera_threads", camera_threads_, 2);
   if (!(resolution_scale_ > 0.0 && resolution_scale_ <= 1.0))
     throw std::runtime_error("~resolution_scale must be in (0, 1] (got " + std::to_string(resolution_scale_) + ")");
-  if (!(joint_state_rate_ >= 1.0 && joint_state_rate_ <= 1000.0))
-    throw std::runtime_error("~joint_state_rate must be in [1, 1000] Hz (got " + std::to_string(joint_state_rate_) +
+  if (!(joint_state_rate_ >= 50.0 && joint_state_rate_ <= 1000.0))
+    throw std::runtime_error("~joint_state_rate must be in [50, 1000] Hz (got " + std::to_string(joint_state_rate_) +
                              ")");
   if (!(time_scale_ > 0.0 && time_scale_ <= 100.0))
     throw std::runtime_error("~time_scale must be in (0, 100] (got " + std::to_string(time_scale_) + ")");
