@@ -29,53 +29,60 @@ double pregraspDistance(const Eigen::Isometry3d& grasp_in_cabinet, double margin
   return std::max(0.0, (tip_x + margin) / approach.x());
 }
 
+bool graspReachable(const UR5eModel& model, const Cabinet& cabinet, const Eigen::Isometry3d& grasp_in_cabinet,
+                    const ReachabilityParams& params, ReachableGrasp* out) {
+  const std::vector<OrientedBox> walls = cabinetWallBoxes(cabinet);
+  const Eigen::Isometry3d cabinet_pose = cabinet.pose();
+  const Eigen::Isometry3d grasp_to_tool0 = model.tool0ToGrasp().inverse();
+  const Eigen::Vector3d approach = grasp_in_cabinet.linear().col(2);
+  const double back = pregraspDistance(grasp_in_cabinet, params.pregrasp_margin);
+  const double step = std::max(params.insertion_step, 1e-3);
+  const int steps = static_cast<int>(std::ceil(back / step));
+  auto tool0At = [&](double s) {
+    Eigen::Isometry3d g = grasp_in_cabinet;
+    g.translation() -= s * approach;
+    return cabinet_pose * g * grasp_to_tool0;
+  };
+  for (const JointVector& q_grasp : model.inverse(tool0At(0.0), model.homeConfiguration())) {
+    if (!armClearsBoxes(model, q_grasp, walls, params.wall_clearance)) continue;
+    // Follow this branch back out of the cabinet.
+    JointVector q = q_grasp;
+    bool ok = true;
+    for (int k = 1; k <= steps && ok; ++k) {
+      const auto solutions = model.inverse(tool0At(std::min(back, k * step)), q);
+      const JointVector* next = nearest(solutions, q);
+      ok = next && (*next - q).cwiseAbs().maxCoeff() <= params.max_joint_step &&
+           armClearsBoxes(model, *next, walls, params.wall_clearance);
+      if (ok) q = *next;
+    }
+    if (!ok) continue;
+    if (out) {
+      out->grasp.grasp_in_cabinet = grasp_in_cabinet;
+      out->pregrasp_in_cabinet = grasp_in_cabinet;
+      out->pregrasp_in_cabinet.translation() -= back * approach;
+      out->q_grasp = q_grasp;
+      out->q_pregrasp = q;
+    }
+    return true;
+  }
+  return false;
+}
+
 std::vector<ReachableGrasp> reachableSideGrasps(const UR5eModel& model, const Cabinet& cabinet,
                                                 const SceneObject& object, const ReachabilityParams& params,
                                                 bool first_only) {
   std::vector<ReachableGrasp> out;
-  const std::vector<OrientedBox> walls = cabinetWallBoxes(cabinet);
-  const Eigen::Isometry3d cabinet_pose = cabinet.pose();
-  const Eigen::Isometry3d grasp_to_tool0 = model.tool0ToGrasp().inverse();
-  const JointVector home = model.homeConfiguration();
-  const double step = std::max(params.insertion_step, 1e-3);
-
   for (const GraspCandidate& candidate : sampleSideGrasps(object, params.grasps)) {
     for (double roll : params.rolls) {
-      const Eigen::Isometry3d grasp =
-          candidate.grasp_in_cabinet * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
-      const Eigen::Vector3d approach = grasp.linear().col(2);
-      const double back = pregraspDistance(grasp, params.pregrasp_margin);
-      const int steps = static_cast<int>(std::ceil(back / step));
-      auto tool0At = [&](double s) {
-        Eigen::Isometry3d g = grasp;
-        g.translation() -= s * approach;
-        return cabinet_pose * g * grasp_to_tool0;
-      };
-      for (const JointVector& q_grasp : model.inverse(tool0At(0.0), home)) {
-        if (!armClearsBoxes(model, q_grasp, walls, params.wall_clearance)) continue;
-        // Follow this branch back out of the cabinet.
-        JointVector q = q_grasp;
-        bool ok = true;
-        for (int k = 1; k <= steps && ok; ++k) {
-          const auto solutions = model.inverse(tool0At(std::min(back, k * step)), q);
-          const JointVector* next = nearest(solutions, q);
-          ok = next && (*next - q).cwiseAbs().maxCoeff() <= params.max_joint_step &&
-               armClearsBoxes(model, *next, walls, params.wall_clearance);
-          if (ok) q = *next;
-        }
-        if (!ok) continue;
-        ReachableGrasp r;
-        r.grasp = candidate;
-        r.grasp.grasp_in_cabinet = grasp;
-        r.roll = roll;
-        r.pregrasp_in_cabinet = grasp;
-        r.pregrasp_in_cabinet.translation() -= back * approach;
-        r.q_grasp = q_grasp;
-        r.q_pregrasp = q;
-        out.push_back(r);
-        if (first_only) return out;
-        break;  // one branch per grasp is enough
-      }
+      const Eigen::Isometry3d grasp = candidate.grasp_in_cabinet * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
+      ReachableGrasp r;
+      if (!graspReachable(model, cabinet, grasp, params, &r)) continue;
+      const Eigen::Isometry3d frame = r.grasp.grasp_in_cabinet;
+      r.grasp = candidate;
+      r.grasp.grasp_in_cabinet = frame;
+      r.roll = roll;
+      out.push_back(r);
+      if (first_only) return out;
     }
   }
   return out;

@@ -33,6 +33,10 @@ struct ReachableGrasp {
 // Distance along the approach from the grasp back to the pre-grasp (fingertips outside the opening).
 double pregraspDistance(const Eigen::Isometry3d& grasp_in_cabinet, double margin);
 
+// One grasp (grasp frame in the cabinet frame): reachable as described above? Fills `out`.
+bool graspReachable(const UR5eModel& model, const Cabinet& cabinet, const Eigen::Isometry3d& grasp_in_cabinet,
+                    const ReachabilityParams& params, ReachableGrasp* out = nullptr);
+
 // The reachable side grasps of `object` standing in `cabinet`, in sampleSideGrasps order (each
 // candidate once per roll). With first_only the search stops at the first one.
 std::vector<ReachableGrasp> reachableSideGrasps(const UR5eModel& model, const Cabinet& cabinet,
