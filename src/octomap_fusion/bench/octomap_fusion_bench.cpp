@@ -7,9 +7,12 @@
 #include <chrono>
 #include <cstdio>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "octomap_fusion/cloud_filter.h"
+#include "octomap_fusion/fusion.h"
+#include "octomap_fusion/octree_export.h"
 #include "octomap_fusion/ray_inserter.h"
 #include "synthetic_camera.h"
 
@@ -146,6 +149,20 @@ int main() {
   for (uint32_t c = 0; c < g.size(); ++c)
     agree_discrete += octomapState(stock_discrete, g.centre(c)) == octomapState(stock, g.centre(c));
 
+  // The whole core step the node runs per cloud (filter, rays, objects), and the octree it publishes.
+  std::map<uint32_t, LabelInfo> table;
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    table[retrieval_core::Scene::labelOf(i)] = {scene.objects[i].name, scene.objects[i].cls};
+  size_t objects_found = 0, octree_bytes = 0;
+  const double t_fusion = medianSeconds(repeats, [&] {
+    Fusion fusion(scene.cabinet, FusionParams());
+    fusion.setLabelTable(table);
+    fusion.insert(cloud, sensor);
+    objects_found = fusion.map().objects.size();
+    map = fusion.map();
+  });
+  const double t_export = medianSeconds(repeats, [&] { octree_bytes = binaryData(*toOcTree(map)).size(); });
+
   // Map memory: one float log-odds and one state byte per cell, plus the inserter's scan stamps.
   const double memory_mb = (g.size() * (sizeof(float) + sizeof(uint8_t)) + inserter.memoryBytes()) / 1048576.0;
 
@@ -163,6 +180,9 @@ int main() {
     std::printf("%-46s %10.2f %12.0f %9.2f %10zu %10.5f %10.5f\n", row.name, 1e3 * row.seconds,
                 cloud.points.size() / row.seconds, t_stock / row.seconds, row.istats.cast, row.agreement,
                 row.agreement_observed);
+  std::printf("%-46s %10.2f %12.0f   (%zu of %zu objects reported)\n", "new map + Fusion::insert (filter, rays, objects)",
+              1e3 * t_fusion, cloud.points.size() / t_fusion, objects_found, scene.objects.size());
+  std::printf("%-46s %10.2f   (%zu bytes)\n", "octree export for /octomap_binary", 1e3 * t_export, octree_bytes);
   const char* names[3] = {"unobserved", "free", "occupied"};
   for (const Row& row : rows) {
     std::printf("\n%s: filter %.2f ms; %zu surface returns, %zu cropped, %zu blocked by walls\n", row.name,

@@ -108,6 +108,24 @@ TEST(PrimitiveFit, BoxFromPartialViewWithinOneCentimetre) {
   EXPECT_NEAR(swapped ? f.model.size.x() : f.model.size.y(), 0.06, 0.01);
 }
 
+TEST(PrimitiveFit, AFlatFaceIsABoxNotAHugeCylinder) {
+  // One long side face of a thin box (a straight line from above) and a strip of its top.
+  std::vector<Eigen::Vector3f> pts;
+  const float c = std::cos(0.8f), s = std::sin(0.8f);
+  for (int i = 0; i <= 90; ++i)
+    for (int k = 0; k <= 20; ++k) {
+      const float u = -0.09f + 0.002f * i;
+      pts.emplace_back(0.15f + c * u - s * 0.02f, -0.32f + s * u + c * 0.02f, 0.002f * k);  // the +y face
+      if (k < 4) pts.emplace_back(0.15f + c * u - s * (0.02f - 0.005f * k), -0.32f + s * u + c * (0.02f - 0.005f * k), 0.04f);
+    }
+  const PrimitiveFit cyl = fitCylinder(pts);
+  EXPECT_TRUE(!cyl.valid || cyl.model.radius() < 0.25);
+  const PrimitiveFit f = fitPrimitive(pts);
+  ASSERT_TRUE(f.valid);
+  EXPECT_EQ(f.model.shape, ShapeType::kBox);
+  EXPECT_LT(yawDiffModQuarter(f.model.pose.yaw, 0.8), 0.02);
+}
+
 TEST(PrimitiveFit, TooFewPointsIsInvalid) {
   EXPECT_FALSE(fitCylinder({{0.1f, 0.1f, 0.1f}}).valid);
   EXPECT_FALSE(fitBox({}).valid);

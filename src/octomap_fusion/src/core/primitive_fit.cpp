@@ -13,6 +13,7 @@ using retrieval_core::ShapeType;
 namespace {
 
 constexpr double kTopBand = 0.008;  // m below the highest point that still counts as the top face
+constexpr double kMaxRadius = 0.25;  // m; no object in a cabinet is wider: a larger circle is a straight face
 
 double topOf(const std::vector<Eigen::Vector3f>& pts) {
   double z = 0.0;
@@ -122,7 +123,16 @@ PrimitiveFit fitCylinder(const std::vector<Eigen::Vector3f>& pts) {
   f.model.shape = ShapeType::kCylinder;
   f.model.size = Eigen::Vector3d(2 * r, 2 * r, top);
   f.model.pose = {c.x(), c.y(), 0.0};
-  f.valid = r > 0.0 && top > 0.0;
+  // A flat face fits a huge circle with a tiny residual: a cylinder is no wider than the points
+  // spread (a quarter arc spreads r * sqrt(2)), and holds them all.
+  Eigen::Vector2d lo(1e9, 1e9), hi(-1e9, -1e9);
+  size_t outside = 0;
+  for (const auto& p : pts) {
+    const Eigen::Vector2d q(p.x(), p.y());
+    lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    outside += (q - c).norm() > r + 0.005;
+  }
+  f.valid = r > 0.0 && r <= kMaxRadius && r <= (hi - lo).norm() && outside <= pts.size() / 50 && top > 0.0;
   return f;
 }
 
