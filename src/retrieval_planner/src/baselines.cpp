@@ -9,6 +9,30 @@ namespace retrieval_planner {
 
 using Region = SearchProblem::Region;
 
+const std::vector<std::string>& plannerNames() {
+  static const std::vector<std::string> names{"or_mcts", "ss_mcts", "tsad", "wtl", "oracle"};
+  return names;
+}
+
+std::unique_ptr<RetrievalPlanner> makePlanner(const std::string& name, bool with_paths) {
+  MctsOptions mcts;
+  mcts.with_paths = with_paths;
+  if (name == "or_mcts") return makeOrMcts(mcts);
+  if (name == "ss_mcts") return makeSsMcts(mcts);
+  if (name == "tsad") return std::make_unique<Tsad>(mcts);
+  if (name == "wtl") {
+    Wtl::Options o;
+    o.with_paths = with_paths;
+    return std::make_unique<Wtl>(o);
+  }
+  if (name == "oracle") {
+    Oracle::Options o;
+    o.with_paths = with_paths;
+    return std::make_unique<Oracle>(o);
+  }
+  return nullptr;
+}
+
 std::unique_ptr<RetrievalPlanner> makeOrMcts(MctsOptions options) {
   options.inside_target_rule = true;
   return std::make_unique<OrMcts>(options, "or_mcts");
@@ -152,9 +176,24 @@ PlanResult Wtl::plan(const SearchProblem& problem, const Budget& budget, uint64_
 std::vector<Move> Oracle::actions(const SearchProblem& problem, const SearchState& s, size_t places_per_object,
                                   const Budget& budget) {
   std::vector<Move> out;
-  for (int c : problem.candidates(s))
-    for (int slot : problem.closestPlacements(s, c, places_per_object, Region::kAnywhere, {}, budget))
-      out.push_back(problem.move(s, c, slot));
+  std::vector<int> keep_clear;
+  const std::vector<int> cands = problem.candidates(s, &keep_clear);
+  for (int c : cands) {
+    std::vector<int> slots = problem.closestPlacements(s, c, places_per_object, Region::kOutsideTarget, keep_clear, budget);
+    for (int slot : problem.closestPlacements(s, c, places_per_object, Region::kOutsideTarget, {}, budget))
+      if (std::find(slots.begin(), slots.end(), slot) == slots.end()) slots.push_back(slot);
+    // And the closest ones inside V_target (a temporary stop can open another object's pick).
+    size_t inside = 0;
+    for (int slot : problem.slotsByDistance(c, s[c])) {
+      if (inside >= places_per_object || budget.stopRequested()) break;
+      if (!problem.placementFeasible(s, c, slot, Region::kAnywhere, keep_clear, false)) continue;
+      if (!problem.footprintInTarget(c, problem.move(s, c, slot).to)) continue;
+      if (!problem.placementFeasible(s, c, slot, Region::kAnywhere, keep_clear)) continue;
+      slots.push_back(slot);
+      ++inside;
+    }
+    for (int slot : slots) out.push_back(problem.move(s, c, slot));
+  }
   return out;
 }
 

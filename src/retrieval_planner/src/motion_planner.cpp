@@ -112,11 +112,11 @@ std::optional<Eigen::Isometry3d> MotionPlanner::seatGrasp(const Eigen::Isometry3
   return std::nullopt;
 }
 
-Eigen::Isometry3d MotionPlanner::preGrasp(const Eigen::Isometry3d& grasp) const {
+Eigen::Isometry3d MotionPlanner::preGrasp(const Eigen::Isometry3d& grasp, double extra) const {
   const Eigen::Vector3d approach = grasp.linear().col(2);
   // Back out along the approach until the TCP stands outside the opening (x < -pregrasp_outside).
   const double ax = std::max(approach.x(), 0.2);
-  const double back = (grasp.translation().x() + options_.pregrasp_outside) / ax;
+  const double back = (grasp.translation().x() + options_.pregrasp_outside + extra) / ax;
   Eigen::Isometry3d pre = grasp;
   pre.translation() -= approach * std::max(back, 0.0);
   return pre;
@@ -134,7 +134,9 @@ std::vector<JointVector> MotionPlanner::graspIK(const Eigen::Isometry3d& grasp_i
 
 std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3d& grasp, const HeldObject* held,
                                                           const JointVector& seed) const {
-  const Eigen::Isometry3d pre = preGrasp(grasp);
+  // Carrying, the object too must be out of the cabinet before the arm turns towards the next place.
+  const double extra = held ? held->model.footprintRadius() + 0.01 : 0.0;
+  const Eigen::Isometry3d pre = preGrasp(grasp, extra);
   const Eigen::Vector3d d = grasp.translation() - pre.translation();
   const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / options_.cartesian_step)));
   for (const JointVector& first : graspIK(pre, seed)) {

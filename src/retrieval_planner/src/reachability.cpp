@@ -46,7 +46,7 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
     m.reach = std::move(*line);
   } else {
     if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
-    const auto pre = planner.graspIK(planner.preGrasp(grasp), home);
+    const auto pre = planner.graspIK(planner.preGrasp(grasp, object.footprintRadius() + 0.01), home);
     if (pre.empty()) return std::nullopt;
     std::optional<JointPath> found;
     for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {

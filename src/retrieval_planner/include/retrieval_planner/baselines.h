@@ -5,6 +5,10 @@
 
 namespace retrieval_planner {
 
+// "or_mcts", "ss_mcts", "tsad", "wtl", "oracle" (nullptr for anything else); budgets come with plan().
+std::unique_ptr<RetrievalPlanner> makePlanner(const std::string& name, bool with_paths = true);
+const std::vector<std::string>& plannerNames();
+
 // SS-MCTS: OR-MCTS without placements inside V_target.
 std::unique_ptr<RetrievalPlanner> makeSsMcts(MctsOptions options = {});
 std::unique_ptr<RetrievalPlanner> makeOrMcts(MctsOptions options = {});
@@ -48,7 +52,7 @@ class Wtl : public RetrievalPlanner {
 class Oracle : public RetrievalPlanner {
  public:
   struct Options {
-    size_t places_per_object = 4;   // closest feasible places per object (inside or outside V_target)
+    size_t places_per_object = 3;   // closest feasible places per object, outside and inside V_target each
     int extra_depth = 2;            // search up to |O| + extra_depth moves
     size_t node_cap = 200000;
     bool with_paths = true;
@@ -58,8 +62,9 @@ class Oracle : public RetrievalPlanner {
   std::string name() const override { return "oracle"; }
   PlanResult plan(const SearchProblem& problem, const Budget& budget, uint64_t seed) override;
 
-  // The action set: every candidate object (dependency included) to each of its closest feasible
-  // places anywhere on the lattice (no pick kept clear: the oracle sees the whole sequence).
+  // The action set, a superset of OR-MCTS's: every candidate object (dependency included) to its
+  // closest feasible places outside V_target that keep the needed picks clear, its closest ones
+  // outside V_target regardless of picks, and its closest ones inside V_target.
   static std::vector<Move> actions(const SearchProblem& problem, const SearchState& s, size_t places_per_object,
                                    const Budget& budget);
 

@@ -34,7 +34,7 @@ struct CollisionWorldOptions {
   double object_cell_margin = 0.015;
   // The held object is checked lifted and shrunk by this much, so that sliding it out over the floor
   // it stood on is not a collision.
-  double held_clearance = 0.004;
+  double held_clearance = 0.002;
 };
 
 class CollisionWorld {

@@ -43,8 +43,8 @@ class MotionPlanner {
   // keeps the robot clear of the object itself; nullopt when none does.
   std::optional<Eigen::Isometry3d> seatGrasp(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,
                                              const JointVector& seed) const;
-  // The pre-grasp pose (cabinet frame) of a grasp.
-  Eigen::Isometry3d preGrasp(const Eigen::Isometry3d& grasp_in_cabinet) const;
+  // The pre-grasp pose (cabinet frame) of a grasp: the TCP pregrasp_outside + extra in front of the opening.
+  Eigen::Isometry3d preGrasp(const Eigen::Isometry3d& grasp_in_cabinet, double extra = 0.0) const;
   // IK solutions of a grasp-frame pose in the cabinet frame, nearest to `seed` first.
   std::vector<JointVector> graspIK(const Eigen::Isometry3d& grasp_in_cabinet, const JointVector& seed) const;
 

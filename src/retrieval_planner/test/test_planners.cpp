@@ -1,0 +1,173 @@
+// Known answers of OR-MCTS and the baselines on hand-built scenes, replayed in the simulator.
+#include <gtest/gtest.h>
+
+#include "hand_scenes.h"
+#include "retrieval_planner/baselines.h"
+#include "retrieval_planner/fas.h"
+
+using namespace retrieval_planner_test;
+
+namespace {
+
+PlanResult run(const std::string& planner, const Bundle& b, double budget = 10.0, uint64_t seed = 1) {
+  auto p = makePlanner(planner);
+  return p->plan(*b.problem, Budget(budget), seed);
+}
+
+}  // namespace
+
+TEST(Planners, FreeTargetGivesAnEmptyPlan) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", 0.30, 0.10, 0.034, 0.12, true));
+  s.objects.push_back(cylinder("far", 0.30, -0.30));
+  auto b = makeBundle(s);
+  for (const auto& name : plannerNames()) {
+    const PlanResult r = run(name, *b);
+    EXPECT_TRUE(r.success) << name << ": " << r.message;
+    EXPECT_EQ(r.objects_moved, 0u) << name;
+    EXPECT_EQ(r.distance, 0.0) << name;
+    EXPECT_EQ(replayInSimulator(s, r, *b->problem), "") << name;
+  }
+}
+
+TEST(Planners, OneBlockerMovesOnceToTheNearestFeasiblePlace) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", 0.38, 0.0, 0.034, 0.12, true));
+  s.objects.push_back(cylinder("a", 0.15, 0.0));
+  auto b = makeBundle(s);
+  std::vector<int> keep;
+  const auto& P = *b->problem;
+  P.candidates(P.initial(), &keep);
+  const auto nearest = P.closestPlacements(P.initial(), 1, 1, SearchProblem::Region::kOutsideTarget, keep, Budget());
+  ASSERT_EQ(nearest.size(), 1u);
+  for (const auto& name : plannerNames()) {
+    const PlanResult r = run(name, *b);
+    ASSERT_TRUE(r.success) << name << ": " << r.message;
+    ASSERT_EQ(r.objects_moved, 1u) << name;
+    EXPECT_EQ(r.moves[0].object, 1) << name;
+    if (name == "or_mcts" || name == "ss_mcts" || name == "wtl" || name == "oracle")
+      EXPECT_NEAR(r.distance, P.move(P.initial(), 1, nearest[0]).distance, name == "wtl" ? 0.1 : 1e-9) << name;
+    EXPECT_EQ(replayInSimulator(s, r, P), "") << name;
+  }
+}
+
+// A stands in the pick corridor of B but outside V_target; B blocks the target.
+TEST(Planners, ChainMovesTheBlockersBlockerFirst) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", 0.37, 0.0, 0.034, 0.12, true));
+  s.objects.push_back(cylinder("b", 0.23, 0.0));
+  auto base = makeBundle(s);
+  ASSERT_EQ(base->reach.blocking, std::vector<int>{1});
+  ASSERT_TRUE(base->reach.picks[0].has_value());
+  const VoxelSet& vb = base->reach.picks[0]->swept;
+  const VoxelSet& vt = base->reach.target.swept;
+  // The first spot (front to back) where a can meets V^B but not V_target, touches nothing, and
+  // can itself be picked freely.
+  std::unique_ptr<Bundle> b;
+  int tries = 0;
+  for (double x = 0.06; x < 0.2 && !b && tries < 25; x += 0.02)
+    for (double y = -0.3; y <= 0.3 && !b && tries < 25; y += 0.02) {
+      SceneObject a = cylinder("a", x, y, 0.03, 0.12);
+      const VoxelSet ac = base->map.objectCells(a);
+      if (!ac.intersects(vb) || ac.intersects(vt)) continue;
+      if (footprintsOverlap(a, s.objects[0], 0.01) || footprintsOverlap(a, s.objects[1], 0.01)) continue;
+      Scene with = s;
+      with.objects.push_back(a);
+      ++tries;
+      auto candidate = makeBundle(with);
+      if (candidate->reach.blocking == std::vector<int>{1} &&
+          candidate->problem->candidates(candidate->problem->initial()) == std::vector<int>{2}) {
+        s = with;
+        b = std::move(candidate);
+      }
+    }
+  ASSERT_TRUE(b) << "no spot for A found";
+  for (const std::string name : {"or_mcts", "ss_mcts", "tsad", "wtl", "oracle"}) {
+    const PlanResult r = run(name, *b);
+    ASSERT_TRUE(r.success) << name << ": " << r.message;
+    ASSERT_GE(r.moves.size(), 2u) << name;
+    EXPECT_EQ(r.moves.front().object, 2) << name << ": A first";
+    EXPECT_EQ(replayInSimulator(s, r, *b->problem), "") << name;
+  }
+}
+
+namespace {
+
+// Keeps the cells of `keep` (and the objects) as they are and turns every other free cell into
+// `fill`.
+WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep, CellState fill) {
+  WorldModel out = map;
+  for (uint32_t c = 0; c < out.grid().size(); ++c)
+    if (!keep[c] && out.state(c) == CellState::kFree) out.setState(c, fill);
+  return out;
+}
+
+std::vector<uint8_t> mask(const WorldModel& map, const std::vector<VoxelSet>& sets, int grow) {
+  const auto& g = map.grid();
+  std::vector<uint8_t> m(g.size(), 0);
+  for (const auto& s : sets)
+    for (uint32_t c : s.cells()) {
+      const Eigen::Vector3i ijk = g.cell(c);
+      for (int dk = -grow; dk <= grow; ++dk)
+        for (int dj = -grow; dj <= grow; ++dj)
+          for (int di = -grow; di <= grow; ++di) {
+            const Eigen::Vector3i n = ijk + Eigen::Vector3i(di, dj, dk);
+            if (g.inside(n)) m[g.linear(n)] = 1;
+          }
+    }
+  return m;
+}
+
+void keepBox(const WorldModel& map, std::vector<uint8_t>& m, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  for (uint32_t c = 0; c < map.grid().size(); ++c) {
+    const Eigen::Vector3d p = map.grid().centre(c);
+    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) m[c] = 1;
+  }
+}
+
+}  // namespace
+
+// The only free space is the swept volumes (known clutter elsewhere), plus two unobserved pockets:
+// a small one no object fits in and a large one by the opening. The search fails for lack of free
+// space and FAS ranks the large pocket first.
+TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", 0.38, 0.0, 0.034, 0.12, true));
+  s.objects.push_back(cylinder("a", 0.15, 0.0));
+  auto full = makeBundle(s);
+  ASSERT_TRUE(full->reach.ok && full->reach.picks[0].has_value());
+  auto keep = mask(full->map, {full->reach.target.swept, full->reach.picks[0]->swept}, 1);
+  WorldModel map = restrictFree(full->map, keep, CellState::kOccupied);
+  const auto& g = map.grid();
+  auto pocket = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    for (uint32_t c = 0; c < g.size(); ++c) {
+      const Eigen::Vector3d p = g.centre(c);
+      if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all() && !keep[c]) map.setState(c, CellState::kUnobserved);
+    }
+  };
+  pocket({0.30, -0.35, 0.0}, {0.36, -0.29, 0.06});  // small, deep on the right
+  pocket({0.0, 0.12, 0.0}, {0.22, 0.36, 0.40});     // large, by the opening on the left
+  auto b = makeBundle(map);
+  for (const std::string name : {"or_mcts", "ss_mcts", "tsad", "wtl"}) {
+    const PlanResult r = run(name, *b, 5.0);
+    EXPECT_FALSE(r.success) << name;
+    EXPECT_EQ(r.reason, FailureReason::kNoFreeSpace) << name << ": " << failureName(r.reason) << " " << r.message;
+  }
+  OrMcts mcts;
+  const PlanResult r = mcts.plan(*b->problem, Budget(5.0), 1);
+  ASSERT_FALSE(r.success);
+  ASSERT_FALSE(mcts.tree().empty());
+  const int node = mcts.mostPromising();
+  ASSERT_GE(node, 0);
+  const auto clusters = rankClusters(robot(), *b->problem, mcts.tree()[node].state, grasps(), FasOptions{}, Budget(20.0));
+  ASSERT_GE(clusters.size(), 2u);
+  EXPECT_GT(clusters[0].score, 0.0);
+  EXPECT_GT(clusters[0].centroid.y(), 0.1) << "the large pocket by the opening comes first";
+  EXPECT_EQ(clusters.back().score, 0.0);
+  // With that pocket observed free the search succeeds.
+  WorldModel opened = map;
+  for (uint32_t c : clusters[0].cells.cells()) opened.setState(c, CellState::kFree);
+  auto after = makeBundle(opened);
+  const PlanResult solved = run("or_mcts", *after);
+  EXPECT_TRUE(solved.success) << solved.message;
+}
