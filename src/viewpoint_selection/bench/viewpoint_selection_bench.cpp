@@ -1,5 +1,6 @@
 // viewpoint_selection_bench: scoring speed against OctoMap's castRay, and IAS / DIAS view counts
-// over generated scenes (fake ray-cast camera over the true map: see test/fake_sensing.h).
+// over generated scenes (retrieval_core::generateScene) through the simulator camera and the fusion
+// core (test/sim_fusion_sensing.h).
 //   viewpoint_selection_bench [--scenes N]
 // Ends with: RESULT speedup=<ratio> score_s=<seconds> ias_views_mean=<n> ias_views_max=<n> dias_views_mean=<n>
 #include <octomap/OcTree.h>
@@ -12,7 +13,8 @@
 #include <string>
 
 #include "../test/fake_sensing.h"
-#include "../test/test_scenes.h"
+#include "../test/sim_fusion_sensing.h"
+#include "retrieval_core/scene_generator.h"
 #include "viewpoint_selection/octree_conversion.h"
 #include "viewpoint_selection/sensing.h"
 
@@ -108,7 +110,7 @@ int main(int argc, char** argv) {
   SelectorParams params;  // 100 candidates, 64x36 rays, 2 threads
 
   // --- Scoring speed: the large cabinet 0.9 x 1.2 x 0.55 at 1 cm, a cluttered scene, two map states.
-  Scene scene = makeTestScene(7, true);
+  Scene scene = retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge);
   scene.cabinet.depth = 0.9;
   scene.cabinet.width = 1.2;
   FakeSensing fake(scene, model, 0.01);
@@ -117,7 +119,7 @@ int main(int argc, char** argv) {
               params.ray_cols, params.ray_rows, scene.cabinet.depth, scene.cabinet.width, scene.cabinet.height,
               fake.map().grid().size());
   std::printf("%-22s %10s %12s %12s %9s %10s\n", "map", "ours_ms", "ours_cpu1_ms", "octo_cpu_ms", "speedup", "gain_agree");
-  double worst_score_s = 0, speedup_min = 1e300;
+  double worst_score_s = 0, speedup_min = 1e300, speedup_partial = 0;
   for (int state = 0; state < 2; ++state) {
     if (state == 1) {  // after one view: free, occupied and unobserved cells all present
       const Selection s = selector.selectCoverage(fake.map(), fake.currentJoints());
@@ -152,31 +154,35 @@ int main(int argc, char** argv) {
                 1e3 * ours_s, 1e3 * ours1_s, 1e3 * stock_s, stock_s / ours1_s, agree);
     worst_score_s = std::max(worst_score_s, ours_s);
     speedup_min = std::min(speedup_min, stock_s / ours1_s);
+    if (state == 1) speedup_partial = stock_s / ours1_s;
   }
 
   // --- IAS and DIAS over generated scenes (alternately small and large cabinets).
   SensingParams sp;  // caps 10 views, DIAS goal 95 %, min gain 50 cells
   std::vector<double> ias_views, dias_views, dias_cov;
-  int ias_found = 0, dias_goal = 0, dias_gain = 0, dias_other = 0;
+  int ias_found = 0, dias_goal = 0, dias_gain = 0, dias_other = 0, collisions = 0;
   double t_ias = 0, t_dias = 0;
   for (int i = 0; i < scenes; ++i) {
-    const Scene sc = makeTestScene(1000 + i, i % 2 == 1);
+    const Scene sc = retrieval_core::generateScene(1000 + i, i % 2 ? retrieval_core::SceneSize::kLarge
+                                                                   : retrieval_core::SceneSize::kSmall);
     SelectorParams p = params;
     p.seed = 1000 + i;
     {
-      FakeSensing backend(sc, model, 0.01);
+      SimFusionSensing backend(sc, model, 0.01);
       ViewpointSelector sel(model, intrinsics, p);
       const double t = now();
       const SensingResult r = runIAS(sel, backend, sp);
+      collisions += backend.collisions();
       t_ias += now() - t;
       ias_found += r.reason == StopReason::kTargetDetected;
       ias_views.push_back(static_cast<double>(r.views.size()));
     }
     {
-      FakeSensing backend(sc, model, 0.01);
+      SimFusionSensing backend(sc, model, 0.01);
       ViewpointSelector sel(model, intrinsics, p);
       const double t = now();
       const SensingResult r = runDIAS(sel, backend, sp);
+      collisions += backend.collisions();
       t_dias += now() - t;
       dias_goal += r.reason == StopReason::kCoverageReached;
       dias_gain += r.reason == StopReason::kGainBelowMinimum;
@@ -186,13 +192,20 @@ int main(int argc, char** argv) {
     }
   }
   const Stats ias = stats(ias_views), dias = stats(dias_views), cov = stats(dias_cov);
-  std::printf("\n%d scenes (fake ray-cast camera, 1 cm map), cap %d views\n", scenes, sp.max_views);
+  std::printf("\n%d generated scenes (small/large alternating; simulator camera 320x180 + fusion, 1 cm map), cap %d views\n",
+              scenes, sp.max_views);
   std::printf("%-6s %8s %6s %5s %10s %s\n", "", "views", "sd", "max", "s/scene", "end");
   std::printf("%-6s %8.2f %6.2f %5.0f %10.3f target found in %d/%d\n", "IAS", ias.mean, ias.sd, ias.max, t_ias / scenes,
               ias_found, scenes);
-  std::printf("%-6s %8.2f %6.2f %5.0f %10.3f coverage %.3f +- %.3f (min %.3f is not shown); reasons: goal %d, gain %d, other %d\n",
-              "DIAS", dias.mean, dias.sd, dias.max, t_dias / scenes, cov.mean, cov.sd, 0.0, dias_goal, dias_gain, dias_other);
-  std::printf("RESULT speedup=%.1f score_s=%.4f ias_views_mean=%.2f ias_views_max=%.0f dias_views_mean=%.2f\n", speedup_min,
-              worst_score_s, ias.mean, ias.max, dias.mean);
+  double cov_min = 1.0;
+  for (double c : dias_cov) cov_min = std::min(cov_min, c);
+  std::printf("%-6s %8.2f %6.2f %5.0f %10.3f final coverage %.3f +- %.3f (min %.3f); ended by: goal %d, gain %d, other %d\n",
+              "DIAS", dias.mean, dias.sd, dias.max, t_dias / scenes, cov.mean, cov.sd, cov_min, dias_goal, dias_gain, dias_other);
+  std::printf("views refused by the simulator as colliding: %d\n", collisions);
+  // speedup and score_s are the worse of the two map states (the fresh map is OctoMap's best case:
+  // an empty tree answers every lookup at the root).
+  std::printf("RESULT speedup=%.1f score_s=%.4f ias_views_mean=%.2f ias_views_max=%.0f dias_views_mean=%.2f "
+              "speedup_partial_map=%.1f ias_views_sd=%.2f ias_found=%d dias_coverage_mean=%.3f\n",
+              speedup_min, worst_score_s, ias.mean, ias.max, dias.mean, speedup_partial, ias.sd, ias_found, cov.mean);
   return 0;
 }

@@ -147,6 +147,7 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
     // pose: one byte array per step (cache friendlier than a separate visited set).
     std::vector<uint8_t> local = pad.code;
     std::vector<uint32_t> counted;
+    counted.reserve(map.grid().size());
     for (size_t i = w; i < cameras.size(); i += workers) {
       const Eigen::Vector3d o = cameras[i].translation();
       const Eigen::Matrix3d R = cameras[i].linear();
