@@ -254,7 +254,7 @@ const std::vector<ObjectClass>& generatorObjectClasses() {
 
 ReachabilityParams blockingCheckParams() {
   ReachabilityParams p;
-  p.grasps.yaw_steps = 17;
+  p.grasps.yaw_steps = 33;
   p.grasps.tilt_steps = 7;
   p.grasps.height_fractions = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
   return p;
