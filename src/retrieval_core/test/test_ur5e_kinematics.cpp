@@ -83,6 +83,16 @@ TEST(UR5eKinematics, SeedSelectsRepresentativeInsideLimits) {
   }
 }
 
+TEST(UR5eKinematics, WristSingularityStillSolved) {
+  UR5eModel model;
+  JointVector q;
+  q << 0.3, -1.2, 1.0, -0.5, 0.0, 0.7;  // q5 = 0: wrist 1 and wrist 3 axes aligned
+  const Eigen::Isometry3d pose = model.forward(q);
+  const auto solutions = model.inverse(pose, q);
+  ASSERT_FALSE(solutions.empty());
+  for (const JointVector& s : solutions) EXPECT_LT(poseError(model.forward(s), pose), 1e-9);
+}
+
 TEST(UR5eKinematics, UnreachableAndBadPosesGiveNoSolutions) {
   UR5eModel model;
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
