@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <functional>
 #include <map>
+#include <string>
 #include <vector>
 
 #include "octomap_fusion/cloud_filter.h"
@@ -18,6 +19,7 @@
 
 #ifdef OCTOMAP_FUSION_HAVE_SIM
 #include "ur5e_bullet_sim/floating_arm.h"
+#include "ur5e_bullet_sim/example_scenes.h"
 #include "ur5e_bullet_sim/sim_world.h"
 #endif
 
@@ -54,10 +56,18 @@ CellState octomapState(const octomap::OcTree& tree, const Eigen::Vector3d& c) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  // `--scene cluttered`: the simulator's 9-object large scene (0.8 x 1.1 m) instead, to check that the
+  // agreement holds elsewhere (memory_mb is then for that cabinet).
+  const bool cluttered = argc > 2 && std::string(argv[1]) == "--scene" && std::string(argv[2]) == "cluttered";
   const double res = 0.01;
   const int repeats = 7;
-  const retrieval_core::Scene scene = octomap_fusion_test::benchScene(true);
+  retrieval_core::Scene scene = octomap_fusion_test::benchScene(true);
+#ifdef OCTOMAP_FUSION_HAVE_SIM
+  if (cluttered) scene = ur5e_bullet_sim::clutteredLargeScene();
+#else
+  if (cluttered) std::printf("no simulator built: using the bench scene\n");
+#endif
   // Sensor in front of the opening, about 0.45 m from the nearest objects.
   const Eigen::Isometry3d view = octomap_fusion_test::lookAt({-0.12, 0.0, 0.32}, {0.40, 0.0, 0.08});
   retrieval_core::LabelledCloud cloud;
