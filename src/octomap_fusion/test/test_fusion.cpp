@@ -102,6 +102,20 @@ TEST(Fusion, PickAndPlaceLeavesNoGhost) {
   EXPECT_EQ(seen, 1u);
 }
 
+TEST(Fusion, AHeldObjectSeenInTheGripperLeavesNoCells) {
+  Scene s = scene();
+  Fusion f = fused(s);
+  ASSERT_TRUE(f.insert(octomap_fusion_test::render(s, kFront), kFront).accepted);
+  ASSERT_TRUE(f.objectPicked(1));
+  // The camera sees the can where it is being carried.
+  s.objects[0].pose = {0.15, 0.25, 0.0};
+  ASSERT_TRUE(f.insert(octomap_fusion_test::render(s, kFront), kFront).accepted);
+  EXPECT_EQ(occupiedIn(f, s.objects[0]), 0u);
+  for (const auto& e : f.map().objects) EXPECT_NE(e.label, 1);
+  ASSERT_TRUE(f.objectPlaced(1, s.objects[0].pose));
+  EXPECT_GT(occupiedIn(f, s.objects[0]), 10u);
+}
+
 TEST(Fusion, RearrangementRefusesBadRequests) {
   const Scene s = scene();
   Fusion f = fused(s);

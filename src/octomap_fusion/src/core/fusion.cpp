@@ -70,7 +70,12 @@ InsertReport Fusion::insert(const retrieval_core::LabelledCloud& cloud, const Ei
     r.error = "empty cloud";
     return r;
   }
-  const FilteredCloud rays = filterCloud(cloud, sensor_in_cabinet, map_.cabinet(), params_.filter, &r.filter);
+  FilteredCloud rays = filterCloud(cloud, sensor_in_cabinet, map_.cabinet(), params_.filter, &r.filter);
+  // An object in the gripper is seen where it is carried: its returns clear the space in front of
+  // it but mark nothing occupied, or the carrying path would leave ghosts.
+  if (rays.has_labels)
+    for (size_t i = 0; i < rays.ends.size(); ++i)
+      if (rays.hit[i] && rays.labels[i] != 0 && tracker_.held(static_cast<int>(rays.labels[i]))) rays.hit[i] = 0;
   if (rays.ends.empty()) {
     r.error = "no usable point (all non-finite, out of range or away from the cabinet)";
     return r;
