@@ -22,6 +22,7 @@
   <build_depend>ur5e_bullet_sim</build_depend>
   <build_depend>octomap_fusion</build_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>actionlib</test_depend>
   <test_depend>ur5e_bullet_sim</test_depend>
   <test_depend>octomap_fusion</test_depend>
   <export>
