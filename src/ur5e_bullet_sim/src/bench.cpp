@@ -12,10 +12,7 @@
 #include "ur5e_bullet_sim/floating_arm.h"
 #include "ur5e_bullet_sim/image_comparison.h"
 #include "ur5e_bullet_sim/sim_world.h"
-#if __has_include("retrieval_core/scene_generator.h")
 #include "retrieval_core/scene_generator.h"
-#define HAVE_SCENE_GENERATOR 1
-#endif
 
 using namespace ur5e_bullet_sim;
 
@@ -33,13 +30,7 @@ double medianSeconds(int runs, const std::function<void()>& f) {
   return t[t.size() / 2];
 }
 
-retrieval_core::Scene benchScene() {
-#ifdef HAVE_SCENE_GENERATOR
-  return retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge);
-#else
-  return clutteredLargeScene();
-#endif
-}
+retrieval_core::Scene benchScene() { return retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge); }
 
 }  // namespace
 

@@ -9,10 +9,7 @@
 
 #include "retrieval_core/scene_file.h"
 #include "ur5e_bullet_sim/ros_conversions.h"
-#if __has_include("retrieval_core/scene_generator.h")
 #include "retrieval_core/scene_generator.h"
-#define UR5E_BULLET_SIM_HAVE_GENERATOR 1
-#endif
 
 namespace ur5e_bullet_sim {
 
@@ -23,17 +20,11 @@ namespace {
 
 const char* kOpticalFrame = "camera_depth_optical_frame";
 
-// Throws SceneError (generator missing or size unknown) like a broken scene file does.
+// Throws SceneError for an unknown size, as a broken scene file does.
 Scene generate(uint64_t seed, const std::string& size) {
-#ifdef UR5E_BULLET_SIM_HAVE_GENERATOR
   if (size == "small") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall);
   if (size == "large") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge);
   throw retrieval_core::SceneError("size: must be 'small' or 'large' (got '" + size + "')");
-#else
-  (void)seed;
-  (void)size;
-  throw retrieval_core::SceneError("this build has no scene generator (retrieval_core/scene_generator.h)");
-#endif
 }
 
 }  // namespace
