@@ -38,6 +38,7 @@ OctomapFusionServer::OctomapFusionServer(ros::NodeHandle nh, ros::NodeHandle pri
   coverage_srv_ = pnh_.advertiseService("coverage", &OctomapFusionServer::coverageService, this);
   picked_srv_ = pnh_.advertiseService("object_picked", &OctomapFusionServer::pickedService, this);
   placed_srv_ = pnh_.advertiseService("object_placed", &OctomapFusionServer::placedService, this);
+  target_srv_ = pnh_.advertiseService("set_target", &OctomapFusionServer::targetService, this);
   if (marker_rate_ > 0.0)
     marker_timer_ = nh_.createTimer(ros::Duration(1.0 / marker_rate_), &OctomapFusionServer::markerTimer, this);
   publishStats();
@@ -278,6 +279,19 @@ bool OctomapFusionServer::placedService(retrieval_msgs::ObjectPlaced::Request& r
   }
   res.success = fusion_->objectPlaced(static_cast<int>(req.label), {req.pose.x, req.pose.y, req.pose.theta}, &res.message);
   if (res.success) publishAll(ros::Time::now());
+  return true;
+}
+
+bool OctomapFusionServer::targetService(retrieval_msgs::SetFusionTarget::Request& req,
+                                        retrieval_msgs::SetFusionTarget::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  target_ = req.name_or_class;
+  res.success = true;
+  res.message = target_.empty() ? "no target" : "target '" + target_ + "'";
+  if (fusion_) {
+    fusion_->setTarget(target_);
+    publishAll(ros::Time::now());
+  }
   return true;
 }
 

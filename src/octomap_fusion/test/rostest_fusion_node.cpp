@@ -20,6 +20,7 @@
 #include "retrieval_msgs/ObjectPlaced.h"
 #include "retrieval_msgs/Octomap.h"
 #include "retrieval_msgs/RegionCoverage.h"
+#include "retrieval_msgs/SetFusionTarget.h"
 #include "synthetic_camera.h"
 
 using sensor_msgs::PointField;
@@ -159,6 +160,26 @@ TEST(FusionNode, AGoodCloudMakesAMapAndObjects) {
     EXPECT_EQ(o.object_class, truth.cls);
     EXPECT_LT(std::hypot(o.pose.position.x - truth.pose.x, o.pose.position.y - truth.pose.y), 0.02) << truth.name;
   }
+}
+
+TEST(FusionNode, TheTargetIsFlaggedOnceEnoughOfItIsSeen) {
+  g->setUp();
+  retrieval_msgs::SetFusionTarget t;
+  t.request.name_or_class = "soup_can";  // the bench scene's two cans, well in view
+  ASSERT_TRUE(ros::service::call(kNode + "set_target", t));
+  EXPECT_TRUE(t.response.success);
+  ASSERT_TRUE(g->waitFor([&] {
+    size_t flagged = 0;
+    for (const auto& o : g->objects->objects) flagged += o.is_target && o.object_class == "soup_can";
+    return flagged == 2;
+  }, 10.0));
+  t.request.name_or_class = "";
+  ASSERT_TRUE(ros::service::call(kNode + "set_target", t));
+  ASSERT_TRUE(g->waitFor([&] {
+    for (const auto& o : g->objects->objects)
+      if (o.is_target) return false;
+    return true;
+  }, 10.0));
 }
 
 TEST(FusionNode, SizeMismatchIsRefused) {

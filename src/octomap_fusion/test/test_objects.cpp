@@ -153,6 +153,11 @@ TEST(ObjectTracker, LabelTableGivesClassAndTargetNeedsEnoughSeen) {
   const auto few = picky.estimates();
   ASSERT_EQ(few.size(), 1u);  // the target is held back until enough of it is seen
   EXPECT_EQ(few[0].label, 1);
+  t.setTarget("soup_can");  // changing the target re-flags what is known
+  const auto now = t.estimates();
+  ASSERT_EQ(now.size(), 2u);
+  EXPECT_TRUE(now[0].model.target);
+  EXPECT_FALSE(now[1].model.target);
 }
 
 TEST(ObjectTracker, AccumulatesViewsWithoutPilingUpRepeats) {

@@ -47,7 +47,7 @@ class Fusion {
   void reset();  // everything unobserved, no objects
   void setLabelTable(const std::map<uint32_t, LabelInfo>& table) { tracker_.setLabelTable(table); refreshObjects(); }
   void setClassShapes(const std::map<std::string, retrieval_core::ShapeType>& shapes) { tracker_.setClassShapes(shapes); }
-  void setTarget(const std::string& name_or_class) { tracker_.setTarget(name_or_class); }
+  void setTarget(const std::string& name_or_class) { tracker_.setTarget(name_or_class); refreshObjects(); }
 
   const retrieval_core::WorldModel& map() const { return map_; }
   const ObjectTracker& tracker() const { return tracker_; }

@@ -37,7 +37,7 @@ class ObjectTracker {
   // Object classes whose shape is known (e.g. soup_can -> cylinder); others are fitted both ways.
   void setClassShapes(const std::map<std::string, retrieval_core::ShapeType>& shapes) { shapes_ = shapes; }
   // The object sought, by name or class from the label table ("" = none).
-  void setTarget(const std::string& name_or_class) { target_ = name_or_class; }
+  void setTarget(const std::string& name_or_class);
 
   // Adds one scan's obstacle returns and refits the objects it touched.
   void update(const FilteredCloud& cloud);

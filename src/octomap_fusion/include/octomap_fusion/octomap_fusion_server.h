@@ -22,6 +22,7 @@
 #include "retrieval_msgs/ObjectPicked.h"
 #include "retrieval_msgs/ObjectPlaced.h"
 #include "retrieval_msgs/RegionCoverage.h"
+#include "retrieval_msgs/SetFusionTarget.h"
 
 namespace octomap_fusion {
 
@@ -40,6 +41,7 @@ class OctomapFusionServer {
   bool coverageService(retrieval_msgs::RegionCoverage::Request& req, retrieval_msgs::RegionCoverage::Response& res);
   bool pickedService(retrieval_msgs::ObjectPicked::Request& req, retrieval_msgs::ObjectPicked::Response& res);
   bool placedService(retrieval_msgs::ObjectPlaced::Request& req, retrieval_msgs::ObjectPlaced::Response& res);
+  bool targetService(retrieval_msgs::SetFusionTarget::Request& req, retrieval_msgs::SetFusionTarget::Response& res);
   void markerTimer(const ros::TimerEvent& event);
 
   // Counts a refused cloud under `counter` and warns (throttled); the map is not touched.
@@ -69,7 +71,7 @@ class OctomapFusionServer {
   std::unique_ptr<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>> tf_filter_;
   ros::Subscriber cabinet_sub_, label_sub_;
   ros::Publisher octomap_pub_, objects_pub_, markers_pub_, stats_pub_;
-  ros::ServiceServer reset_srv_, coverage_srv_, picked_srv_, placed_srv_;
+  ros::ServiceServer reset_srv_, coverage_srv_, picked_srv_, placed_srv_, target_srv_;
   ros::Timer marker_timer_;
 };
 

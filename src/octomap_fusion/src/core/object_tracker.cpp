@@ -31,6 +31,11 @@ void ObjectTracker::refit(Track& t) {
   e.seen_fraction = seenFraction(e.model, t.points);
 }
 
+void ObjectTracker::setTarget(const std::string& name_or_class) {
+  target_ = name_or_class;
+  for (auto& [label, t] : tracks_) t.estimate.model.target = isTarget(t.estimate);
+}
+
 bool ObjectTracker::isTarget(const ObjectEstimate& e) const {
   return !target_.empty() && (e.model.name == target_ || e.model.cls == target_);
 }
