@@ -160,6 +160,16 @@ TEST(ObjectTracker, LabelTableGivesClassAndTargetNeedsEnoughSeen) {
   EXPECT_FALSE(now[1].model.target);
 }
 
+TEST(ObjectTracker, ALateLabelTableRenamesKnownObjects) {
+  const Scene s = twoObjects();
+  ObjectTracker t;
+  t.update(view(s));
+  EXPECT_EQ(t.find(2)->model.cls, "unknown");
+  t.setLabelTable({{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}});
+  EXPECT_EQ(t.find(2)->model.cls, "cracker_box");
+  EXPECT_EQ(t.find(2)->model.name, "crackers");
+}
+
 TEST(ObjectTracker, AccumulatesViewsWithoutPilingUpRepeats) {
   const Scene s = twoObjects();
   ObjectTracker t;
@@ -182,5 +192,8 @@ TEST(ObjectTracker, ClustersWithoutLabelsJoinTheirTracks) {
   t.update(view(s, false));
   const auto est = t.estimates();
   ASSERT_EQ(est.size(), 2u);  // the second view joined the same two tracks
-  for (const auto& e : est) EXPECT_EQ(e.model.cls, "unknown");
+  for (const auto& e : est) {
+    EXPECT_EQ(e.model.cls, "unknown");
+    EXPECT_GE(e.label, ObjectTracker::kFirstClusterLabel);  // never mistaken for a camera label
+  }
 }

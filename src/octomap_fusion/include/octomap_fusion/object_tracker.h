@@ -33,7 +33,8 @@ class ObjectTracker {
  public:
   explicit ObjectTracker(const TrackerParams& params = {}) : params_(params) {}
 
-  void setLabelTable(const std::map<uint32_t, LabelInfo>& table) { table_ = table; }
+  // Also renames the objects already tracked by label.
+  void setLabelTable(const std::map<uint32_t, LabelInfo>& table);
   // Object classes whose shape is known (e.g. soup_can -> cylinder); others are fitted both ways.
   void setClassShapes(const std::map<std::string, retrieval_core::ShapeType>& shapes) { shapes_ = shapes; }
   // The object sought, by name or class from the label table ("" = none).
@@ -53,7 +54,10 @@ class ObjectTracker {
   bool placed(int label, const retrieval_core::Pose2D& pose);
   bool held(int label) const;
 
-  void clear() { tracks_.clear(); next_cluster_label_ = 1; }
+  void clear() { tracks_.clear(); next_cluster_label_ = kFirstClusterLabel; }
+
+  // Objects found by clustering get labels from here on, clear of any camera label.
+  static constexpr int kFirstClusterLabel = 1000000;
 
  private:
   struct Track {
@@ -61,7 +65,9 @@ class ObjectTracker {
     Points points;
     std::unordered_set<uint64_t> lattice;  // occupied point lattice cells
     bool held = false;
+    bool from_label = false;  // segmented by the camera's label (else by clustering)
   };
+  void name(Track& track) const;
   void addPoints(Track& track, const Points& pts);
   void refit(Track& track);
   bool isTarget(const retrieval_core::ObjectEstimate& e) const;
@@ -71,7 +77,7 @@ class ObjectTracker {
   std::map<std::string, retrieval_core::ShapeType> shapes_;
   std::string target_;
   std::map<int, Track> tracks_;
-  int next_cluster_label_ = 1;
+  int next_cluster_label_ = kFirstClusterLabel;
 };
 
 }  // namespace octomap_fusion

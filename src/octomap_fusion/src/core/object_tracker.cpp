@@ -31,6 +31,20 @@ void ObjectTracker::refit(Track& t) {
   e.seen_fraction = seenFraction(e.model, t.points);
 }
 
+void ObjectTracker::name(Track& t) const {
+  ObjectEstimate& e = t.estimate;
+  const auto row = table_.find(static_cast<uint32_t>(e.label));
+  e.model.name = row != table_.end() ? row->second.name : "object_" + std::to_string(e.label);
+  e.model.cls = row != table_.end() ? row->second.cls : "unknown";
+  e.model.target = isTarget(e);
+}
+
+void ObjectTracker::setLabelTable(const std::map<uint32_t, LabelInfo>& table) {
+  table_ = table;
+  for (auto& [label, t] : tracks_)
+    if (t.from_label) name(t);
+}
+
 void ObjectTracker::setTarget(const std::string& name_or_class) {
   target_ = name_or_class;
   for (auto& [label, t] : tracks_) t.estimate.model.target = isTarget(t.estimate);
@@ -45,12 +59,9 @@ void ObjectTracker::update(const FilteredCloud& cloud) {
     for (const auto& [label, pts] : segmentByLabel(cloud)) {
       Track& t = tracks_[static_cast<int>(label)];
       if (t.held) continue;  // an object in the gripper is not part of the scene
-      ObjectEstimate& e = t.estimate;
-      e.label = static_cast<int>(label);
-      const auto row = table_.find(label);
-      e.model.name = row != table_.end() ? row->second.name : "object_" + std::to_string(label);
-      e.model.cls = row != table_.end() ? row->second.cls : "unknown";
-      e.model.target = isTarget(e);
+      t.estimate.label = static_cast<int>(label);
+      t.from_label = true;
+      name(t);
       addPoints(t, pts);
       refit(t);
     }
