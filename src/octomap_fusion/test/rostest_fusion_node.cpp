@@ -296,6 +296,20 @@ TEST(FusionNode, ResetClearsTheMap) {
   EXPECT_TRUE(g->waitFor([&] { return g->objects && g->objects->objects.empty(); }, 10.0));
 }
 
+TEST(FusionNode, ACloudWithoutLabelsIsClustered) {
+  g->setUp();
+  sensor_msgs::PointCloud2 c = g->goodCloud();
+  c.fields.pop_back();  // no label field (its bytes stay as padding)
+  const uint64_t inserted = g->stats->clouds_inserted;
+  g->cloud_pub.publish(c);
+  ASSERT_TRUE(g->waitFor([&] { return g->stats->clouds_inserted > inserted && !g->objects->objects.empty(); }, 10.0));
+  for (const auto& o : g->objects->objects) {
+    EXPECT_GE(o.label, 1000000u);
+    EXPECT_EQ(o.object_class, "unknown");
+  }
+  EXPECT_GE(g->objects->objects.size(), 4u);
+}
+
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "fusion_node_test");
