@@ -49,13 +49,18 @@ TEST(PipelineWithSimulator, ASelectedRegionViewRaisesTheRegionsCoverage) {
   ASSERT_TRUE(ros::service::waitForService("/viewpoint_selection/select_viewpoint", ros::Duration(60.0)));
   ASSERT_TRUE(waitFor([&] { return stats && cabinet; }, 30.0));
 
+  // A capture can be refused by fusion while tf is still filling its buffer at start-up: retry.
   const auto capture = [&] {
-    const uint64_t inserted = stats->clouds_inserted;
-    const ros::Time before = map_stamp;
-    retrieval_msgs::Capture cap;
-    ASSERT_TRUE(ros::service::call("/sim/capture", cap));
-    ASSERT_TRUE(cap.response.success) << cap.response.message;
-    ASSERT_TRUE(waitFor([&] { return stats->clouds_inserted > inserted && map_stamp > before; }, 30.0));
+    bool fused = false;
+    for (int attempt = 0; attempt < 5 && !fused; ++attempt) {
+      const uint64_t inserted = stats->clouds_inserted;
+      const ros::Time before = map_stamp;
+      retrieval_msgs::Capture cap;
+      ASSERT_TRUE(ros::service::call("/sim/capture", cap));
+      ASSERT_TRUE(cap.response.success) << cap.response.message;
+      fused = waitFor([&] { return stats->clouds_inserted > inserted && map_stamp > before; }, 10.0);
+    }
+    ASSERT_TRUE(fused) << "no capture was fused";
     ros::WallDuration(0.5).sleep();  // the nodelet's subscriber gets the same map
   };
   // The back half of the cabinet, low: where the first view from home sees least.
