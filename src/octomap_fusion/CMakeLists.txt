@@ -14,6 +14,7 @@ find_package(catkin REQUIRED COMPONENTS
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters search kdtree segmentation)
+find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -30,7 +31,7 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(octomap_fusion_core ${CORE_SOURCES})
 target_include_directories(octomap_fusion_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(octomap_fusion_core PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(octomap_fusion_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES})
+target_link_libraries(octomap_fusion_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES} Threads::Threads)
 
 # ROS shell: one server class, used by the node and by the nodelet.
 add_library(octomap_fusion_server src/octomap_fusion_server.cpp src/cloud_conversion.cpp src/marker_builder.cpp)

@@ -122,11 +122,13 @@ int main(int argc, char** argv) {
   };
   FilterParams exact_surfaces;  // a return on a wall plane counts in the cell it falls in, as octomap does
   exact_surfaces.surface_tolerance = 0.0;
-  InsertParams every_ray, half_cell;
+  InsertParams every_ray, half_cell, two_threads;
+  two_threads.threads = 2;
   every_ray.dedupe_subdivision = 0;
   half_cell.dedupe_subdivision = 2;
   std::vector<Row> rows = {{"fusion, node defaults", FilterParams(), InsertParams()},
                            {"fusion, octomap surface semantics", exact_surfaces, InsertParams()},
+                           {"fusion, octomap surface semantics, 2 threads", exact_surfaces, two_threads},
                            {"fusion, octomap semantics, every ray", exact_surfaces, every_ray},
                            {"fusion, octomap semantics, 1 ray per 1/2 cell", exact_surfaces, half_cell}};
   WorldModel map(scene.cabinet, res, params);

@@ -15,6 +15,7 @@ filter:
   surface_tolerance: 0.004  # m; returns this close to the walls/floor are the cabinet itself
 insert:
   dedupe_subdivision: 1     # one ray per end cell (0 = every ray; 2 = per half cell)
+  threads: 1                # ray traversal threads (same map for any count)
 objects:
   target: ""                # name or class of the object sought
   target_seen_fraction: 0.3

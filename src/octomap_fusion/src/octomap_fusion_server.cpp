@@ -59,6 +59,7 @@ void OctomapFusionServer::readParameters() {
   pnh_.param("filter/voxel_leaf", p.filter.voxel_leaf, 0.0);
   pnh_.param("filter/surface_tolerance", p.filter.surface_tolerance, 0.004);
   pnh_.param("insert/dedupe_subdivision", p.insert.dedupe_subdivision, 1);
+  pnh_.param("insert/threads", p.insert.threads, 1);
   pnh_.param("objects/target_seen_fraction", p.tracker.target_seen_fraction, 0.3);
   pnh_.param("objects/min_points", p.tracker.min_points, 30);
   pnh_.param("objects/point_lattice", p.tracker.point_lattice, 0.002);

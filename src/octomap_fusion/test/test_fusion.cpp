@@ -194,6 +194,9 @@ TEST(Fusion, NonsenseParametersAreRefusedWithAReason) {
   p.occupancy.clamping_thres_min = 0.99;
   EXPECT_NE(validate(p).find("sensor_model/min"), std::string::npos);
   p = {};
+  p.insert.threads = 0;
+  EXPECT_NE(validate(p).find("threads"), std::string::npos);
+  p = {};
   p.tracker.target_seen_fraction = 1.5;
   EXPECT_NE(validate(p).find("target_seen_fraction"), std::string::npos);
   p = {};

@@ -140,6 +140,26 @@ TEST(RayInserter, AgreesCellForCellWithOctomapWhenEveryRayIsCast) {
   EXPECT_EQ(differ, 0u);
 }
 
+TEST(RayInserter, ThreadCountDoesNotChangeTheMap) {
+  const retrieval_core::Scene scene = octomap_fusion_test::benchScene(false);
+  const Eigen::Isometry3d sensor = octomap_fusion_test::lookAt({-0.1, 0.05, 0.28}, {0.35, 0.0, 0.05});
+  const FilteredCloud f = filterCloud(octomap_fusion_test::render(scene, sensor), sensor, scene.cabinet, {});
+  std::vector<std::vector<float>> maps;
+  for (int threads : {1, 2, 3}) {
+    WorldModel map(scene.cabinet, 0.01);
+    RayInserter ins;
+    InsertParams p;
+    p.threads = threads;
+    p.dedupe_subdivision = 0;
+    for (int scan = 0; scan < 2; ++scan) ins.insert(f, map, p);
+    std::vector<float> l(map.grid().size());
+    for (uint32_t c = 0; c < map.grid().size(); ++c) l[c] = std::isnan(map.logOdds(c)) ? -99.f : map.logOdds(c);
+    maps.push_back(l);
+  }
+  EXPECT_TRUE(maps[0] == maps[1]);
+  EXPECT_TRUE(maps[0] == maps[2]);
+}
+
 TEST(Coverage, FullySeenAndUnseenRegions) {
   WorldModel map(smallCabinet(), 0.01);
   RayInserter ins;

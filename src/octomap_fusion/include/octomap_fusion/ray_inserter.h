@@ -20,6 +20,9 @@ struct InsertParams {
   // rays into one small cell from one origin form a thin cone that passes nearly the same cells, so
   // this changes few cells and saves most of the traversal.
   int dedupe_subdivision = 1;
+  // Rays are traversed by this many threads, each with its own stamps and miss list, merged in
+  // thread order: the result is the same set of cells for any thread count.
+  int threads = 1;
 };
 
 struct InsertStats {
@@ -32,7 +35,9 @@ class RayInserter {
   InsertStats insert(const FilteredCloud& cloud, retrieval_core::WorldModel& map, const InsertParams& params = {});
 
   size_t memoryBytes() const {
-    return stamp_.capacity() * sizeof(uint32_t) + end_keys_.capacity() * sizeof(uint64_t);
+    size_t bytes = end_keys_.capacity() * sizeof(uint64_t);
+    for (const auto& w : workers_) bytes += w.stamp.capacity() * sizeof(uint32_t);
+    return bytes;
   }
 
  private:
@@ -44,14 +49,19 @@ class RayInserter {
     int entry_dim = -1;  // face through which it enters from outside, -1 when it starts inside
   };
   static Clip clip(const Eigen::Vector3f& origin, const Eigen::Vector3f& end, const retrieval_core::CabinetGrid& grid);
-  void traverse(const Clip& clip, int end_cell, const retrieval_core::CabinetGrid& grid);
+  struct Worker {
+    std::vector<uint32_t> stamp;  // per cell: 2*scan = passed this scan, 2*scan+1 = hit this scan
+    std::vector<uint32_t> misses;
+  };
+  void traverse(const Clip& clip, int end_cell, const retrieval_core::CabinetGrid& grid, Worker& worker) const;
 
-  std::vector<uint32_t> stamp_;  // per cell: 2*scan = passed this scan, 2*scan+1 = hit this scan
+  std::vector<Worker> workers_;  // workers_[0] also holds the merged result
   // Open-addressing set of the end sub-cells cast this scan (0 = empty slot).
   bool firstEndIn(uint64_t key);
   std::vector<uint64_t> end_keys_;
   uint32_t scan_ = 0;
-  std::vector<uint32_t> hits_, misses_;
+  std::vector<uint32_t> hits_;
+  std::vector<size_t> cast_;  // rays to traverse this scan
   std::vector<Clip> clips_;
 };
 

@@ -30,6 +30,7 @@ std::string validate(const FusionParams& p) {
   if (!(std::isfinite(f.surface_tolerance) && f.surface_tolerance >= 0.0 && f.surface_tolerance < p.resolution))
     e << "surface_tolerance must lie in [0, resolution); ";
   if (p.insert.dedupe_subdivision < 0 || p.insert.dedupe_subdivision > 8) e << "dedupe_subdivision must lie in [0, 8]; ";
+  if (p.insert.threads < 1 || p.insert.threads > 16) e << "insert threads must lie in [1, 16]; ";
   const auto& t = p.tracker;
   if (!(t.target_seen_fraction >= 0.0 && t.target_seen_fraction <= 1.0)) e << "target_seen_fraction must lie in [0, 1]; ";
   if (!(t.point_lattice > 0.0 && t.point_lattice <= 0.05)) e << "point_lattice must lie in (0, 0.05] m; ";

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace octomap_fusion {
 
@@ -12,14 +13,18 @@ using retrieval_core::WorldModel;
 InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, const InsertParams& params) {
   const CabinetGrid& grid = map.grid();
   InsertStats stats;
-  if (stamp_.size() != grid.size() || scan_ >= std::numeric_limits<uint32_t>::max() / 2 - 1) {
-    stamp_.assign(grid.size(), 0u);
+  const size_t threads = static_cast<size_t>(std::max(1, params.threads));
+  if (workers_.size() != threads || workers_[0].stamp.size() != grid.size() ||
+      scan_ >= std::numeric_limits<uint32_t>::max() / 2 - 1) {
+    workers_.assign(threads, Worker());
+    for (auto& w : workers_) w.stamp.assign(grid.size(), 0u);
     scan_ = 0;
   }
   ++scan_;
-  const uint32_t hit_stamp = 2 * scan_ + 1;
+  const uint32_t hit_stamp = 2 * scan_ + 1, miss_stamp = 2 * scan_;
   hits_.clear();
-  misses_.clear();
+  cast_.clear();
+  std::vector<uint32_t>& stamp = workers_[0].stamp;
 
   // Hits first, so that the traversal below never records a cell that is also an end cell. A ray
   // that crosses a wall counts for nothing, its end included.
@@ -34,8 +39,8 @@ InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, con
     if (!grid.inside(c)) continue;
     const uint32_t idx = grid.linear(c);
     end_cell[r] = static_cast<int>(idx);
-    if (stamp_[idx] != hit_stamp) {
-      stamp_[idx] = hit_stamp;
+    if (stamp[idx] != hit_stamp) {
+      stamp[idx] = hit_stamp;
       hits_.push_back(idx);
     }
   }
@@ -55,15 +60,36 @@ InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, con
       const uint64_t key = ((axis(u.z()) << 42) | (axis(u.y()) << 21) | axis(u.x())) + 1;
       if (!firstEndIn(key)) continue;
     }
-    ++stats.cast;
-    traverse(clips_[r], end_cell[r], grid);
+    cast_.push_back(r);
   }
 
-  for (uint32_t idx : misses_) map.integrateMiss(idx);
+  // Every worker knows the hits, so that no worker records a hit cell as passed.
+  for (size_t t = 1; t < threads; ++t)
+    for (uint32_t idx : hits_) workers_[t].stamp[idx] = hit_stamp;
+  const auto run = [&](size_t t) {
+    Worker& w = workers_[t];
+    w.misses.clear();
+    const size_t lo = cast_.size() * t / threads, hi = cast_.size() * (t + 1) / threads;
+    for (size_t i = lo; i < hi; ++i) traverse(clips_[cast_[i]], end_cell[cast_[i]], grid, w);
+  };
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < threads; ++t) pool.emplace_back(run, t);
+  run(0);
+  for (auto& th : pool) th.join();
+  std::vector<uint32_t>& misses = workers_[0].misses;
+  for (size_t t = 1; t < threads; ++t)
+    for (uint32_t idx : workers_[t].misses)
+      if (stamp[idx] < miss_stamp) {
+        stamp[idx] = miss_stamp;
+        misses.push_back(idx);
+      }
+
+  for (uint32_t idx : misses) map.integrateMiss(idx);
   for (uint32_t idx : hits_) map.integrateHit(idx);
   stats.rays = cloud.ends.size();
+  stats.cast = cast_.size();
   stats.hit_cells = hits_.size();
-  stats.miss_cells = misses_.size();
+  stats.miss_cells = misses.size();
   return stats;
 }
 
@@ -105,7 +131,7 @@ RayInserter::Clip RayInserter::clip(const Eigen::Vector3f& origin, const Eigen::
   return k;
 }
 
-void RayInserter::traverse(const Clip& k, int end_cell, const CabinetGrid& grid) {
+void RayInserter::traverse(const Clip& k, int end_cell, const CabinetGrid& grid, Worker& worker) const {
   const double* o = k.o;
   const double* d = k.d;
   const double t_in = k.t_in;
@@ -134,12 +160,12 @@ void RayInserter::traverse(const Clip& k, int end_cell, const CabinetGrid& grid)
   }
 
   const uint32_t miss_stamp = 2 * scan_;
-  uint32_t* stamp = stamp_.data();
+  uint32_t* stamp = worker.stamp.data();
   for (;;) {
     if (idx == end_cell) break;
     if (stamp[idx] < miss_stamp) {
       stamp[idx] = miss_stamp;
-      misses_.push_back(static_cast<uint32_t>(idx));
+      worker.misses.push_back(static_cast<uint32_t>(idx));
     }
     const int dim = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     if (t_max[dim] > 1.0) break;  // the segment ends in this cell
