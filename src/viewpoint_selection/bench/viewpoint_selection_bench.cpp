@@ -119,7 +119,7 @@ int main(int argc, char** argv) {
               params.ray_cols, params.ray_rows, scene.cabinet.depth, scene.cabinet.width, scene.cabinet.height,
               fake.map().grid().size());
   std::printf("%-22s %10s %12s %12s %9s %10s\n", "map", "ours_ms", "ours_cpu1_ms", "octo_cpu_ms", "speedup", "gain_agree");
-  double worst_score_s = 0, speedup_min = 1e300, speedup_partial = 0;
+  double worst_score_s = 0, worst_cpu1_s = 0, speedup_min = 1e300, speedup_partial = 0;
   for (int state = 0; state < 2; ++state) {
     if (state == 1) {  // after one view: free, occupied and unobserved cells all present
       const Selection s = selector.selectCoverage(fake.map(), fake.currentJoints());
@@ -153,6 +153,7 @@ int main(int argc, char** argv) {
     std::printf("%-22s %10.2f %12.2f %12.2f %9.1f %10.3f\n", state == 0 ? "fresh (all unobserved)" : "after one view",
                 1e3 * ours_s, 1e3 * ours1_s, 1e3 * stock_s, stock_s / ours1_s, agree);
     worst_score_s = std::max(worst_score_s, ours_s);
+    worst_cpu1_s = std::max(worst_cpu1_s, ours1_s);
     speedup_min = std::min(speedup_min, stock_s / ours1_s);
     if (state == 1) speedup_partial = stock_s / ours1_s;
   }
@@ -205,7 +206,8 @@ int main(int argc, char** argv) {
   // speedup and score_s are the worse of the two map states (the fresh map is OctoMap's best case:
   // an empty tree answers every lookup at the root).
   std::printf("RESULT speedup=%.1f score_s=%.4f ias_views_mean=%.2f ias_views_max=%.0f dias_views_mean=%.2f "
-              "speedup_partial_map=%.1f ias_views_sd=%.2f ias_found=%d dias_coverage_mean=%.3f\n",
-              speedup_min, worst_score_s, ias.mean, ias.max, dias.mean, speedup_partial, ias.sd, ias_found, cov.mean);
+              "speedup_partial_map=%.1f score_cpu_1thread_s=%.4f ias_views_sd=%.2f ias_found=%d dias_coverage_mean=%.3f\n",
+              speedup_min, worst_score_s, ias.mean, ias.max, dias.mean, speedup_partial, worst_cpu1_s, ias.sd, ias_found,
+              cov.mean);
   return 0;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "retrieval_core/random.h"
 #include "viewpoint_selection/candidate_sampler.h"
 #include "viewpoint_selection/octree_conversion.h"
 #include "viewpoint_selection/ray_scorer.h"
@@ -141,6 +142,11 @@ TEST(LookAt, OpticalAxisPointsAtTheTargetImageUpright) {
   EXPECT_TRUE(T.linear().col(1).isApprox(Eigen::Vector3d(0, 0, -1)));  // image down = world down
   EXPECT_TRUE(T.linear().col(0).isApprox(Eigen::Vector3d(0, -1, 0)));  // image right = world -y
   EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-12);
+  // Straight down: still a proper rotation with the optical axis on target.
+  const Eigen::Isometry3d D = lookAt({0, 0, 1}, {0, 0, 0}, 0.3);
+  EXPECT_TRUE(D.linear().col(2).isApprox(Eigen::Vector3d(0, 0, -1)));
+  EXPECT_NEAR(D.linear().determinant(), 1.0, 1e-12);
+  EXPECT_TRUE((D.linear().transpose() * D.linear()).isIdentity(1e-12));
 }
 
 TEST(OctreeConversion, RoundTripKeepsAllThreeStates) {
@@ -163,4 +169,23 @@ TEST(OctreeConversion, RoundTripKeepsAllThreeStates) {
   std::string error;
   EXPECT_FALSE(readBinaryTree("", -1.0, &error));
   EXPECT_NE(error.find("resolution"), std::string::npos);
+}
+
+TEST(OctreeConversion, GarbageBytesNeverCrashAndAWrongHeaderIsRefused) {
+  retrieval_core::Random rng(5);
+  for (size_t n : {1u, 7u, 100u, 5000u}) {
+    std::string bytes(n, '\0');
+    for (char& c : bytes) c = static_cast<char>(rng.uniformInt(0, 255));
+    std::string error;
+    const auto tree = readBinaryTree(bytes, 0.01, &error);
+    if (tree) {  // some byte strings are valid node streams; the tree must still be usable
+      const WorldModel m = worldModelFromOcTree(*tree, testCabinet(), Eigen::Isometry3d::Identity(), 0.02);
+      EXPECT_EQ(m.grid().size(), retrieval_core::CabinetGrid::forCabinet(testCabinet(), 0.02).size());
+    } else {
+      EXPECT_FALSE(error.empty());
+    }
+  }
+  std::string error;
+  EXPECT_FALSE(readBinaryTree("# Octomap OcTree binary file\ngarbage", 0.01, &error));
+  EXPECT_FALSE(error.empty());
 }

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <cstdio>
 #include <functional>
 
 #include "retrieval_msgs/Cabinet.h"
@@ -110,7 +111,7 @@ TEST(PipelineWithSimulator, ASelectedRegionViewRaisesTheRegionsCoverage) {
   capture();
   const double c1 = coverage();
   EXPECT_GT(c1, c0 + 0.05) << "region coverage " << c0 << " -> " << c1 << " (predicted gain " << predicted << " cells)";
-  ROS_INFO("region coverage %.3f -> %.3f, predicted gain %.0f cells", c0, c1, predicted);
+  std::printf("region coverage %.3f -> %.3f, predicted gain %.0f cells\n", c0, c1, predicted);
 }
 
 int main(int argc, char** argv) {
