@@ -67,6 +67,17 @@ TEST(Fusion, OneViewMapsObjectsAndCoverageGrowsWithASecond) {
   EXPECT_GT(f.map().coverage(), c1 + 0.02);
 }
 
+TEST(Fusion, TheCloudsOwnSensorPoseGivesTheSameMap) {
+  Scene s = scene();
+  s.cabinet.x = 0.3, s.cabinet.y = -0.1, s.cabinet.z = 0.05, s.cabinet.yaw = 0.2;  // not at the base origin
+  Fusion a = fused(s), b = fused(s);
+  const retrieval_core::LabelledCloud cloud = octomap_fusion_test::render(s, kFront);  // sets sensor_in_base
+  ASSERT_TRUE(a.insert(cloud, kFront).accepted);
+  ASSERT_TRUE(b.insert(cloud).accepted);
+  EXPECT_TRUE(Snapshot(a) == Snapshot(b));
+  EXPECT_GT(a.map().coverage(), 0.2);
+}
+
 TEST(Fusion, PickAndPlaceLeavesNoGhost) {
   Scene s = scene();
   Fusion f = fused(s);

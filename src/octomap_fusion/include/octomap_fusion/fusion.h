@@ -39,6 +39,10 @@ class Fusion {
   // `cloud.points` in the sensor frame, `sensor_in_cabinet` the sensor pose in the cabinet frame.
   // `cloud.labels` empty means the cloud has no labels (objects found by clustering).
   InsertReport insert(const retrieval_core::LabelledCloud& cloud, const Eigen::Isometry3d& sensor_in_cabinet);
+  // The same with the sensor pose the cloud carries (`sensor_in_base`) and the cabinet's pose.
+  InsertReport insert(const retrieval_core::LabelledCloud& cloud) {
+    return insert(cloud, map_.cabinet().pose().inverse() * cloud.sensor_in_base);
+  }
 
   // Rearrangement. On failure `error` says why and nothing changes.
   bool objectPicked(int label, std::string* error = nullptr);
