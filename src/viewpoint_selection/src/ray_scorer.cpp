@@ -53,7 +53,7 @@ PaddedCodes codes(const WorldModel& map, const VoxelSet* region) {
 // remembering them in `counted`). The axis choice is branch-free: along a ray it is close to
 // random, and mispredicted branches would dominate the loop.
 void castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
-                  const Eigen::Vector3d& d, double max_range, std::vector<uint32_t>& counted) {
+                  const Eigen::Vector3d& d, double max_range, uint32_t* counted, size_t& n_counted) {
   const double t0 = gridEntry(g, o, d);
   if (t0 < 0.0 || t0 > max_range) return;
   const Eigen::Vector3d u = (o + t0 * d - g.origin) / g.resolution;
@@ -81,10 +81,12 @@ void castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, c
   while (true) {
     const uint8_t k = code[idx];
     if (k == kStop) return;
-    if (k == kCount) {
-      code[idx] = kCounted;
-      counted.push_back(static_cast<uint32_t>(idx));
-    }
+    // Counting without a branch: whether a cell was already counted by a neighbouring ray is
+    // unpredictable near the camera. Always store; advance the list only for a new cell.
+    const bool fresh = k == kCount;
+    code[idx] = fresh ? static_cast<uint8_t>(kCounted) : k;
+    counted[n_counted] = static_cast<uint32_t>(idx);
+    n_counted += fresh;
     const int64_t t = std::min(tx, std::min(ty, tz));
     if (t > t_end) return;
     const bool cx = tx == t, cy = !cx && ty == t, cz = !cx && !cy;
@@ -146,15 +148,16 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
     // Each worker marks counted cells in its own copy of the codes and undoes the marks after each
     // pose: one byte array per step (cache friendlier than a separate visited set).
     std::vector<uint8_t> local = pad.code;
-    std::vector<uint32_t> counted;
-    counted.reserve(map.grid().size());
+    // Room for every cell once plus the one scratch write past the last counted cell.
+    std::vector<uint32_t> counted(pad.code.size() + 1);
     for (size_t i = w; i < cameras.size(); i += workers) {
       const Eigen::Vector3d o = cameras[i].translation();
       const Eigen::Matrix3d R = cameras[i].linear();
-      counted.clear();
-      for (const Eigen::Vector3d& d : directions_) castCounting(map.grid(), pad, local.data(), o, R * d, max_range_, counted);
-      gains[i] = static_cast<double>(counted.size());
-      for (uint32_t c : counted) local[c] = kCount;
+      size_t n = 0;
+      for (const Eigen::Vector3d& d : directions_)
+        castCounting(map.grid(), pad, local.data(), o, R * d, max_range_, counted.data(), n);
+      gains[i] = static_cast<double>(n);
+      for (size_t c = 0; c < n; ++c) local[counted[c]] = kCount;
     }
   };
   std::vector<std::thread> pool;
