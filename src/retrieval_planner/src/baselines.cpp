@@ -66,6 +66,7 @@ Tsad::Tsad(MctsOptions options) : options_(options) {
 }
 
 PlanResult Tsad::plan(const SearchProblem& problem, const Budget& budget, uint64_t seed) {
+  const BudgetScope scope(problem, budget);
   PlanResult result = startResult(name(), problem);
   if (result.reason == FailureReason::kNone) {
     OrMcts level(options_, "tsad_level");
@@ -96,6 +97,7 @@ PlanResult Tsad::plan(const SearchProblem& problem, const Budget& budget, uint64
 
 // ---------------------------------------------------------------- WTL
 PlanResult Wtl::plan(const SearchProblem& problem, const Budget& budget, uint64_t seed) {
+  const BudgetScope scope(problem, budget);
   PlanResult result = startResult(name(), problem);
   retrieval_core::Random rng(seed);
   const auto& grid = problem.map().grid();
@@ -241,6 +243,7 @@ struct OracleSearch {
 }  // namespace
 
 PlanResult Oracle::plan(const SearchProblem& problem, const Budget& budget, uint64_t /*seed*/) {
+  const BudgetScope scope(problem, budget);
   PlanResult result = startResult(name(), problem);
   if (result.reason == FailureReason::kNone) {
     OracleSearch search(problem, options_, budget);

@@ -161,10 +161,9 @@ std::string CollisionWorld::firstCollision(const JointVector& q, const HeldObjec
   }
   if (held != nullptr) {
     const Eigen::Isometry3d grasp = robot_.forward(q) * robot_.tool0ToGrasp();
-    const double s = options_.held_clearance;
-    fcl::CollisionObjectd obj(objectGeometry(held->model, s));
+    fcl::CollisionObjectd obj(objectGeometry(held->model, options_.held_shrink));
     Eigen::Isometry3d centre = grasp * held->object_in_grasp;
-    centre.translation() += centre.linear() * Eigen::Vector3d(0, 0, 0.5 * held->model.height() + s);
+    centre.translation() += centre.linear() * Eigen::Vector3d(0, 0, 0.5 * held->model.height() + options_.held_lift);
     obj.setTransform(centre);
     obj.computeAABB();
     const int hit = collidesWithWorld(obj);
@@ -173,8 +172,8 @@ std::string CollisionWorld::firstCollision(const JointVector& q, const HeldObjec
   return "";
 }
 
-bool CollisionWorld::robotClearOf(const JointVector& q, const SceneObject& object) const {
-  auto obj = makeObjectShape(object, 0.0);
+bool CollisionWorld::robotClearOf(const JointVector& q, const SceneObject& object, double clearance) const {
+  auto obj = makeObjectShape(object, -clearance);
   const std::vector<Eigen::Isometry3d> poses = robot_.shapePoses(q);
   fcl::CollisionRequestd request;
   for (size_t i = 0; i < poses.size() && i < robot_shapes_.size(); ++i) {

@@ -133,7 +133,7 @@ std::vector<JointVector> MotionPlanner::graspIK(const Eigen::Isometry3d& grasp_i
 }
 
 std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3d& grasp, const HeldObject* held,
-                                                          const JointVector& seed) const {
+                                                          const JointVector& seed, const Budget* budget) const {
   // Carrying, the object too must be out of the cabinet before the arm turns towards the next place.
   const double extra = held ? held->model.footprintRadius() + 0.01 : 0.0;
   const Eigen::Isometry3d pre = preGrasp(grasp, extra);
@@ -144,6 +144,7 @@ std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3
     JointPath path{first};
     bool ok = true;
     for (int i = 1; i <= n && ok; ++i) {
+      if (budget != nullptr && budget->stopRequested()) return std::nullopt;
       Eigen::Isometry3d p = grasp;
       p.translation() = pre.translation() + d * (static_cast<double>(i) / n);
       const auto sols = graspIK(p, path.back());

@@ -134,6 +134,7 @@ int OrMcts::mostPromising() const {
 
 FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& root, int goal, const Budget& budget,
                              uint64_t seed, std::vector<Move>* moves) {
+  const BudgetScope scope(problem, budget);
   rng_ = retrieval_core::Random(seed);
   tree_.clear();
   goal_ = goal;
@@ -203,6 +204,7 @@ FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& ro
 }
 
 PlanResult OrMcts::plan(const SearchProblem& problem, const Budget& budget, uint64_t seed) {
+  const BudgetScope scope(problem, budget);
   PlanResult result;
   result.planner = name_;
   expanded_ = 0;

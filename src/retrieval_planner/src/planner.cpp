@@ -32,6 +32,10 @@ FailureReason precheck(const SearchProblem& problem, std::string* message) {
   }
   std::vector<int> unreachable;
   problem.candidates(problem.initial(), nullptr, &unreachable);
+  if (const Budget* b = problem.budget(); b != nullptr && b->stopRequested()) {
+    *message = "stopped before the search began";  // an interrupted pick computation is no verdict
+    return b->cancelled() ? FailureReason::kCancelled : FailureReason::kTimeOut;
+  }
   if (!unreachable.empty()) {
     *message = "no pick motion for object " + std::to_string(unreachable.front()) + " in V_target";
     return FailureReason::kUnreachable;
@@ -90,9 +94,10 @@ void finishPlan(const SearchProblem& problem, const std::vector<Move>& moves, co
     step.pick_grasp = pick->grasp_in_cabinet;
     step.place_grasp = place->grasp_in_cabinet;
     step.distance = m.distance;
-    world.setEnabled(m.object, false);
+    // The transit to the pre-grasp keeps clear of the object too; only carrying it is it switched off.
     auto to_pick = planner.connect(q, pick->reach.front(), nullptr, budget);
     if (!to_pick) return fail("no transit to the pick of object " + std::to_string(m.object));
+    world.setEnabled(m.object, false);
     append(step.pick_path, *to_pick);
     append(step.pick_path, pick->reach);
     append(step.place_path, reversed(pick->reach));
@@ -108,7 +113,6 @@ void finishPlan(const SearchProblem& problem, const std::vector<Move>& moves, co
     result->steps.push_back(std::move(step));
   }
   const GraspMotion& t = problem.reachability().target;
-  world.setEnabled(problem.target(), false);
   auto to_target = planner.connect(q, t.reach.front(), nullptr, budget);
   if (!to_target) return fail("no transit to the target's pre-grasp");
   result->target_reach.clear();

@@ -40,7 +40,7 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   m.held.model = object;
   m.held.object_in_grasp = grasp.inverse() * object.poseInCabinet();
   // The straight insertion is checked carrying the object: the retreat is the same line.
-  auto line = planner.straightInsertion(grasp, &m.held, home);
+  auto line = planner.straightInsertion(grasp, &m.held, home, &budget);
   if (line && !planner.world().robotClearOf(line->back(), object)) line.reset();  // another IK branch cut in
   if (line) {
     m.reach = std::move(*line);
@@ -59,7 +59,10 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
     m.reach = std::move(*found);
     m.straight = false;
   }
-  m.swept = sweeper.sweep(m.reach, nullptr).unionWith(sweeper.sweep(m.reach, &m.held));
+  // Robot along the reach and robot + object along the retreat: the same path, so one sweep carrying.
+  bool complete = true;
+  m.swept = sweeper.sweep(m.reach, &m.held, &budget, &complete);
+  if (!complete) return std::nullopt;
   m.unobserved = map.cellsInState(CellState::kUnobserved, m.swept);
   return m;
 }

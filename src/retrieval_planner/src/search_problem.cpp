@@ -118,6 +118,7 @@ const SearchProblem::MotionEntry& SearchProblem::entry(int obj, const ObjectSlot
   MotionEntry e;
   const SceneObject m = modelAt(obj, s);
   const Budget unlimited;
+  const Budget& budget = budget_ != nullptr ? *budget_ : unlimited;
   // The original pose may use any grasp (first that works, straightest first); a lattice slot
   // uses the grasp the object is carried with.
   std::vector<int> order;
@@ -128,9 +129,17 @@ const SearchProblem::MotionEntry& SearchProblem::entry(int obj, const ObjectSlot
     order.push_back(s.grasp);
   }
   for (int g : order) {
+    if (budget_ != nullptr && budget_->stopRequested()) {
+      static const MotionEntry interrupted;
+      return interrupted;
+    }
     ++motions_computed_;
-    auto motion = planGraspMotion(*planner_, sweeper_, map_, obj, m, m.poseInCabinet() * grasps_[obj][g], false, unlimited,
+    auto motion = planGraspMotion(*planner_, sweeper_, map_, obj, m, m.poseInCabinet() * grasps_[obj][g], false, budget,
                                   s.slot < 0);
+    if (!motion && budget.stopRequested()) {  // cut short: not a verdict, do not cache
+      static const MotionEntry interrupted;
+      return interrupted;
+    }
     if (motion) {
       e.columns = ColumnMap(motion->swept, map_.grid());
       e.grasp = g;

@@ -63,6 +63,68 @@ std::vector<CabShape> cabinetShapes(const retrieval_core::UR5eModel& robot, cons
   return out;
 }
 
+
+// The x-interval where the row {(x, y, z)} lies within `radius` of the axis segment a + t (b - a),
+// t in [t0, t1], as a round-ended capsule (with_caps) or a flat-ended cylinder. False when empty.
+bool rowInterval(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, bool with_caps, double t0,
+                 double t1, double y, double z, double* x1, double* x2) {
+  double lo = 1e18, hi = -1e18;
+  const Eigen::Vector3d ab = b - a;
+  const double len = ab.norm();
+  auto sphere = [&](const Eigen::Vector3d& c) {
+    const double d2 = (y - c.y()) * (y - c.y()) + (z - c.z()) * (z - c.z());
+    if (d2 > radius * radius) return;
+    const double h = std::sqrt(radius * radius - d2);
+    lo = std::min(lo, c.x() - h);
+    hi = std::max(hi, c.x() + h);
+  };
+  if (with_caps) {
+    sphere(a);
+    sphere(b);
+  }
+  if (len > 1e-9) {
+    const Eigen::Vector3d u = ab / len;
+    const Eigen::Vector3d w0(-a.x(), y - a.y(), z - a.z());  // p(x) - a at x = 0
+    const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
+    const Eigen::Vector3d p = w0.cross(u), q = ex.cross(u);
+    // |p + x q|^2 <= r^2
+    const double qa = q.squaredNorm(), qb = 2.0 * p.dot(q), qc = p.squaredNorm() - radius * radius;
+    double c1, c2;
+    if (qa < 1e-12) {
+      if (qc > 0) return lo <= hi ? (*x1 = lo, *x2 = hi, true) : false;
+      c1 = -1e18;
+      c2 = 1e18;
+    } else {
+      const double disc = qb * qb - 4 * qa * qc;
+      if (disc < 0) return lo <= hi ? (*x1 = lo, *x2 = hi, true) : false;
+      const double sq = std::sqrt(disc);
+      c1 = (-qb - sq) / (2 * qa);
+      c2 = (-qb + sq) / (2 * qa);
+    }
+    // t(x) = (w0 . u + x u.x) / len within [t0, t1]
+    double l1 = -1e18, l2 = 1e18;
+    const double base = w0.dot(u) / len, slope = u.x() / len;
+    if (std::abs(slope) < 1e-12) {
+      if (base < t0 || base > t1) return lo <= hi ? (*x1 = lo, *x2 = hi, true) : false;
+    } else {
+      l1 = (t0 - base) / slope;
+      l2 = (t1 - base) / slope;
+      if (l1 > l2) std::swap(l1, l2);
+    }
+    const double m1 = std::max(c1, l1), m2 = std::min(c2, l2);
+    if (m1 <= m2) {
+      lo = std::min(lo, m1);
+      hi = std::max(hi, m2);
+    }
+  } else if (!with_caps) {
+    return false;
+  }
+  if (lo > hi) return false;
+  *x1 = lo;
+  *x2 = hi;
+  return true;
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> SweptVolumeBuilder::keyPoints(const JointVector& q, const HeldObject* held) const {
@@ -104,32 +166,47 @@ void SweptVolumeBuilder::mark(const JointVector& q, const HeldObject* held, std:
     const Eigen::Vector3i c0 = grid_.cellOf(lo.cwiseMax(gmin)).cwiseMax(Eigen::Vector3i::Zero());
     const Eigen::Vector3i c1 = grid_.cellOf(hi.cwiseMin(gmax)).cwiseMin(Eigen::Vector3i(grid_.nx - 1, grid_.ny - 1, grid_.nz - 1));
     const Eigen::Vector3d ab = s.b - s.a;
-    const double ab2 = std::max(ab.squaredNorm(), 1e-18), r2 = (s.radius + grow) * (s.radius + grow);
+    const double len = std::max(ab.norm(), 1e-9);
     const Eigen::Matrix3d rt = s.kind == CabShape::kBox ? Eigen::Matrix3d(s.pose.linear().transpose()) : Eigen::Matrix3d::Identity();
-    const double len = std::sqrt(ab2);
     const Eigen::Vector3d half = s.half + Eigen::Vector3d::Constant(grow);
     for (int k = c0.z(); k <= c1.z(); ++k)
-      for (int j = c0.y(); j <= c1.y(); ++j)
-        for (int i = c0.x(); i <= c1.x(); ++i) {
+      for (int j = c0.y(); j <= c1.y(); ++j) {
+        int i0 = c0.x(), i1 = c1.x();
+        if (s.kind != CabShape::kBox) {
+          // Capsules and cylinders meet a row of cells in one interval: mark it directly.
+          const double yj = grid_.origin.y() + (j + 0.5) * res, zk = grid_.origin.z() + (k + 0.5) * res;
+          const bool caps = s.kind == CabShape::kCapsule;
+          const double t0 = caps ? 0.0 : -grow / len, t1 = caps ? 1.0 : 1.0 + grow / len;
+          double x1, x2;
+          if (!rowInterval(s.a, s.b, s.radius + grow, caps, t0, t1, yj, zk, &x1, &x2)) continue;
+          i0 = std::max(i0, static_cast<int>(std::ceil((x1 - grid_.origin.x()) / res - 0.5)));
+          i1 = std::min(i1, static_cast<int>(std::floor((x2 - grid_.origin.x()) / res - 0.5)));
+        } else {
+          // A box meets a row in the intersection of three slabs, each linear in x.
+          const Eigen::Vector3d p0(0.0, grid_.origin.y() + (j + 0.5) * res, grid_.origin.z() + (k + 0.5) * res);
+          const Eigen::Vector3d l0 = rt * (p0 - s.pose.translation()), dl = rt.col(0);
+          double x1 = -1e18, x2 = 1e18;
+          for (int a = 0; a < 3 && x1 <= x2; ++a) {
+            if (std::abs(dl[a]) < 1e-12) {
+              if (std::abs(l0[a]) > half[a]) x1 = 1e18;
+              continue;
+            }
+            double e1 = (-half[a] - l0[a]) / dl[a], e2 = (half[a] - l0[a]) / dl[a];
+            if (e1 > e2) std::swap(e1, e2);
+            x1 = std::max(x1, e1);
+            x2 = std::min(x2, e2);
+          }
+          if (x1 > x2) continue;
+          i0 = std::max(i0, static_cast<int>(std::ceil((x1 - grid_.origin.x()) / res - 0.5)));
+          i1 = std::min(i1, static_cast<int>(std::floor((x2 - grid_.origin.x()) / res - 0.5)));
+        }
+        for (int i = i0; i <= i1; ++i) {
           const uint32_t idx = grid_.linear(i, j, k);
           if (marks[idx]) continue;
-          const Eigen::Vector3d p = grid_.centre(i, j, k);
-          bool in;
-          if (s.kind == CabShape::kCapsule) {
-            const double t = std::clamp((p - s.a).dot(ab) / ab2, 0.0, 1.0);
-            in = (s.a + t * ab - p).squaredNorm() <= r2;
-          } else if (s.kind == CabShape::kCylinder) {
-            const double t = (p - s.a).dot(ab) / len;  // along the axis, metres
-            in = t >= -grow && t <= len + grow && (p - s.a - (t / len) * ab).squaredNorm() <= r2;
-          } else {
-            const Eigen::Vector3d l = rt * (p - s.pose.translation());
-            in = std::abs(l.x()) <= half.x() && std::abs(l.y()) <= half.y() && std::abs(l.z()) <= half.z();
-          }
-          if (in) {
-            marks[idx] = 1;
-            cells.push_back(idx);
-          }
+          marks[idx] = 1;
+          cells.push_back(idx);
         }
+      }
   }
 }
 
@@ -138,7 +215,7 @@ void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b
                                       std::vector<uint8_t>& marks, std::vector<uint32_t>& cells) const {
   double move = 0.0;
   for (size_t i = 0; i < ka.size() && i < kb.size(); ++i) move = std::max(move, (ka[i] - kb[i]).norm());
-  if (move <= 0.5 * grid_.resolution || depth > 14) {
+  if (move <= grid_.resolution || depth > 14) {
     mark(b, held, marks, cells);
     return;
   }
@@ -148,13 +225,19 @@ void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b
   sweepSegment(m, b, km, kb, held, depth + 1, marks, cells);
 }
 
-VoxelSet SweptVolumeBuilder::sweep(const JointPath& path, const HeldObject* held) const {
+VoxelSet SweptVolumeBuilder::sweep(const JointPath& path, const HeldObject* held, const Budget* budget,
+                                   bool* complete) const {
   std::vector<uint8_t> marks(grid_.size(), 0);
   std::vector<uint32_t> cells;
+  if (complete) *complete = true;
   if (path.empty()) return VoxelSet();
   mark(path.front(), held, marks, cells);
   auto kprev = keyPoints(path.front(), held);
   for (size_t i = 1; i < path.size(); ++i) {
+    if (budget != nullptr && budget->stopRequested()) {
+      if (complete) *complete = false;
+      break;
+    }
     auto k = keyPoints(path[i], held);
     sweepSegment(path[i - 1], path[i], kprev, k, held, 0, marks, cells);
     kprev = std::move(k);

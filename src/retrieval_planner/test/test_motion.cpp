@@ -19,17 +19,6 @@ Scene oneTarget(double x = 0.30, double y = 0.0) {
   return s;
 }
 
-// Every cell unobserved except a box (cabinet frame) and the objects' cells.
-WorldModel pocketMap(const Scene& scene, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  WorldModel map = WorldModel::fromScene(scene, 0.01);
-  for (uint32_t c = 0; c < map.grid().size(); ++c) {
-    const Eigen::Vector3d p = map.grid().centre(c);
-    const bool keep = (p.array() >= lo.array()).all() && (p.array() <= hi.array()).all();
-    if (!keep && map.state(c) == CellState::kFree) map.setState(c, CellState::kUnobserved);
-  }
-  return map;
-}
-
 }  // namespace
 
 TEST(CollisionWorld, HomeIsValidAndWallsAreObstacles) {
@@ -181,7 +170,8 @@ class SealedPocket : public ::testing::Test {
         map = full;
         const auto& grid = map.grid();
         std::vector<uint8_t> keep(grid.size(), 0);
-        for (uint32_t c : sweeper.at(q).cells()) {
+        const VoxelSet arm = sweeper.at(q);
+        for (uint32_t c : arm.cells()) {
           const Eigen::Vector3i ijk = grid.cell(c);
           for (int dk = -2; dk <= 2; ++dk)
             for (int dj = -2; dj <= 2; ++dj)
@@ -282,4 +272,56 @@ TEST(SweptVolume, ColumnMapMatchesVoxelIntersection) {
     const int hk = static_cast<int>(std::floor(o.height() / g.resolution + 0.5));
     EXPECT_EQ(cols.blocks(fp, hk), oc.intersects(v));
   }
+}
+
+// The row-interval voxelisation against a brute-force test of every cell centre.
+TEST(SweptVolume, VoxelisationMatchesBruteForce) {
+  const Scene s = oneTarget(0.30, 0.05);
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);
+  MotionPlanner planner(world);
+  SweptVolumeBuilder sweeper(robot(), s.cabinet, map.grid());
+  const auto& grid = map.grid();
+  const Eigen::Isometry3d to_cab = s.cabinet.pose().inverse();
+  const double grow = 0.5 * grid.resolution;
+  int checked = 0;
+  for (const auto& g : grasps().grasps(s.objects[0])) {
+    for (const JointVector& q : planner.graspIK(g.grasp_in_cabinet, robot().homeConfiguration())) {
+      if (!world.valid(q)) continue;
+      const SceneObject& o = s.objects[0];
+      HeldObject held{o, g.grasp_in_cabinet.inverse() * o.poseInCabinet()};
+      const auto poses = robot().shapePoses(q);
+      const auto& shapes = robot().collisionShapes();
+      const Eigen::Isometry3d obj = to_cab * robot().forward(q) * robot().tool0ToGrasp() * held.object_in_grasp;
+      std::vector<uint32_t> expected;
+      for (uint32_t c = 0; c < grid.size(); ++c) {
+        const Eigen::Vector3d p = grid.centre(c);
+        bool in = false;
+        for (size_t i = 0; i < shapes.size() && !in; ++i) {
+          const Eigen::Isometry3d sp = to_cab * poses[i];
+          const Eigen::Vector3d l = sp.inverse() * p;
+          if (shapes[i].type == LinkShape::Type::kCapsule) {
+            const double z = std::clamp(l.z(), -0.5 * shapes[i].length, 0.5 * shapes[i].length);
+            in = (l - Eigen::Vector3d(0, 0, z)).norm() <= shapes[i].radius + grow;
+          } else {
+            in = (l.cwiseAbs().array() <= (0.5 * shapes[i].box_size).array() + grow).all();
+          }
+        }
+        if (!in) {
+          const Eigen::Vector3d l = obj.inverse() * p;
+          in = std::hypot(l.x(), l.y()) <= o.radius() + grow && l.z() >= -grow && l.z() <= o.height() + grow;
+        }
+        if (in) expected.push_back(c);
+      }
+      const VoxelSet got = sweeper.at(q, &held);
+      const VoxelSet want(expected);
+      // Cells on the very boundary may differ by rounding; nothing more.
+      EXPECT_LE(got.minus(want).size() + want.minus(got).size(), want.size() / 200 + 2)
+          << "got " << got.size() << " want " << want.size();
+      EXPECT_GT(want.size(), 100u);
+      if (++checked >= 4) return;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }

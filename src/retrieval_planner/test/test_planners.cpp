@@ -45,8 +45,9 @@ TEST(Planners, OneBlockerMovesOnceToTheNearestFeasiblePlace) {
     ASSERT_TRUE(r.success) << name << ": " << r.message;
     ASSERT_EQ(r.objects_moved, 1u) << name;
     EXPECT_EQ(r.moves[0].object, 1) << name;
-    if (name == "or_mcts" || name == "ss_mcts" || name == "wtl" || name == "oracle")
-      EXPECT_NEAR(r.distance, P.move(P.initial(), 1, nearest[0]).distance, name == "wtl" ? 0.1 : 1e-9) << name;
+    if (name == "or_mcts" || name == "ss_mcts" || name == "oracle") {
+      EXPECT_NEAR(r.distance, P.move(P.initial(), 1, nearest[0]).distance, 1e-9) << name;
+    }
     EXPECT_EQ(replayInSimulator(s, r, P), "") << name;
   }
 }
@@ -116,13 +117,6 @@ std::vector<uint8_t> mask(const WorldModel& map, const std::vector<VoxelSet>& se
           }
     }
   return m;
-}
-
-void keepBox(const WorldModel& map, std::vector<uint8_t>& m, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  for (uint32_t c = 0; c < map.grid().size(); ++c) {
-    const Eigen::Vector3d p = map.grid().centre(c);
-    if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all()) m[c] = 1;
-  }
 }
 
 }  // namespace

@@ -32,9 +32,11 @@ struct CollisionWorldOptions {
   // Occupied cells within this distance of a known object's primitive belong to that object
   // (they move with it) rather than to the static obstacles.
   double object_cell_margin = 0.015;
-  // The held object is checked lifted and shrunk by this much, so that sliding it out over the floor
-  // it stood on is not a collision.
-  double held_clearance = 0.002;
+  // The held object is checked shrunk by held_shrink and lifted by held_lift, so that sliding it
+  // over the floor it stood on is not a collision; anything dipping deeper than their sum is (the
+  // simulator tolerates 1 mm).
+  double held_shrink = 0.0003;
+  double held_lift = 0.0005;
 };
 
 class CollisionWorld {
@@ -55,7 +57,8 @@ class CollisionWorld {
   bool valid(const JointVector& q, const HeldObject* held = nullptr) const;
   // The robot at q keeps clear of `object` (cabinet frame), whatever is enabled: a grasp must
   // surround the object it takes, not cut into it.
-  bool robotClearOf(const JointVector& q, const SceneObject& object) const;
+  // `clearance` grows the object (the simulator's Bullet shapes carry margins).
+  bool robotClearOf(const JointVector& q, const SceneObject& object, double clearance = 0.003) const;
   // What makes q invalid, for messages ("" when valid): "limits", or "<shape index> vs <obstacle>".
   std::string firstCollision(const JointVector& q, const HeldObject* held = nullptr) const;
   // Every configuration along the linear joint interpolation, at most `max_step` rad apart.

@@ -37,8 +37,9 @@ class MotionPlanner {
   // Straight-line insertion along the grasp's approach axis (z), from the pre-grasp pose outside
   // the opening to the grasp: IK at every sample, the IK branch followed from the pre-grasp, every
   // sample and segment checked (with `held` when not null). Returns pre-grasp ... grasp.
+  // Gives up (nullopt) as soon as `budget` (when given) asks to stop.
   std::optional<JointPath> straightInsertion(const Eigen::Isometry3d& grasp_in_cabinet, const HeldObject* held,
-                                             const JointVector& seed) const;
+                                             const JointVector& seed, const Budget* budget = nullptr) const;
   // The grasp moved back along its approach (by at most max_seat_back) until some valid IK solution
   // keeps the robot clear of the object itself; nullopt when none does.
   std::optional<Eigen::Isometry3d> seatGrasp(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,

@@ -105,6 +105,10 @@ class SearchProblem {
   const ColumnMap& targetColumns() const { return target_cols_; }
 
   size_t motionsComputed() const { return motions_computed_; }
+  // The budget lazily computed motions honour (between grasps; an interrupted computation is not
+  // cached). Set through BudgetScope by the planners.
+  const Budget* budget() const { return budget_; }
+  void setBudget(const Budget* budget) const { budget_ = budget; }
   const SweptVolumeBuilder& sweeper() const { return sweeper_; }
   const MotionPlanner& motionPlanner() const { return *planner_; }
 
@@ -134,6 +138,22 @@ class SearchProblem {
   mutable std::map<std::tuple<int, int, bool>, std::vector<uint32_t>> footprints_;
   mutable std::map<std::pair<int, int>, std::vector<int>> by_distance_;
   mutable size_t motions_computed_ = 0;
+  mutable const Budget* budget_ = nullptr;
+};
+
+// Makes a problem's lazy geometry honour `budget` for the scope's lifetime (restores the previous).
+class BudgetScope {
+ public:
+  BudgetScope(const SearchProblem& problem, const Budget& budget) : problem_(problem), previous_(problem.budget()) {
+    problem_.setBudget(&budget);
+  }
+  ~BudgetScope() { problem_.setBudget(previous_); }
+  BudgetScope(const BudgetScope&) = delete;
+  BudgetScope& operator=(const BudgetScope&) = delete;
+
+ private:
+  const SearchProblem& problem_;
+  const Budget* previous_;
 };
 
 }  // namespace retrieval_planner

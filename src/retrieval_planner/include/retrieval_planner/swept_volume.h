@@ -1,7 +1,8 @@
 // Swept volumes as voxel sets over the map's CabinetGrid (DESIGN.md §5): the robot's collision
 // shapes, plus the held object when carrying, voxelised along a joint path that is subdivided until
-// no shape point moves more than half a cell between samples, so no cell is skipped. A cell belongs
-// to a shape when its centre lies within the shape grown by half a cell.
+// no shape point moves more than one cell between samples. A cell is marked when its centre lies
+// within the shape grown by half a cell, so every cell whose centre the moving shape passes over is
+// marked (the nearest sample is at most half a cell away): no cell is skipped.
 //
 // ColumnMap is the 2-D view the search uses: per floor column, the lowest cell of the volume. An
 // upright object standing on the floor meets the volume exactly when one of its footprint columns
@@ -13,6 +14,7 @@
 #include "retrieval_core/cabinet_grid.h"
 #include "retrieval_core/ur5e_model.h"
 #include "retrieval_core/voxel_set.h"
+#include "retrieval_planner/cancel.h"
 #include "retrieval_planner/collision_world.h"
 
 namespace retrieval_planner {
@@ -25,7 +27,9 @@ class SweptVolumeBuilder {
   SweptVolumeBuilder(const retrieval_core::UR5eModel& robot, const retrieval_core::Cabinet& cabinet,
                      const CabinetGrid& grid);
 
-  VoxelSet sweep(const JointPath& path, const HeldObject* held = nullptr) const;
+  // With a budget that asks to stop, the sweep ends early and `complete` (when given) is false.
+  VoxelSet sweep(const JointPath& path, const HeldObject* held = nullptr, const Budget* budget = nullptr,
+                 bool* complete = nullptr) const;
   // Cells of the robot (and held object) at one configuration.
   VoxelSet at(const JointVector& q, const HeldObject* held = nullptr) const;
 

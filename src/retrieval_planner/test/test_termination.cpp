@@ -1,0 +1,84 @@
+// Termination (OMPL 2denvs style: every planner, many seeded scenes): a 0.1 s budget returns by
+// 0.2 s whatever the scene, and a cancel stops a search within 50 ms.
+#include <gtest/gtest.h>
+
+#include <thread>
+
+#include "hand_scenes.h"
+#include "retrieval_core/scene_generator.h"
+#include "retrieval_planner/baselines.h"
+
+using namespace retrieval_planner_test;
+
+TEST(Termination, TenthOfASecondBudgetReturnsByTwoTenths) {
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    auto b = makeBundle(s);
+    for (const auto& name : plannerNames()) {
+      auto p = makePlanner(name);
+      const Clock::time_point t0 = Clock::now();
+      const PlanResult r = p->plan(*b->problem, Budget(0.1), seed);
+      const double took = std::chrono::duration<double>(Clock::now() - t0).count();
+      EXPECT_LT(took, 0.2) << name << " seed " << seed;
+      EXPECT_LE(r.planning_time, took + 1e-6);
+      if (!r.success) {
+        EXPECT_NE(r.reason, FailureReason::kNone) << name;
+      }
+    }
+  }
+}
+
+namespace {
+
+// Cancels `token` after `delay`, returns the latency from the cancel to the end of `work`.
+template <class Work>
+double cancelLatency(CancelToken& token, double delay, Work work) {
+  Clock::time_point cancelled_at = Clock::time_point::max();
+  std::thread canceller([&] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(delay));
+    cancelled_at = Clock::now();
+    token.cancel();
+  });
+  work();
+  const Clock::time_point done = Clock::now();
+  canceller.join();
+  return done < cancelled_at ? 0.0 : std::chrono::duration<double>(done - cancelled_at).count();
+}
+
+}  // namespace
+
+TEST(Termination, CancelStopsTheOracleWithin50ms) {
+  const Scene s = generateScene(7, SceneSize::kLarge);
+  auto b = makeBundle(s);
+  // A deep exhaustive search with no node cap runs until the cancel.
+  Oracle::Options opt;
+  opt.node_cap = 100000000;
+  opt.extra_depth = 6;
+  opt.places_per_object = 8;
+  Oracle oracle(opt);
+  CancelToken token;
+  PlanResult r;
+  const double latency = cancelLatency(token, 0.3, [&] { r = oracle.plan(*b->problem, Budget(60.0, &token), 1); });
+  EXPECT_LT(latency, 0.05);
+  if (latency > 0.0 && !r.success) {
+    EXPECT_EQ(r.reason, FailureReason::kCancelled) << failureName(r.reason);
+  }
+}
+
+TEST(Termination, CancelStopsEveryPlannerWithin50ms) {
+  for (uint64_t seed = 2; seed <= 3; ++seed) {
+    const Scene s = generateScene(seed, SceneSize::kLarge);
+    for (const auto& name : plannerNames()) {
+      auto b = makeBundle(s);  // fresh caches: the planner does all the geometry itself
+      auto p = makePlanner(name);
+      CancelToken token;
+      PlanResult r;
+      const double latency = cancelLatency(token, 0.02, [&] { r = p->plan(*b->problem, Budget(30.0, &token), seed); });
+      EXPECT_LT(latency, 0.05) << name << " seed " << seed;
+      // Stopped by the cancel (not finished before it): then it says so.
+      if (latency > 0.0 && !r.success) {
+        EXPECT_EQ(r.reason, FailureReason::kCancelled) << name << " " << r.message;
+      }
+    }
+  }
+}
