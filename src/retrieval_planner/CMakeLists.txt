@@ -29,7 +29,10 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(retrieval_planner_core ${CORE_SOURCES})
 target_link_libraries(retrieval_planner_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} fcl ${OCTOMAP_LIBRARIES})
 
-install(TARGETS retrieval_planner_core ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+add_executable(retrieval_planner_bench tools/retrieval_planner_bench.cpp)
+target_link_libraries(retrieval_planner_bench retrieval_planner_core ${catkin_LIBRARIES})
+
+install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 

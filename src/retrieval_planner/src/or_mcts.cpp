@@ -30,7 +30,7 @@ int OrMcts::addChild(const SearchProblem& problem, int parent, const Move& m) {
 std::vector<int> OrMcts::placements(const SearchProblem& problem, const SearchState& s, int obj, Region region,
                                     const std::vector<int>& keep_clear, const Budget& budget) {
   if (!options_.random_placements)
-    return problem.closestPlacements(s, obj, options_.placements_per_object, region, keep_clear, budget, &rng_);
+    return problem.closestPlacements(s, obj, options_.placements_per_object, region, keep_clear, budget);
   // TSAD's random policy: feasible places drawn uniformly from the whole lattice.
   std::vector<int> slots = problem.slotsByDistance(obj, s[obj]);
   std::vector<int> out;
@@ -181,8 +181,11 @@ FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& ro
     bool live_child = false;
     for (int c : tree_[node].children) live_child = live_child || !tree_[c].dead;
     if (!live_child && options_.inside_target_rule && !tree_[node].inside_tried) expand(problem, node, true, budget);
+    // A goal among the new children ends the search: the one with the least relocation.
+    int reached = -1;
     for (size_t c = before; c < tree_.size(); ++c)
-      if (tree_[c].in_target <= goal_) return finish(static_cast<int>(c));
+      if (tree_[c].in_target <= goal_ && (reached < 0 || tree_[c].d < tree_[reached].d)) reached = static_cast<int>(c);
+    if (reached >= 0) return finish(reached);
     live_child = false;
     for (int c : tree_[node].children) live_child = live_child || !tree_[c].dead;
     if (!live_child) {

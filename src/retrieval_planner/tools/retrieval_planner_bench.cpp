@@ -1,0 +1,161 @@
+// retrieval_planner_bench (DESIGN.md §8): OR-MCTS, SS-MCTS, TSAD, WTL and the oracle on generated
+// scenes (alternately small and large), all on the same f_orp output. Prints a table per planner
+// and ends with the RESULT line.
+//   --n N            scenes (default 50)
+//   --seed S         first scene seed (default 1)
+//   --budget B       seconds per planner call (default 30, the paper's)
+//   --observation O  true: the fully known scene (default); front: not available in this build
+// BENCH_VERBOSE=1 in the environment adds each failure's message to the per-scene lines.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "retrieval_core/scene_generator.h"
+#include "retrieval_core/world_model.h"
+#include "retrieval_planner/baselines.h"
+
+using namespace retrieval_core;
+using namespace retrieval_planner;
+
+namespace {
+
+struct Stats {
+  std::vector<double> time, moved, distance;
+  int success = 0, runs = 0;
+  std::map<std::string, int> reasons;
+};
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return 0.0;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / v.size();
+}
+double sd(const std::vector<double>& v) {  // population standard deviation, as the paper
+  if (v.empty()) return 0.0;
+  const double m = mean(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return std::sqrt(s / v.size());
+}
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+int usage(const char* why) {
+  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front]\n", why);
+  return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int n = 50;
+  uint64_t seed = 1;
+  double budget = 30.0;
+  std::string observation = "true";
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") return usage("help") == 2 ? 0 : 0;
+    if (i + 1 >= argc) return usage(("missing value for " + a).c_str());
+    const std::string v = argv[++i];
+    char* end = nullptr;
+    if (a == "--n") {
+      n = static_cast<int>(std::strtol(v.c_str(), &end, 10));
+      if (*end || n <= 0) return usage("--n must be a positive integer");
+    } else if (a == "--seed") {
+      seed = std::strtoull(v.c_str(), &end, 10);
+      if (*end) return usage("--seed must be an integer");
+    } else if (a == "--budget") {
+      budget = std::strtod(v.c_str(), &end);
+      if (*end || !(budget > 0)) return usage("--budget must be a positive number of seconds");
+    } else if (a == "--observation") {
+      observation = v;
+      if (observation != "true" && observation != "front") return usage("--observation must be true or front");
+      if (observation == "front")
+        return usage("--observation front needs the fusion core in the loop, not built into this binary yet");
+    } else {
+      return usage(("unknown option " + a).c_str());
+    }
+  }
+
+  const UR5eModel robot;
+  const SideGraspGenerator grasps;
+  std::map<std::string, Stats> stats;
+  std::vector<double> forp_time;
+  double ratio_or = 0.0, ratio_oracle = 0.0;
+  int ratio_scenes = 0, oracle_bounds = 0;
+  std::printf("%-6s %-6s %-8s %-10s %s\n", "scene", "size", "blockers", "f_orp[s]", "planner: ok moved dist[m] time[s]");
+  for (int i = 0; i < n; ++i) {
+    const uint64_t s = seed + static_cast<uint64_t>(i);
+    const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
+    const Scene scene = generateScene(s, size);
+    const WorldModel map = WorldModel::fromScene(scene, 0.01);
+    const Budget forp_budget(budget);
+    const ReachabilityResult reach = planReachability(robot, map, grasps, ReachabilityOptions{}, forp_budget);
+    forp_time.push_back(forp_budget.elapsed());
+    std::printf("%-6llu %-6s %-8zu %-10.3f", static_cast<unsigned long long>(s), size == SceneSize::kSmall ? "small" : "large",
+                reach.blocking.size(), forp_budget.elapsed());
+    std::map<std::string, PlanResult> results;
+    for (const auto& name : plannerNames()) {
+      SearchProblem problem(robot, map, reach, grasps);  // fresh caches: each planner pays its own geometry
+      auto planner = makePlanner(name);
+      PlanResult r = planner->plan(problem, Budget(budget), s);
+      Stats& st = stats[name];
+      ++st.runs;
+      st.time.push_back(r.planning_time);
+      if (r.success) {
+        ++st.success;
+        st.moved.push_back(static_cast<double>(r.objects_moved));
+        st.distance.push_back(r.distance);
+      } else {
+        ++st.reasons[failureName(r.reason)];
+      }
+      if (name == "oracle" && r.lower_bound_only) ++oracle_bounds;
+      std::printf(" %s:%d %zu %.2f %.2f", name.c_str(), r.success ? 1 : 0, r.objects_moved, r.distance, r.planning_time);
+      if (!r.success && std::getenv("BENCH_VERBOSE")) std::printf(" (%s)", r.message.c_str());
+      std::fflush(stdout);
+      results[name] = std::move(r);
+    }
+    std::printf("\n");
+    const PlanResult& orm = results["or_mcts"];
+    const PlanResult& ora = results["oracle"];
+    // The ratio over scenes both solved (or the oracle proved a bound).
+    if (orm.success && (ora.success || ora.lower_bound_only) && ora.objects_moved > 0) {
+      ratio_or += static_cast<double>(orm.objects_moved);
+      ratio_oracle += static_cast<double>(ora.objects_moved);
+      ++ratio_scenes;
+    }
+  }
+  std::printf("\nobservation=%s scenes=%d budget=%.1fs per planner call; f_orp %.3f +- %.3f s (median %.3f)\n",
+              observation.c_str(), n, budget, mean(forp_time), sd(forp_time), median(forp_time));
+  std::printf("%-8s %6s %20s %8s %16s %18s  %s\n", "planner", "SR", "time mean+-sd [s]", "median", "moved mean+-sd",
+              "dist mean+-sd [m]", "failures");
+  for (const auto& name : plannerNames()) {
+    const Stats& st = stats[name];
+    std::string fails;
+    for (const auto& [why, count] : st.reasons) fails += why + "=" + std::to_string(count) + " ";
+    std::printf("%-8s %6.2f %10.3f +- %-7.3f %8.3f %8.2f +- %-5.2f %9.3f +- %-6.3f  %s\n", name.c_str(),
+                static_cast<double>(st.success) / st.runs, mean(st.time), sd(st.time), median(st.time), mean(st.moved),
+                sd(st.moved), mean(st.distance), sd(st.distance), fails.c_str());
+  }
+  const double ratio = ratio_oracle > 0 ? ratio_or / ratio_oracle : 0.0;
+  std::printf("oracle ratio (OR-MCTS objects moved / oracle's) over %d scenes = %.3f; oracle hit its node cap on %d scenes "
+              "(there its count is a lower bound)\n",
+              ratio_scenes, ratio, oracle_bounds);
+  auto sr = [&](const std::string& p) { return static_cast<double>(stats[p].success) / std::max(1, stats[p].runs); };
+  auto med = [&](const std::string& p) { return median(stats[p].time); };
+  std::printf("RESULT or_mcts_sr=%.3f ss_mcts_sr=%.3f tsad_sr=%.3f wtl_sr=%.3f or_mcts_time_median=%.3f "
+              "ss_mcts_time_median=%.3f tsad_time_median=%.3f wtl_time_median=%.3f oracle_ratio=%.3f\n",
+              sr("or_mcts"), sr("ss_mcts"), sr("tsad"), sr("wtl"), med("or_mcts"), med("ss_mcts"), med("tsad"), med("wtl"),
+              ratio);
+  return 0;
+}
