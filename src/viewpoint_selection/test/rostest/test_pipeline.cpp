@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
-#include <cstdio>
 #include <functional>
 
 #include "retrieval_msgs/Cabinet.h"
@@ -111,7 +110,10 @@ TEST(PipelineWithSimulator, ASelectedRegionViewRaisesTheRegionsCoverage) {
   capture();
   const double c1 = coverage();
   EXPECT_GT(c1, c0 + 0.05) << "region coverage " << c0 << " -> " << c1 << " (predicted gain " << predicted << " cells)";
-  std::printf("region coverage %.3f -> %.3f, predicted gain %.0f cells\n", c0, c1, predicted);
+  // Kept in the JUnit file, where rostest's output does not go.
+  RecordProperty("region_coverage_before", std::to_string(c0));
+  RecordProperty("region_coverage_after", std::to_string(c1));
+  RecordProperty("predicted_gain_cells", std::to_string(predicted));
 }
 
 int main(int argc, char** argv) {
