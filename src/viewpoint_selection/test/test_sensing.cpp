@@ -1,11 +1,12 @@
-// The sensing loops against the fake ray-cast camera of test/fake_sensing.h (the simulator and
-// fusion cores were not available when this was written).
+// The sensing loops against the fake ray-cast camera of test/fake_sensing.h: fast, and exact about
+// what a view sees (test_sim_sensing.cpp runs them through the simulator and fusion cores).
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "fake_sensing.h"
-#include "test_scenes.h"
+#include "retrieval_core/scene_file.h"
+#include "retrieval_core/scene_generator.h"
 #include "viewpoint_selection/sensing.h"
 
 using namespace viewpoint_selection;
@@ -138,7 +139,7 @@ TEST(IAS, FindsTheTargetInEveryGeneratedSceneWithinTheCap) {
   SensingParams sp;
   sp.max_views = 10;
   for (uint64_t seed = 1; seed <= 8; ++seed) {
-    const Scene scene = makeTestScene(seed, seed % 2 == 0);
+    const Scene scene = retrieval_core::generateScene(seed, seed % 2 ? retrieval_core::SceneSize::kSmall : retrieval_core::SceneSize::kLarge);
     ASSERT_GE(scene.objects.size(), 6u);
     FakeSensing fake(scene, model, 0.01);
     ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
@@ -156,7 +157,7 @@ TEST(DIAS, EndsWithCoverageAndAStatedReason) {
   SensingParams sp;
   sp.max_views = 12;
   for (uint64_t seed = 21; seed <= 22; ++seed) {
-    FakeSensing fake(makeTestScene(seed, true), model, 0.01);
+    FakeSensing fake(retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge), model, 0.01);
     ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
     const SensingResult r = runDIAS(selector, fake, sp);
     EXPECT_TRUE(r.reason == StopReason::kCoverageReached || r.reason == StopReason::kGainBelowMinimum)
@@ -181,7 +182,7 @@ TEST(Sensing, ABackendFailureStopsTheLoopWithItsReason) {
     }
   };
   const UR5eModel model;
-  Broken broken(makeTestScene(3, false), model, 0.02);
+  Broken broken(retrieval_core::generateScene(3, retrieval_core::SceneSize::kSmall), model, 0.02);
   ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(1));
   const SensingResult r = runIAS(selector, broken, SensingParams());
   EXPECT_EQ(r.reason, StopReason::kBackendFailure);
