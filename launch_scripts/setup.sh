@@ -37,7 +37,7 @@ done
 packages=(
   build-essential cmake git
   ros-core-dev catkin python3-rostest librostest-dev libactionlib-dev python3-actionlib
-  libnodelet-dev libnodeletlib-dev libtf2-ros-dev libtf2-eigen-dev libtf2-sensor-msgs-dev
+  libnodelet-dev libnodeletlib-dev libnodeletlib-tools libtf2-ros-dev libtf2-eigen-dev libtf2-sensor-msgs-dev
   librobot-state-publisher-dev ros-robot-state-publisher liburdf-dev libkdl-parser-dev
   libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
   libstd-srvs-dev python3-rosnode python3-rostopic
