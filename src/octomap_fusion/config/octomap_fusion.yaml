@@ -22,6 +22,8 @@ objects:
   min_points: 30
   point_lattice: 0.002
   association_margin: 0.02
+  min_box_extent: 0.02      # m; a box thinner than this was seen from one face: depth guessed behind it
+  max_box_depth: 0.15       # m; the guess is the face's width, at most this, never into known-free space
   cluster_tolerance: 0.012
   cluster_min_points: 30
   floor_margin: 0.008

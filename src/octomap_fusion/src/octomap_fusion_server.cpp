@@ -64,6 +64,8 @@ void OctomapFusionServer::readParameters() {
   pnh_.param("objects/min_points", p.tracker.min_points, 30);
   pnh_.param("objects/point_lattice", p.tracker.point_lattice, 0.002);
   pnh_.param("objects/association_margin", p.tracker.association_margin, 0.02);
+  pnh_.param("objects/min_box_extent", p.tracker.min_box_extent, 0.02);
+  pnh_.param("objects/max_box_depth", p.tracker.max_box_depth, 0.15);
   pnh_.param("objects/cluster_tolerance", p.tracker.clustering.tolerance, 0.012);
   pnh_.param("objects/cluster_min_points", p.tracker.clustering.min_points, 30);
   pnh_.param("objects/floor_margin", p.tracker.clustering.floor_margin, 0.008);

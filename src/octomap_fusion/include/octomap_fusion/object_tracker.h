@@ -26,6 +26,10 @@ struct TrackerParams {
   int min_points = 30;                  // an object needs this many points to be reported
   double target_seen_fraction = 0.3;    // the target is reported only once this share of it is seen
   double association_margin = 0.02;     // m; a cluster joins a track whose footprint (grown by this) holds it
+  // Boxes seen from one face only (primitive_fit.h BoxPrior): thinner fitted extents are grown
+  // behind the face, up to the face's width but at most max_box_depth (min_box_extent 0 = never).
+  double min_box_extent = 0.02;         // m
+  double max_box_depth = 0.15;          // m
   ClusterParams clustering;
 };
 
@@ -40,8 +44,10 @@ class ObjectTracker {
   // The object sought, by name or class from the label table ("" = none).
   void setTarget(const std::string& name_or_class);
 
-  // Adds one scan's obstacle returns and refits the objects it touched.
-  void update(const FilteredCloud& cloud);
+  // Adds one scan's obstacle returns and refits the objects it touched. With `map` (already updated
+  // with this scan) box depths guessed by the prior stop short of known-free space and the cabinet's
+  // walls; those boxes are refitted after every scan, as free space grows.
+  void update(const FilteredCloud& cloud, const retrieval_core::WorldModel* map = nullptr);
 
   // The objects to report (held objects, thin tracks and a target not yet seen enough left out).
   std::vector<retrieval_core::ObjectEstimate> estimates() const;
@@ -64,12 +70,16 @@ class ObjectTracker {
     retrieval_core::ObjectEstimate estimate;
     Points points;
     std::unordered_set<uint64_t> lattice;  // occupied point lattice cells
+    Points sensors;                        // origins of the scans that added points (1 cm apart)
+    bool prior_used = false;               // the fitted box's depth is partly the prior's guess
+    retrieval_core::SceneObject seen;      // the fit without the prior: what clusters join by
     bool held = false;
     bool from_label = false;  // segmented by the camera's label (else by clustering)
   };
   void name(Track& track) const;
   void addPoints(Track& track, const Points& pts);
-  void refit(Track& track);
+  void addSensor(Track& track, const Eigen::Vector3f& origin);
+  void refit(Track& track, const retrieval_core::WorldModel* map);
   bool isTarget(const retrieval_core::ObjectEstimate& e) const;
 
   TrackerParams params_;

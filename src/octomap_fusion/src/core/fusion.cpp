@@ -35,6 +35,9 @@ std::string validate(const FusionParams& p) {
   if (!(t.target_seen_fraction >= 0.0 && t.target_seen_fraction <= 1.0)) e << "target_seen_fraction must lie in [0, 1]; ";
   if (!(t.point_lattice > 0.0 && t.point_lattice <= 0.05)) e << "point_lattice must lie in (0, 0.05] m; ";
   if (t.min_points < 1) e << "min_points must be >= 1; ";
+  if (!(t.min_box_extent >= 0.0 && t.min_box_extent <= 0.2)) e << "min_box_extent must lie in [0, 0.2] m (0 = no prior); ";
+  if (!(t.max_box_depth >= t.min_box_extent && t.max_box_depth <= 0.5))
+    e << "max_box_depth must lie in [min_box_extent, 0.5] m; ";
   if (!(t.clustering.tolerance > 0.0)) e << "cluster tolerance must be > 0; ";
   if (t.clustering.min_points < 1 || t.clustering.max_points < t.clustering.min_points)
     e << "need 1 <= cluster min_points <= max_points; ";
@@ -82,7 +85,7 @@ InsertReport Fusion::insert(const retrieval_core::LabelledCloud& cloud, const Ei
     return r;
   }
   r.rays = inserter_.insert(rays, map_, params_.insert);
-  tracker_.update(rays);
+  tracker_.update(rays, &map_);
   refreshObjects();
   ++scans_;
   r.accepted = true;

@@ -17,14 +17,36 @@ void ObjectTracker::addPoints(Track& t, const Points& pts) {
   }
 }
 
-void ObjectTracker::refit(Track& t) {
+void ObjectTracker::addSensor(Track& t, const Eigen::Vector3f& origin) {
+  for (const auto& s : t.sensors)
+    if ((s - origin).norm() < 0.01f) return;
+  t.sensors.push_back(origin);
+}
+
+void ObjectTracker::refit(Track& t, const retrieval_core::WorldModel* map) {
   ObjectEstimate& e = t.estimate;
   std::optional<retrieval_core::ShapeType> shape;
   const auto known = shapes_.find(e.model.cls);
   if (known != shapes_.end()) shape = known->second;
-  const PrimitiveFit fit = fitPrimitive(t.points, shape);
+  BoxPrior prior;
+  prior.sensors = t.sensors;
+  prior.min_extent = params_.min_box_extent;
+  prior.max_depth = params_.max_box_depth;
+  if (map) {
+    prior.cell = map->grid().resolution;
+    // The object cannot be where the map has seen free space, nor outside the cabinet.
+    prior.excluded = [map](const Eigen::Vector3d& p) {
+      const Eigen::Vector3i c = map->grid().cellOf(p);
+      return !map->grid().inside(c) || map->state(map->grid().linear(c)) == retrieval_core::CellState::kFree;
+    };
+  }
+  const PrimitiveFit fit = fitPrimitive(t.points, shape, &prior);
   e.num_points = t.points.size();
   if (!fit.valid) return;
+  t.prior_used = fit.model.shape == retrieval_core::ShapeType::kBox && fit.prior_depth > 0.0;
+  // Clusters join by the footprint the points span, not by the guessed depth: an object hidden
+  // behind the face must not be swallowed when a later view shows it.
+  t.seen = t.prior_used ? fitBox(t.points).model : fit.model;
   e.model.shape = fit.model.shape;
   e.model.size = fit.model.size;
   e.model.pose = fit.model.pose;
@@ -54,7 +76,14 @@ bool ObjectTracker::isTarget(const ObjectEstimate& e) const {
   return !target_.empty() && (e.model.name == target_ || e.model.cls == target_);
 }
 
-void ObjectTracker::update(const FilteredCloud& cloud) {
+void ObjectTracker::update(const FilteredCloud& cloud, const retrieval_core::WorldModel* map) {
+  std::unordered_set<int> touched;
+  const auto add = [&](Track& t, const Points& pts) {
+    addPoints(t, pts);
+    addSensor(t, cloud.origin);
+    refit(t, map);
+    touched.insert(t.estimate.label);
+  };
   if (cloud.has_labels) {
     for (const auto& [label, pts] : segmentByLabel(cloud)) {
       Track& t = tracks_[static_cast<int>(label)];
@@ -62,31 +91,33 @@ void ObjectTracker::update(const FilteredCloud& cloud) {
       t.estimate.label = static_cast<int>(label);
       t.from_label = true;
       name(t);
-      addPoints(t, pts);
-      refit(t);
+      add(t, pts);
     }
-    return;
-  }
-  for (const Points& cluster : clusterEuclidean(cloud, params_.clustering)) {
-    Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-    for (const auto& p : cluster) mean += p;
-    mean /= static_cast<float>(cluster.size());
-    Track* owner = nullptr;
-    for (auto& [label, t] : tracks_)
-      if (!t.held && t.estimate.model.footprintContains(mean.x(), mean.y(), params_.association_margin)) {
-        owner = &t;
-        break;
+  } else {
+    for (const Points& cluster : clusterEuclidean(cloud, params_.clustering)) {
+      Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+      for (const auto& p : cluster) mean += p;
+      mean /= static_cast<float>(cluster.size());
+      Track* owner = nullptr;
+      for (auto& [label, t] : tracks_)
+        if (!t.held && t.seen.footprintContains(mean.x(), mean.y(), params_.association_margin)) {
+          owner = &t;
+          break;
+        }
+      if (!owner) {
+        const int label = next_cluster_label_++;
+        owner = &tracks_[label];
+        owner->estimate.label = label;
+        owner->estimate.model.name = "cluster_" + std::to_string(label);
+        owner->estimate.model.cls = "unknown";
       }
-    if (!owner) {
-      const int label = next_cluster_label_++;
-      owner = &tracks_[label];
-      owner->estimate.label = label;
-      owner->estimate.model.name = "cluster_" + std::to_string(label);
-      owner->estimate.model.cls = "unknown";
+      add(*owner, cluster);
     }
-    addPoints(*owner, cluster);
-    refit(*owner);
   }
+  // Free space seen by this scan may cut a guessed depth short, also of objects it did not see.
+  if (map)
+    for (auto& [label, t] : tracks_)
+      if (t.prior_used && !t.held && !touched.count(label)) refit(t, map);
 }
 
 std::vector<ObjectEstimate> ObjectTracker::estimates() const {
@@ -127,15 +158,23 @@ bool ObjectTracker::placed(int label, const retrieval_core::Pose2D& pose) {
   Track& t = it->second;
   const retrieval_core::Pose2D old = t.estimate.model.pose;
   const double dyaw = pose.yaw - old.yaw, c = std::cos(dyaw), s = std::sin(dyaw);
+  // Points, the views that saw them and the seen footprint all move with the object.
+  const auto move = [&](double x, double y) {
+    const double dx = x - old.x, dy = y - old.y;
+    return Eigen::Vector2f(static_cast<float>(pose.x + c * dx - s * dy), static_cast<float>(pose.y + s * dx + c * dy));
+  };
   Points moved;
   moved.reserve(t.points.size());
   for (const auto& p : t.points) {
-    const double dx = p.x() - old.x, dy = p.y() - old.y;
-    moved.emplace_back(static_cast<float>(pose.x + c * dx - s * dy), static_cast<float>(pose.y + s * dx + c * dy), p.z());
+    const Eigen::Vector2f q = move(p.x(), p.y());
+    moved.emplace_back(q.x(), q.y(), p.z());
   }
   t.points.clear();
   t.lattice.clear();
   addPoints(t, moved);
+  for (auto& v : t.sensors) v.head<2>() = move(v.x(), v.y());
+  const Eigen::Vector2f seen_at = move(t.seen.pose.x, t.seen.pose.y);
+  t.seen.pose = {seen_at.x(), seen_at.y(), t.seen.pose.yaw + dyaw};
   t.estimate.model.pose = pose;
   t.held = false;
   return true;

@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <set>
 
 namespace octomap_fusion {
@@ -13,6 +14,7 @@ using retrieval_core::ShapeType;
 namespace {
 
 constexpr double kTopBand = 0.008;  // m below the highest point that still counts as the top face
+constexpr double kResidualTie = 0.0005;  // m; box outlines fitting the side points this alike are equals
 constexpr double kMaxRadius = 0.25;  // m; no object in a cabinet is wider: a larger circle is a straight face
 
 double topOf(const std::vector<Eigen::Vector3f>& pts) {
@@ -99,6 +101,78 @@ double wrapQuarter(double yaw) {  // a box's yaw is defined up to quarter turns 
   return yaw;
 }
 
+// A footprint rectangle: orthonormal axes u, v and the extents along them.
+struct Rect {
+  Eigen::Vector2d u = Eigen::Vector2d::UnitX(), v = Eigen::Vector2d::UnitY();
+  double lo_u = 0.0, hi_u = 0.0, lo_v = 0.0, hi_v = 0.0;
+};
+
+// RMS distance of every stride-th point to the rectangle's outline (0 without points).
+double outlineResidual(const Rect& r, const std::vector<Eigen::Vector2d>& pts, size_t stride) {
+  const Eigen::Vector2d centre = 0.5 * (r.lo_u + r.hi_u) * r.u + 0.5 * (r.lo_v + r.hi_v) * r.v;
+  const double a = 0.5 * (r.hi_u - r.lo_u), b = 0.5 * (r.hi_v - r.lo_v);
+  double ss = 0.0;
+  size_t n = 0;
+  for (size_t i = 0; i < pts.size(); i += stride, ++n) {
+    const Eigen::Vector2d d = pts[i] - centre;
+    ss += std::pow(rectBoundaryDistance(d.dot(r.u), d.dot(r.v), a, b), 2);
+  }
+  return n ? std::sqrt(ss / n) : 0.0;
+}
+
+// BoxPrior (primitive_fit.h): grows the thinner extent of `r` behind its visible face; returns the
+// metres added.
+double growBehindFace(Rect& r, double top, const BoxPrior& prior) {
+  if (!(prior.min_extent > 0.0) || prior.sensors.empty()) return 0.0;
+  // n: the thin (depth) axis; t: along the visible face.
+  const bool u_thin = r.hi_u - r.lo_u < r.hi_v - r.lo_v;
+  double& lo_n = u_thin ? r.lo_u : r.lo_v;
+  double& hi_n = u_thin ? r.hi_u : r.hi_v;
+  const Eigen::Vector2d n = u_thin ? r.u : r.v, t = u_thin ? r.v : r.u;
+  const double lo_t = u_thin ? r.lo_v : r.lo_u, hi_t = u_thin ? r.hi_v : r.hi_u;
+  const double thick = hi_n - lo_n;
+  if (thick >= prior.min_extent) return 0.0;
+  int side = 0;  // +1: every sensor on the +n side of the face, -1: every one on the -n side
+  for (const auto& s : prior.sensors) {
+    const double d = Eigen::Vector2d(s.x(), s.y()).dot(n) - 0.5 * (lo_n + hi_n);
+    if (std::abs(d) < 1e-6) continue;  // edge-on: says nothing about the side
+    const int sd = d > 0.0 ? 1 : -1;
+    if (side != 0 && sd != side) return 0.0;  // seen from both sides: it is thin
+    side = sd;
+  }
+  if (side == 0) return 0.0;
+  const double want = std::clamp(hi_t - lo_t, prior.min_extent, std::max(prior.min_extent, prior.max_depth));
+  const double face = side > 0 ? hi_n : lo_n;  // the visible face, on the sensors' side
+  double depth = want;
+  if (prior.excluded) {
+    const double margin = prior.cell * std::sqrt(2.0), step = 0.5 * prior.cell;
+    const auto samples = [step, margin](double lo, double hi) {
+      std::vector<double> out;
+      if (hi - lo <= 2 * margin) return std::vector<double>{0.5 * (lo + hi)};
+      for (double x = lo + margin; x <= hi - margin + 1e-9; x += step) out.push_back(x);
+      return out;
+    };
+    const std::vector<double> ts = samples(lo_t, hi_t), zs = samples(0.0, top);
+    const int steps = static_cast<int>(std::ceil(std::max(0.0, want - margin) / step));
+    depth = thick;
+    for (int k = 0; k <= steps; ++k) {
+      const double d = std::min(margin + k * step, want);
+      const Eigen::Vector2d base = (face - side * d) * n;
+      bool blocked = false;
+      for (double tt : ts)
+        for (double z : zs) {
+          const Eigen::Vector2d q = base + tt * t;
+          blocked = blocked || prior.excluded(Eigen::Vector3d(q.x(), q.y(), z));
+        }
+      if (blocked) break;
+      depth = std::max(depth, d);
+    }
+  }
+  if (side > 0) lo_n = face - depth;
+  else hi_n = face + depth;
+  return depth - thick;
+}
+
 }  // namespace
 
 PrimitiveFit fitCylinder(const std::vector<Eigen::Vector3f>& pts) {
@@ -136,54 +210,59 @@ PrimitiveFit fitCylinder(const std::vector<Eigen::Vector3f>& pts) {
   return f;
 }
 
-PrimitiveFit fitBox(const std::vector<Eigen::Vector3f>& pts) {
+PrimitiveFit fitBox(const std::vector<Eigen::Vector3f>& pts, const BoxPrior* prior) {
   PrimitiveFit f;
   if (pts.size() < 5) return f;
   const double top = topOf(pts);
   std::vector<Eigen::Vector2d> all;
   all.reserve(pts.size());
   for (const auto& p : pts) all.emplace_back(p.x(), p.y());
+  const std::vector<Eigen::Vector2d> side = sidePoints(pts, top);
+  // A single face seen straight on may be a line from above: a two-point hull, a zero-area rectangle.
   const std::vector<Eigen::Vector2d> hull = convexHull(all);
-  if (hull.size() < 3) return f;
-  // Smallest-area rectangle: one of its sides lies along a hull edge (rotating calipers).
-  double best_area = std::numeric_limits<double>::infinity();
-  for (size_t i = 0; i < hull.size(); ++i) {
+  // One side of the rectangle lies along a hull edge (rotating calipers). Of those, the one whose
+  // outline the side points lie on; the smallest area among equals (and when only the top is seen).
+  // By area alone, two faces without the top (an L, whose hull is a triangle) tie with a rectangle
+  // along the triangle's long side.
+  const size_t stride = std::max<size_t>(1, side.size() / 2000);
+  double best_area = std::numeric_limits<double>::infinity(), best_res = best_area;
+  Rect r;
+  for (size_t i = 0; hull.size() >= 2 && i < hull.size(); ++i) {
     const Eigen::Vector2d e = (hull[(i + 1) % hull.size()] - hull[i]);
     if (e.norm() < 1e-9) continue;
-    const Eigen::Vector2d u = e.normalized(), v(-u.y(), u.x());
-    double lo_u = 1e9, hi_u = -1e9, lo_v = 1e9, hi_v = -1e9;
+    Rect cand;
+    cand.u = e.normalized(), cand.v = Eigen::Vector2d(-cand.u.y(), cand.u.x());
+    cand.lo_u = cand.lo_v = 1e9, cand.hi_u = cand.hi_v = -1e9;
     for (const auto& p : hull) {
-      lo_u = std::min(lo_u, p.dot(u)), hi_u = std::max(hi_u, p.dot(u));
-      lo_v = std::min(lo_v, p.dot(v)), hi_v = std::max(hi_v, p.dot(v));
+      cand.lo_u = std::min(cand.lo_u, p.dot(cand.u)), cand.hi_u = std::max(cand.hi_u, p.dot(cand.u));
+      cand.lo_v = std::min(cand.lo_v, p.dot(cand.v)), cand.hi_v = std::max(cand.hi_v, p.dot(cand.v));
     }
-    const double area = (hi_u - lo_u) * (hi_v - lo_v);
-    if (area < best_area) {
-      best_area = area;
-      const Eigen::Vector2d centre = 0.5 * (lo_u + hi_u) * u + 0.5 * (lo_v + hi_v) * v;
-      double yaw = std::atan2(u.y(), u.x());
-      double sx = hi_u - lo_u, sy = hi_v - lo_v;
-      const double wrapped = wrapQuarter(yaw);
-      if (std::abs(std::remainder(wrapped - yaw, M_PI)) > 1e-9) std::swap(sx, sy);  // turned by a quarter
-      f.model.pose = {centre.x(), centre.y(), wrapped};
-      f.model.size = Eigen::Vector3d(sx, sy, top);
+    const double area = (cand.hi_u - cand.lo_u) * (cand.hi_v - cand.lo_v);
+    const double res = outlineResidual(cand, side, stride);
+    if (res < best_res - kResidualTie || (res <= best_res + kResidualTie && area < best_area)) {
+      best_area = area, best_res = std::min(res, best_res);
+      r = cand;
     }
   }
+  if (!std::isfinite(best_area)) return f;
+  if (prior) f.prior_depth = growBehindFace(r, top, *prior);
+  const Eigen::Vector2d centre = 0.5 * (r.lo_u + r.hi_u) * r.u + 0.5 * (r.lo_v + r.hi_v) * r.v;
+  const double yaw = std::atan2(r.u.y(), r.u.x());
+  double sx = r.hi_u - r.lo_u, sy = r.hi_v - r.lo_v;
+  const double wrapped = wrapQuarter(yaw);
+  if (std::abs(std::remainder(wrapped - yaw, M_PI)) > 1e-9) std::swap(sx, sy);  // turned by a quarter
+  f.model.pose = {centre.x(), centre.y(), wrapped};
+  f.model.size = Eigen::Vector3d(sx, sy, top);
   f.model.shape = ShapeType::kBox;
-  const std::vector<Eigen::Vector2d> side = sidePoints(pts, top);
-  const double c = std::cos(f.model.pose.yaw), s = std::sin(f.model.pose.yaw);
-  double ss = 0.0;
-  for (const auto& p : side) {
-    const double dx = p.x() - f.model.pose.x, dy = p.y() - f.model.pose.y;
-    ss += std::pow(rectBoundaryDistance(c * dx + s * dy, -s * dx + c * dy, 0.5 * f.model.size.x(), 0.5 * f.model.size.y()), 2);
-  }
-  f.residual = side.empty() ? 0.0 : std::sqrt(ss / side.size());
+  f.residual = outlineResidual(r, side, 1);
   f.valid = f.model.size.x() > 0.0 && f.model.size.y() > 0.0 && top > 0.0;
   return f;
 }
 
-PrimitiveFit fitPrimitive(const std::vector<Eigen::Vector3f>& pts, std::optional<ShapeType> shape) {
-  if (shape) return *shape == ShapeType::kBox ? fitBox(pts) : fitCylinder(pts);
-  PrimitiveFit cyl = fitCylinder(pts), box = fitBox(pts);
+PrimitiveFit fitPrimitive(const std::vector<Eigen::Vector3f>& pts, std::optional<ShapeType> shape,
+                          const BoxPrior* prior) {
+  if (shape) return *shape == ShapeType::kBox ? fitBox(pts, prior) : fitCylinder(pts);
+  PrimitiveFit cyl = fitCylinder(pts), box = fitBox(pts, prior);
   if (!cyl.valid) return box;
   if (!box.valid) return cyl;
   return box.residual <= cyl.residual ? box : cyl;
