@@ -215,7 +215,7 @@ void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b
                                       std::vector<uint8_t>& marks, std::vector<uint32_t>& cells) const {
   double move = 0.0;
   for (size_t i = 0; i < ka.size() && i < kb.size(); ++i) move = std::max(move, (ka[i] - kb[i]).norm());
-  if (move <= grid_.resolution || depth > 14) {
+  if (move <= 0.5 * grid_.resolution || depth > 14) {
     mark(b, held, marks, cells);
     return;
   }

@@ -41,7 +41,8 @@ const UR5eModel& robot() {
 }
 
 const GraspGenerator& grasps() {
-  static const SideGraspGenerator generator;
+  // The hand-built layouts were designed with the scene generator's grasp cone (+-40 deg, 5 yaws).
+  static const SideGraspGenerator generator(SideGraspParams{}, 10);
   return generator;
 }
 

@@ -139,8 +139,11 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
       if ((p.array() >= lo.array()).all() && (p.array() <= hi.array()).all() && !keep[c]) map.setState(c, CellState::kUnobserved);
     }
   };
-  pocket({0.30, -0.35, 0.0}, {0.36, -0.29, 0.06});  // small, deep on the right
-  pocket({0.0, 0.12, 0.0}, {0.22, 0.36, 0.40});     // large, by the opening on the left
+  // The large pocket where A, carried with its grasp, can be inserted straight from the opening
+  // (the side opposite to where its approach points).
+  const double side = full->reach.picks[0]->grasp_in_cabinet.linear()(1, 2) >= 0.0 ? -1.0 : 1.0;
+  pocket({0.30, -side * 0.35 - 0.03, 0.0}, {0.36, -side * 0.35 + 0.03, 0.06});  // small, deep
+  pocket({0.0, std::min(side * 0.12, side * 0.36), 0.0}, {0.22, std::max(side * 0.12, side * 0.36), 0.40});  // large, by the opening
   auto b = makeBundle(map);
   for (const std::string name : {"or_mcts", "ss_mcts", "tsad", "wtl"}) {
     const PlanResult r = run(name, *b, 5.0);
@@ -156,7 +159,7 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
   const auto clusters = rankClusters(robot(), *b->problem, mcts.tree()[node].state, grasps(), FasOptions{}, Budget(20.0));
   ASSERT_GE(clusters.size(), 2u);
   EXPECT_GT(clusters[0].score, 0.0);
-  EXPECT_GT(clusters[0].centroid.y(), 0.1) << "the large pocket by the opening comes first";
+  EXPECT_GT(side * clusters[0].centroid.y(), 0.1) << "the large pocket by the opening comes first";
   EXPECT_EQ(clusters.back().score, 0.0);
   // With that pocket observed free the search succeeds.
   WorldModel opened = map;

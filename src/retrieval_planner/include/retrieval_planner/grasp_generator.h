@@ -17,9 +17,19 @@ class GraspGenerator {
   virtual std::vector<retrieval_core::GraspCandidate> grasps(const retrieval_core::SceneObject& object) const = 0;
 };
 
+// The planner's default grasp cone is wider than the generator's reachability check (+-40 deg):
+// boxes standing with their narrow side across the cabinet need a steep yaw, and IK and the walls
+// decide which of those work.
+inline retrieval_core::SideGraspParams plannerGraspParams() {
+  retrieval_core::SideGraspParams p;
+  p.max_yaw = 75.0 * M_PI / 180.0;
+  p.yaw_steps = 11;
+  return p;
+}
+
 class SideGraspGenerator : public GraspGenerator {
  public:
-  explicit SideGraspGenerator(const retrieval_core::SideGraspParams& params = {}, size_t max_grasps = 10)
+  explicit SideGraspGenerator(const retrieval_core::SideGraspParams& params = plannerGraspParams(), size_t max_grasps = 40)
       : params_(params), max_grasps_(max_grasps) {}
   // Each sampled grasp with the camera above and below the gripper (a roll of pi about the
   // approach), which gives IK a second wrist branch.

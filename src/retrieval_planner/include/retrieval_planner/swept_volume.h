@@ -1,8 +1,8 @@
 // Swept volumes as voxel sets over the map's CabinetGrid (DESIGN.md §5): the robot's collision
 // shapes, plus the held object when carrying, voxelised along a joint path that is subdivided until
-// no shape point moves more than one cell between samples. A cell is marked when its centre lies
-// within the shape grown by half a cell, so every cell whose centre the moving shape passes over is
-// marked (the nearest sample is at most half a cell away): no cell is skipped.
+// no key point of a shape (capsule ends and rims, box corners) moves more than half a cell between
+// samples; a cell is marked when its centre lies within the shape grown by half a cell, so no cell
+// the moving shape passes over is skipped.
 //
 // ColumnMap is the 2-D view the search uses: per floor column, the lowest cell of the volume. An
 // upright object standing on the floor meets the volume exactly when one of its footprint columns
