@@ -3,7 +3,10 @@
 
 Each <testcase> is one test; it failed when it holds a <failure> or <error>. A result file with no
 test case at all (a test binary that crashed before writing any) counts as one failure, so a crash
-can never pass for an empty success. Exit status 1 when anything failed or nothing ran.
+can never pass for an empty success. rostest writes a wrapper file (rostest-*.xml) with one case per
+launch beside the real cases (rosunit-*.xml): a wrapper counts only when it failed (a launch that
+never ran its tests), so passing tests are not counted twice. Exit status 1 when anything failed or
+nothing ran.
 """
 import pathlib
 import sys
@@ -21,10 +24,11 @@ def count(folder):
         cases = list(root.iter("testcase"))
         if not cases:
             broken.append(f"{path.name}: no test case recorded")
+        wrapper = path.name.startswith("rostest-")
         for case in cases:
             if case.find("failure") is not None or case.find("error") is not None:
                 failed.append(f"{path.name}: {case.get('classname', '')}.{case.get('name', '')}")
-            elif case.find("skipped") is None:
+            elif case.find("skipped") is None and not wrapper:
                 passed += 1
     return passed, failed + broken
 
