@@ -31,6 +31,14 @@ target_link_libraries(retrieval_planner_core ${catkin_LIBRARIES} ${OMPL_LIBRARIE
 
 add_executable(retrieval_planner_bench tools/retrieval_planner_bench.cpp)
 target_link_libraries(retrieval_planner_bench retrieval_planner_core ${catkin_LIBRARIES})
+# `--observation front` needs the simulator camera and the fusion core (bench only, never the core).
+find_package(ur5e_bullet_sim QUIET)
+find_package(octomap_fusion QUIET)
+if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
+  target_compile_definitions(retrieval_planner_bench PRIVATE RETRIEVAL_BENCH_FRONT=1)
+  target_include_directories(retrieval_planner_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
+  target_link_libraries(retrieval_planner_bench ${ur5e_bullet_sim_LIBRARIES} ${octomap_fusion_LIBRARIES})
+endif()
 
 install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})

@@ -14,4 +14,6 @@
   <depend>ompl</depend>
   <depend>octomap</depend>
   <test_depend>ur5e_bullet_sim</test_depend>
+  <build_depend>ur5e_bullet_sim</build_depend>
+  <build_depend>octomap_fusion</build_depend>
 </package>

@@ -4,7 +4,8 @@
 //   --n N            scenes (default 50)
 //   --seed S         first scene seed (default 1)
 //   --budget B       seconds per planner call (default 30, the paper's)
-//   --observation O  true: the fully known scene (default); front: not available in this build
+//   --observation O  true: the fully known scene (default); front: the fused map of one view of
+//                    the simulator camera from the home pose (unobserved cells are obstacles)
 // BENCH_VERBOSE=1 in the environment adds each failure's message to the per-scene lines.
 #include <algorithm>
 #include <cmath>
@@ -18,6 +19,11 @@
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/baselines.h"
+#ifdef RETRIEVAL_BENCH_FRONT
+#include "octomap_fusion/fusion.h"
+#include "ur5e_bullet_sim/sim_world.h"
+#include "ur5e_bullet_sim/ur5e_arm.h"
+#endif
 
 using namespace retrieval_core;
 using namespace retrieval_planner;
@@ -50,6 +56,24 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// The map the planners get: the true scene, or one fused front view of it.
+WorldModel observe(const Scene& scene, const std::string& observation) {
+  if (observation == "true") return WorldModel::fromScene(scene, 0.01);
+#ifdef RETRIEVAL_BENCH_FRONT
+  ur5e_bullet_sim::SimWorld sim(scene, std::make_shared<ur5e_bullet_sim::UR5eArm>());
+  octomap_fusion::Fusion fusion(scene.cabinet, octomap_fusion::FusionParams{});
+  std::map<uint32_t, octomap_fusion::LabelInfo> labels;  // the segmentation network's class output
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    labels[static_cast<uint32_t>(Scene::labelOf(i))] = {scene.objects[i].name, scene.objects[i].cls};
+  fusion.setLabelTable(labels);
+  fusion.setTarget(scene.target()->name);
+  fusion.insert(sim.capture(CameraIntrinsics{}));
+  return fusion.map();
+#else
+  return WorldModel::fromScene(scene, 0.01);
+#endif
+}
+
 int usage(const char* why) {
   std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front]\n", why);
   return 2;
@@ -80,8 +104,9 @@ int main(int argc, char** argv) {
     } else if (a == "--observation") {
       observation = v;
       if (observation != "true" && observation != "front") return usage("--observation must be true or front");
-      if (observation == "front")
-        return usage("--observation front needs the fusion core in the loop, not built into this binary yet");
+#ifndef RETRIEVAL_BENCH_FRONT
+      if (observation == "front") return usage("--observation front: built without ur5e_bullet_sim / octomap_fusion");
+#endif
     } else {
       return usage(("unknown option " + a).c_str());
     }
@@ -98,15 +123,21 @@ int main(int argc, char** argv) {
     const uint64_t s = seed + static_cast<uint64_t>(i);
     const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
     const Scene scene = generateScene(s, size);
-    const WorldModel map = WorldModel::fromScene(scene, 0.01);
+    const WorldModel map = observe(scene, observation);
     const Budget forp_budget(budget);
     const ReachabilityResult reach = planReachability(robot, map, grasps, ReachabilityOptions{}, forp_budget);
     forp_time.push_back(forp_budget.elapsed());
     std::printf("%-6llu %-6s %-8zu %-10.3f", static_cast<unsigned long long>(s), size == SceneSize::kSmall ? "small" : "large",
                 reach.blocking.size(), forp_budget.elapsed());
+    // The oracle always plans on the fully known true scene (our lower bound).
+    const WorldModel truth = WorldModel::fromScene(scene, 0.01);
+    const ReachabilityResult truth_reach =
+        observation == "true" ? reach : planReachability(robot, truth, grasps, ReachabilityOptions{}, Budget(budget));
     std::map<std::string, PlanResult> results;
     for (const auto& name : plannerNames()) {
-      SearchProblem problem(robot, map, reach, grasps);  // fresh caches: each planner pays its own geometry
+      const bool oracle = name == "oracle";
+      // Fresh caches: each planner pays its own geometry.
+      SearchProblem problem(robot, oracle ? truth : map, oracle ? truth_reach : reach, grasps);
       auto planner = makePlanner(name);
       PlanResult r = planner->plan(problem, Budget(budget), s);
       Stats& st = stats[name];
