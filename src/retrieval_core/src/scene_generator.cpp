@@ -140,10 +140,34 @@ const ObjectClass& randomClass(Random& rng) {
   return classes[rng.uniformInt(0, static_cast<int>(classes.size()) - 1)];
 }
 
+// A yaw that turns a face the jaws fit across towards the opening, within the default grasp cone
+// (for a box, approaching along its x axis grips across y and vice versa); cylinders: any yaw.
+double randomYaw(Random& rng, const ObjectClass& cls) {
+  if (cls.shape != ShapeType::kBox) return rng.uniform(-M_PI, M_PI);
+  const SideGraspParams grasp;
+  std::vector<double> bases;  // object yaws putting a graspable approach axis along +x
+  for (int k = 0; k < 4; ++k) {
+    const double across = k % 2 == 0 ? cls.size.y() : cls.size.x();
+    if (across + 2.0 * grasp.clearance <= grasp.max_opening) bases.push_back(-k * M_PI / 2);
+  }
+  if (bases.empty()) return rng.uniform(-M_PI, M_PI);  // no class is like this (ClassesFitTheGripper)
+  const double base = bases[rng.uniformInt(0, static_cast<int>(bases.size()) - 1)];
+  return std::remainder(base + rng.uniform(-grasp.max_yaw, grasp.max_yaw), 2.0 * M_PI);
+}
+
 SceneObject randomPose(Random& rng, const Cabinet& c, const ObjectClass& cls) {
   const double r = 0.5 * std::hypot(cls.size.x(), cls.size.y()) + kWallMargin;
   return makeObject(cls, rng.uniform(r, c.depth - r), rng.uniform(-0.5 * c.width + r, 0.5 * c.width - r),
-                    rng.uniform(-M_PI, M_PI));
+                    randomYaw(rng, cls));
+}
+
+// Some side grasp reaches the object standing alone in the cabinet: every object can be picked
+// once whatever is in front of it has gone, so the retrieval is solvable.
+bool pickableAlone(const Cabinet& cabinet, const SceneObject& o) {
+  Scene alone;
+  alone.cabinet = cabinet;
+  alone.objects = {o};
+  return sideGraspReachable(alone, 0);
 }
 
 // One attempt; false when this attempt's random choices cannot satisfy the constraints.
@@ -151,14 +175,11 @@ bool attempt(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& obje
   objects.clear();
   const ReachabilityParams dense = blockingCheckParams();
   // 1. The target, where a side grasp reaches it.
-  Scene probe;
-  probe.cabinet = cabinet;
   SceneObject target;
   bool placed = false;
   for (int i = 0; i < kPoseTries && !placed; ++i) {
     target = randomPose(rng, cabinet, randomClass(rng));
-    probe.objects = {target};
-    placed = sideGraspReachable(probe, 0);
+    placed = pickableAlone(cabinet, target);
   }
   if (!placed) return false;
   target.target = true;
@@ -201,10 +222,10 @@ bool attempt(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& obje
       if (s_max <= s_min) continue;
       const double s = rng.uniform(s_min, s_max), lateral = rng.uniform(-0.02, 0.02);
       const Eigen::Vector2d p = tcp - s * dir + lateral * Eigen::Vector2d(-dir.y(), dir.x());
-      SceneObject o = makeObject(cls, p.x(), p.y(), rng.uniform(-M_PI, M_PI));
+      SceneObject o = makeObject(cls, p.x(), p.y(), randomYaw(rng, cls));
       std::vector<SceneObject> all = others;
       all.push_back(target);
-      if (!fits(all, cabinet, o) || !corridorHitsObject(cabinet, g, o)) continue;
+      if (!fits(all, cabinet, o) || !corridorHitsObject(cabinet, g, o) || !pickableAlone(cabinet, o)) continue;
       add(o);
       ok = true;
     }
@@ -217,7 +238,7 @@ bool attempt(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& obje
       SceneObject o = randomPose(rng, cabinet, randomClass(rng));
       std::vector<SceneObject> all = others;
       all.push_back(target);
-      if (!fits(all, cabinet, o)) continue;
+      if (!fits(all, cabinet, o) || !pickableAlone(cabinet, o)) continue;
       add(o);
       ok = true;
     }

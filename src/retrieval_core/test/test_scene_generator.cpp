@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <set>
 
@@ -55,9 +56,12 @@ TEST(SceneGenerator, EverySceneMeetsEveryConstraint) {
   for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
     const bool large = size == SceneSize::kLarge;
     int attempts = 0, max_attempts = 0, objects = 0;
+    double seconds = 0.0;
     for (int seed = 0; seed < kSeeds; ++seed) {
       GeneratorStats stats;
+      const auto start = std::chrono::steady_clock::now();
       const Scene s = generateScene(seed, size, &stats);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const std::string where = s.name;
       attempts += stats.attempts;
       max_attempts = std::max(max_attempts, stats.attempts);
@@ -83,6 +87,11 @@ TEST(SceneGenerator, EverySceneMeetsEveryConstraint) {
         EXPECT_TRUE(class_names.count(o.cls)) << o.cls;
         // A few cm between neighbours so that fingers fit.
         for (int j = 0; j < i; ++j) EXPECT_FALSE(footprintsOverlap(o, s.objects[j], 0.012)) << where << " " << o.name;
+        // Pickable on its own: the retrieval is solvable by clearing the way object by object.
+        Scene alone;
+        alone.cabinet = s.cabinet;
+        alone.objects = {o};
+        EXPECT_TRUE(sideGraspReachable(alone, 0)) << where << " " << o.name << " yaw " << o.pose.yaw;
       }
       // The target can be side-grasped, but every reachable grasp's insertion is blocked.
       EXPECT_TRUE(sideGraspReachable(s, s.targetIndex())) << where;
@@ -90,8 +99,9 @@ TEST(SceneGenerator, EverySceneMeetsEveryConstraint) {
       EXPECT_FALSE(targetDirectlyRetrievable(s, &free))
           << where << ": free grasp at yaw " << free.grasp.approach_yaw << " tilt " << free.grasp.tilt;
     }
-    std::printf("%s: %d scenes, mean %.2f attempts (max %d), mean %.2f objects\n", large ? "large" : "small", kSeeds,
-                double(attempts) / kSeeds, max_attempts, double(objects) / kSeeds);
+    std::printf("%s: %d scenes, mean %.2f attempts (max %d), mean %.2f objects, mean %.3f s per scene\n",
+                large ? "large" : "small", kSeeds, double(attempts) / kSeeds, max_attempts, double(objects) / kSeeds,
+                seconds / kSeeds);
   }
 }
 

@@ -1,7 +1,9 @@
 // Seeded scene generator (paper §IV): a small or large cabinet at the default placement, one
 // target and 5-8 other YCB-like objects standing upright, no overlaps, the target reachable by a
 // side grasp and every reachable grasp of it blocked by at least one other object, so that the
-// target cannot be retrieved without moving something. Uses retrieval_core::Random only and
+// target cannot be retrieved without moving something. Every object (target or not) has a
+// reachable side grasp when standing alone in the cabinet (box yaws turn a face the jaws fit across
+// towards the opening), so every object can be picked once the ones in front of it have gone. Uses retrieval_core::Random only and
 // rounds every value to 1 mm / 1 mrad: the same seed gives the same scene on every machine.
 #pragma once
 
