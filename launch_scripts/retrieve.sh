@@ -52,9 +52,17 @@ set -u
 
 logs="$(mktemp -d /tmp/retrieve.XXXXXX)"
 pids=()
+# Background jobs of a non-interactive shell ignore SIGINT, so stop them with SIGTERM (roslaunch
+# shuts its nodes down on it) and kill whatever is still there after 10 s.
 cleanup() {
-  for pid in "${pids[@]}"; do kill -INT "$pid" 2>/dev/null || true; done
-  for pid in "${pids[@]}"; do wait "$pid" 2>/dev/null || true; done
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  for _ in $(seq 1 50); do
+    alive=0
+    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
+    [ "$alive" = 0 ] && return
+    sleep 0.2
+  done
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
 }
 trap cleanup EXIT
 

@@ -40,7 +40,9 @@ packages=(
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools libtf2-ros-dev libtf2-eigen-dev libtf2-sensor-msgs-dev
   librobot-state-publisher-dev ros-robot-state-publisher liburdf-dev libkdl-parser-dev
   libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
-  libstd-srvs-dev python3-rosnode python3-rostopic
+  libstd-srvs-dev rosbash python3-rosnode python3-rostopic python3-rosservice
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-trajectory-msgs python3-actionlib-msgs
+  python3-visualization-msgs
   liboctomap-dev libpcl-dev libpcl-conversions-dev libompl-dev libfcl-dev libbullet-dev
   liburdfdom-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
   libosmesa6-dev librviz-dev rviz python3-matplotlib xvfb x11-apps imagemagick

@@ -50,6 +50,15 @@ class SimDriverTest : public ::testing::Test {
     ASSERT_TRUE(waitFor([this] { return jointCount() > 0; }, 10.0)) << "no /joint_states";
   }
 
+  // The callbacks run on the AsyncSpinner's threads and touch the members below: stop them before
+  // any member is destroyed (shutdown waits for a callback in progress).
+  void TearDown() override {
+    joint_sub_.shutdown();
+    labels_sub_.shutdown();
+    cabinet_sub_.shutdown();
+    client_.reset();
+  }
+
   void onJoints(const sensor_msgs::JointState& msg) {
     std::lock_guard<std::mutex> lock(mutex_);
     last_joints_ = msg;
