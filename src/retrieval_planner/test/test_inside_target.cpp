@@ -1,0 +1,86 @@
+// The paper's inside-V_target rule: a scene only solvable by first parking a blocker inside
+// V_target. OR-MCTS must solve it; SS-MCTS (the same search without the rule) must not.
+#include <gtest/gtest.h>
+
+#include "hand_scenes.h"
+#include "retrieval_planner/baselines.h"
+
+using namespace retrieval_planner_test;
+
+namespace {
+
+// Every free cell outside `keep` becomes known-occupied clutter.
+WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep) {
+  WorldModel out = map;
+  for (uint32_t c = 0; c < out.grid().size(); ++c)
+    if (!keep[c] && out.state(c) == CellState::kFree) out.setState(c, CellState::kOccupied);
+  return out;
+}
+
+// The cells of `sets`, grown by `grow` cells in x and y (and 1 in z).
+std::vector<uint8_t> mask(const WorldModel& map, const std::vector<const VoxelSet*>& sets, int grow) {
+  const auto& g = map.grid();
+  std::vector<uint8_t> m(g.size(), 0);
+  for (const VoxelSet* s : sets)
+    for (uint32_t c : s->cells()) {
+      const Eigen::Vector3i ijk = g.cell(c);
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -grow; dj <= grow; ++dj)
+          for (int di = -grow; di <= grow; ++di) {
+            const Eigen::Vector3i n = ijk + Eigen::Vector3i(di, dj, dk);
+            if (g.inside(n)) m[g.linear(n)] = 1;
+          }
+    }
+  return m;
+}
+
+}  // namespace
+
+// B (object 1) stands in V_target; its pick is blocked by A (object 2), which stands in B's pick
+// corridor but outside V_target. The only free space is V_target and the pick corridors (grown a
+// little; known clutter everywhere else), so at the root A is the only candidate and every place
+// for it outside V_target meets B's pick: SS-MCTS cannot grow its root. OR-MCTS parks A inside
+// V_target off B's corridor, takes B out, then takes A out of V_target again.
+TEST(InsideTarget, OnlyPlacingInsideVTargetSolvesIt) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", 0.38, 0.0, 0.034, 0.12, true));
+  s.objects.push_back(cylinder("b", 0.20, 0.0));
+  s.objects.push_back(cylinder("a", 0.04, 0.16, 0.03, 0.12));
+  auto full = makeBundle(s);
+  ASSERT_EQ(full->reach.blocking, std::vector<int>{1});
+  ASSERT_TRUE(full->reach.picks[0].has_value());
+  ASSERT_EQ(full->problem->candidates(full->problem->initial()), std::vector<int>{2}) << "A blocks B's pick";
+  const GraspMotion* pick_a = full->problem->pickMotion(2, ObjectSlot{});
+  ASSERT_NE(pick_a, nullptr);
+  std::vector<uint8_t> keep = mask(full->map, {&pick_a->swept}, 1);
+  const std::vector<uint8_t> around_b = mask(full->map, {&full->reach.picks[0]->swept}, 6);
+  const std::vector<uint8_t> around_t = mask(full->map, {&full->reach.target.swept}, 3);
+  for (size_t i = 0; i < keep.size(); ++i) keep[i] |= around_b[i] | around_t[i];
+  auto b = makeBundle(restrictFree(full->map, keep));
+  const SearchProblem& P = *b->problem;
+  ASSERT_TRUE(b->reach.ok) << b->reach.message;
+  ASSERT_EQ(b->reach.blocking, std::vector<int>{1});
+  std::vector<int> keep_clear;
+  ASSERT_EQ(P.candidates(P.initial(), &keep_clear), std::vector<int>{2});
+  // Why SS-MCTS is stuck: its only candidate has no place outside V_target off B's pick.
+  ASSERT_TRUE(P.closestPlacements(P.initial(), 2, 1, SearchProblem::Region::kOutsideTarget, keep_clear, Budget()).empty());
+
+  for (uint64_t seed = 1; seed <= 5; ++seed) {
+    const PlanResult ss = makePlanner("ss_mcts")->plan(P, Budget(10.0), seed);
+    EXPECT_FALSE(ss.success) << "seed " << seed;
+    EXPECT_TRUE(ss.reason == FailureReason::kNoFreeSpace || ss.reason == FailureReason::kTimeOut)
+        << "seed " << seed << ": " << failureName(ss.reason);
+
+    const PlanResult r = makePlanner("or_mcts")->plan(P, Budget(10.0), seed);
+    ASSERT_TRUE(r.success) << "seed " << seed << ": " << r.message;
+    bool parked_inside = false;
+    SearchState state = P.initial();
+    for (const Move& m : r.moves) {
+      parked_inside = parked_inside || P.footprintInTarget(m.object, m.to);
+      state = P.apply(state, m);
+    }
+    EXPECT_TRUE(parked_inside) << "seed " << seed << ": no step places an object inside V_target";
+    EXPECT_TRUE(P.terminal(state)) << "seed " << seed << ": V_target not empty at the end";
+    EXPECT_EQ(replayInSimulator(s, r, P), "") << "seed " << seed;
+  }
+}
