@@ -54,6 +54,14 @@ std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const SearchOptions& o
   return b;
 }
 
+std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const GraspGenerator& generator) {
+  auto b = std::make_unique<Bundle>();
+  b->map = map;
+  b->reach = planReachability(robot(), b->map, generator, ReachabilityOptions{}, Budget(20.0));
+  b->problem = std::make_unique<SearchProblem>(robot(), b->map, b->reach, generator);
+  return b;
+}
+
 std::unique_ptr<Bundle> makeBundle(const Scene& scene, double resolution) {
   return makeBundle(WorldModel::fromScene(scene, resolution));
 }
