@@ -47,18 +47,14 @@ const GraspGenerator& grasps() {
 }
 
 std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const SearchOptions& options) {
-  auto b = std::make_unique<Bundle>();
-  b->map = map;
-  b->reach = planReachability(robot(), b->map, grasps(), ReachabilityOptions{}, Budget(20.0));
-  b->problem = std::make_unique<SearchProblem>(robot(), b->map, b->reach, grasps(), options);
-  return b;
+  return makeBundle(map, grasps(), options);
 }
 
-std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const GraspGenerator& generator) {
+std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const GraspGenerator& generator, const SearchOptions& options) {
   auto b = std::make_unique<Bundle>();
   b->map = map;
   b->reach = planReachability(robot(), b->map, generator, ReachabilityOptions{}, Budget(20.0));
-  b->problem = std::make_unique<SearchProblem>(robot(), b->map, b->reach, generator);
+  b->problem = std::make_unique<SearchProblem>(robot(), b->map, b->reach, generator, options);
   return b;
 }
 

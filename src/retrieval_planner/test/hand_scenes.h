@@ -27,7 +27,7 @@ struct Bundle {
 };
 std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const SearchOptions& options = {});
 // With another grasp generator (it must outlive the bundle).
-std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const GraspGenerator& generator);
+std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const GraspGenerator& generator, const SearchOptions& options = {});
 std::unique_ptr<Bundle> makeBundle(const Scene& scene, double resolution = 0.01);
 
 }  // namespace retrieval_planner_test
