@@ -10,6 +10,7 @@
 #include "octomap_fusion/marker_builder.h"
 #include "octomap_fusion/octree_export.h"
 #include "retrieval_msgs/DetectedObjectArray.h"
+#include "retrieval_msgs/cabinet_conversion.h"
 #include "retrieval_msgs/Octomap.h"
 
 namespace octomap_fusion {
@@ -167,16 +168,7 @@ void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPt
            a.pose.orientation.w == b.pose.orientation.w;
   };
   if (fusion_ && cabinet_msg_ && same(*msg, *cabinet_msg_)) return;  // a repeat of the latched message
-  retrieval_core::Cabinet c;
-  c.x = msg->pose.position.x;
-  c.y = msg->pose.position.y;
-  c.z = msg->pose.position.z;
-  const auto& q = msg->pose.orientation;
-  c.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  c.depth = msg->depth;
-  c.width = msg->width;
-  c.height = msg->height;
-  c.wall_thickness = msg->wall_thickness;
+  const retrieval_core::Cabinet c = retrieval_msgs::fromCabinetMsg(*msg);
   try {
     auto fusion = std::make_unique<Fusion>(c, params_);
     fusion_ = std::move(fusion);

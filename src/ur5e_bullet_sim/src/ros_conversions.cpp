@@ -53,20 +53,4 @@ retrieval_msgs::LabelTable toLabelTable(const retrieval_core::Scene& scene, cons
   return table;
 }
 
-retrieval_msgs::Cabinet toCabinetMsg(const retrieval_core::Cabinet& c, const ros::Time& stamp) {
-  retrieval_msgs::Cabinet msg;
-  msg.header.stamp = stamp;
-  msg.header.frame_id = "cabinet";
-  msg.pose.position.x = c.x;
-  msg.pose.position.y = c.y;
-  msg.pose.position.z = c.z;
-  msg.pose.orientation.z = std::sin(0.5 * c.yaw);
-  msg.pose.orientation.w = std::cos(0.5 * c.yaw);
-  msg.depth = c.depth;
-  msg.width = c.width;
-  msg.height = c.height;
-  msg.wall_thickness = c.wall_thickness;
-  return msg;
-}
-
 }  // namespace ur5e_bullet_sim

@@ -8,8 +8,9 @@
 #include <stdexcept>
 
 #include "retrieval_core/scene_file.h"
-#include "ur5e_bullet_sim/ros_conversions.h"
 #include "retrieval_core/scene_generator.h"
+#include "retrieval_msgs/cabinet_conversion.h"
+#include "ur5e_bullet_sim/ros_conversions.h"
 
 namespace ur5e_bullet_sim {
 
@@ -124,7 +125,7 @@ void SimDriver::publishSceneTopics() {
   header.stamp = stamp;
   header.frame_id = "cabinet";
   label_pub_.publish(toLabelTable(scene, header));
-  cabinet_pub_.publish(toCabinetMsg(scene.cabinet, stamp));
+  cabinet_pub_.publish(retrieval_msgs::toCabinetMsg(scene.cabinet, stamp));
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = "world";

@@ -1,7 +1,6 @@
 // Message conversions of the driver (ROS side only).
 #pragma once
 
-#include <retrieval_msgs/Cabinet.h>
 #include <retrieval_msgs/LabelTable.h>
 #include <sensor_msgs/CameraInfo.h>
 #include <sensor_msgs/PointCloud2.h>
@@ -17,6 +16,5 @@ sensor_msgs::PointCloud2 toPointCloud2(const retrieval_core::LabelledCloud& clou
 sensor_msgs::CameraInfo toCameraInfo(const retrieval_core::CameraIntrinsics& k, const std_msgs::Header& header);
 // label -> name, class for every object; never poses or shapes.
 retrieval_msgs::LabelTable toLabelTable(const retrieval_core::Scene& scene, const std_msgs::Header& header);
-retrieval_msgs::Cabinet toCabinetMsg(const retrieval_core::Cabinet& cabinet, const ros::Time& stamp);
 
 }  // namespace ur5e_bullet_sim

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "retrieval_msgs/cabinet_conversion.h"
 #include "viewpoint_selection/octree_conversion.h"
 
 namespace viewpoint_selection {
@@ -67,16 +68,7 @@ void ViewpointSelectionServer::cabinetCallback(const retrieval_msgs::Cabinet::Co
               msg->depth, msg->width, msg->height);
     return;
   }
-  retrieval_core::Cabinet c;
-  c.x = msg->pose.position.x;
-  c.y = msg->pose.position.y;
-  c.z = msg->pose.position.z;
-  const auto& q = msg->pose.orientation;
-  c.yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-  c.depth = msg->depth;
-  c.width = msg->width;
-  c.height = msg->height;
-  c.wall_thickness = msg->wall_thickness;
+  const retrieval_core::Cabinet c = retrieval_msgs::fromCabinetMsg(*msg);
   std::lock_guard<std::mutex> lock(mutex_);
   cabinet_ = c;
   cabinet_frame_ = msg->header.frame_id.empty() ? "cabinet" : msg->header.frame_id;
