@@ -74,12 +74,21 @@ TEST(FusionWithSimulator, TwoViewsMapTheSceneAndDetectItsObjects) {
     EXPECT_TRUE(ros::service::call("/octomap_fusion/coverage", c));
     return c.response.coverage;
   };
+  // A capture taken before robot_state_publisher's first tf reaches fusion's buffer is refused
+  // (no transform at that stamp), which is fusion doing its job; under load that can be the first
+  // capture, so a refused capture is taken again, up to three times.
   const auto capture = [&] {
-    const uint64_t inserted = stats->clouds_inserted;
-    retrieval_msgs::Capture cap;
-    ASSERT_TRUE(ros::service::call("/sim/capture", cap));
-    ASSERT_TRUE(cap.response.success) << cap.response.message;
-    ASSERT_TRUE(waitFor([&] { return stats->clouds_inserted > inserted; }, 30.0)) << "cloud not inserted";
+    bool inserted_one = false;
+    for (int attempt = 0; attempt < 3 && !inserted_one; ++attempt) {
+      const uint64_t inserted = stats->clouds_inserted, received = stats->clouds_received;
+      retrieval_msgs::Capture cap;
+      ASSERT_TRUE(ros::service::call("/sim/capture", cap));
+      ASSERT_TRUE(cap.response.success) << cap.response.message;
+      ASSERT_TRUE(waitFor([&] { return stats->clouds_received > received; }, 30.0)) << "cloud never reached fusion";
+      inserted_one = waitFor([&] { return stats->clouds_inserted > inserted; }, 2.0);
+      if (!inserted_one) ROS_WARN("capture %d refused by fusion; taking it again", attempt + 1);
+    }
+    ASSERT_TRUE(inserted_one) << "fusion refused three captures";
   };
 
   const double c0 = coverage();
