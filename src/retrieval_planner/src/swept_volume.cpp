@@ -19,6 +19,7 @@ struct CabShape {
   enum Kind { kCapsule, kCylinder, kBox } kind = kCapsule;
   Eigen::Vector3d a, b;              // capsule segment / cylinder axis (bottom, top)
   double radius = 0.0;
+  Eigen::Vector3d rim = Eigen::Vector3d::UnitX();  // unit, across the axis, turning with the shape
   Eigen::Isometry3d pose;            // box centre
   Eigen::Vector3d half = Eigen::Vector3d::Zero();
 };
@@ -36,6 +37,7 @@ std::vector<CabShape> cabinetShapes(const retrieval_core::UR5eModel& robot, cons
       s.a = p.translation() - axis;
       s.b = p.translation() + axis;
       s.radius = shapes[i].radius;
+      s.rim = p.linear().col(0);
     } else {
       s.kind = CabShape::kBox;
       s.pose = p;
@@ -53,6 +55,7 @@ std::vector<CabShape> cabinetShapes(const retrieval_core::UR5eModel& robot, cons
       s.a = base.translation();
       s.b = base * Eigen::Vector3d(0, 0, h);
       s.radius = held->model.radius();
+      s.rim = base.linear().col(0);
     } else {
       s.kind = CabShape::kBox;
       s.pose = base * Eigen::Translation3d(0, 0, 0.5 * h);
@@ -65,65 +68,85 @@ std::vector<CabShape> cabinetShapes(const retrieval_core::UR5eModel& robot, cons
 
 
 // The x-interval where the row {(x, y, z)} lies within `radius` of the axis segment a + t (b - a),
-// t in [t0, t1], as a round-ended capsule (with_caps) or a flat-ended cylinder. False when empty.
-bool rowInterval(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, bool with_caps, double t0,
-                 double t1, double y, double z, double* x1, double* x2) {
-  double lo = 1e18, hi = -1e18;
-  const Eigen::Vector3d ab = b - a;
-  const double len = ab.norm();
-  auto sphere = [&](const Eigen::Vector3d& c) {
-    const double d2 = (y - c.y()) * (y - c.y()) + (z - c.z()) * (z - c.z());
-    if (d2 > radius * radius) return;
-    const double h = std::sqrt(radius * radius - d2);
-    lo = std::min(lo, c.x() - h);
-    hi = std::max(hi, c.x() + h);
-  };
-  if (with_caps) {
-    sphere(a);
-    sphere(b);
+// t in [t0, t1], as a round-ended capsule (with_caps) or a flat-ended cylinder. Everything that
+// does not depend on the row is computed once per shape (the sweep asks this for every row of
+// every shape at every sample).
+class RowIntervals {
+ public:
+  RowIntervals(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double radius, bool with_caps, double t0, double t1)
+      : a_(a), b_(b), r2_(radius * radius), caps_(with_caps), t0_(t0), t1_(t1) {
+    const Eigen::Vector3d ab = b - a;
+    len_ = ab.norm();
+    if (len_ <= 1e-9) return;
+    u_ = ab / len_;
+    q_ = Eigen::Vector3d::UnitX().cross(u_);  // d/dx of (p(x) - a) x u
+    qa_ = q_.squaredNorm();
+    slope_ = u_.x() / len_;
   }
-  if (len > 1e-9) {
-    const Eigen::Vector3d u = ab / len;
-    const Eigen::Vector3d w0(-a.x(), y - a.y(), z - a.z());  // p(x) - a at x = 0
-    const Eigen::Vector3d ex = Eigen::Vector3d::UnitX();
-    const Eigen::Vector3d p = w0.cross(u), q = ex.cross(u);
-    // |p + x q|^2 <= r^2
-    const double qa = q.squaredNorm(), qb = 2.0 * p.dot(q), qc = p.squaredNorm() - radius * radius;
+
+  bool operator()(double y, double z, double* x1, double* x2) const {
+    double lo = 1e18, hi = -1e18;
+    if (caps_) {
+      sphere(a_, y, z, &lo, &hi);
+      sphere(b_, y, z, &lo, &hi);
+    }
+    if (len_ > 1e-9) axisPart(y, z, &lo, &hi);
+    else if (!caps_) return false;
+    if (lo > hi) return false;
+    *x1 = lo;
+    *x2 = hi;
+    return true;
+  }
+
+ private:
+  void sphere(const Eigen::Vector3d& c, double y, double z, double* lo, double* hi) const {
+    const double d2 = (y - c.y()) * (y - c.y()) + (z - c.z()) * (z - c.z());
+    if (d2 > r2_) return;
+    const double h = std::sqrt(r2_ - d2);
+    *lo = std::min(*lo, c.x() - h);
+    *hi = std::max(*hi, c.x() + h);
+  }
+
+  // The part within the radius of the axis segment: |p + x q|^2 <= r^2 with p = (p(0) - a) x u,
+  // intersected with t(x) = (w0 . u + x u.x) / len in [t0, t1].
+  void axisPart(double y, double z, double* lo, double* hi) const {
+    const Eigen::Vector3d w0(-a_.x(), y - a_.y(), z - a_.z());
+    const Eigen::Vector3d p = w0.cross(u_);
+    const double qc = p.squaredNorm() - r2_;
     double c1, c2;
-    if (qa < 1e-12) {
-      if (qc > 0) return lo <= hi ? (*x1 = lo, *x2 = hi, true) : false;
+    if (qa_ < 1e-12) {
+      if (qc > 0) return;
       c1 = -1e18;
       c2 = 1e18;
     } else {
-      const double disc = qb * qb - 4 * qa * qc;
-      if (disc < 0) return lo <= hi ? (*x1 = lo, *x2 = hi, true) : false;
+      const double qb = 2.0 * p.dot(q_);
+      const double disc = qb * qb - 4 * qa_ * qc;
+      if (disc < 0) return;
       const double sq = std::sqrt(disc);
-      c1 = (-qb - sq) / (2 * qa);
-      c2 = (-qb + sq) / (2 * qa);
+      c1 = (-qb - sq) / (2 * qa_);
+      c2 = (-qb + sq) / (2 * qa_);
     }
-    // t(x) = (w0 . u + x u.x) / len within [t0, t1]
     double l1 = -1e18, l2 = 1e18;
-    const double base = w0.dot(u) / len, slope = u.x() / len;
-    if (std::abs(slope) < 1e-12) {
-      if (base < t0 || base > t1) return lo <= hi ? (*x1 = lo, *x2 = hi, true) : false;
+    const double base = w0.dot(u_) / len_;
+    if (std::abs(slope_) < 1e-12) {
+      if (base < t0_ || base > t1_) return;
     } else {
-      l1 = (t0 - base) / slope;
-      l2 = (t1 - base) / slope;
+      l1 = (t0_ - base) / slope_;
+      l2 = (t1_ - base) / slope_;
       if (l1 > l2) std::swap(l1, l2);
     }
     const double m1 = std::max(c1, l1), m2 = std::min(c2, l2);
     if (m1 <= m2) {
-      lo = std::min(lo, m1);
-      hi = std::max(hi, m2);
+      *lo = std::min(*lo, m1);
+      *hi = std::max(*hi, m2);
     }
-  } else if (!with_caps) {
-    return false;
   }
-  if (lo > hi) return false;
-  *x1 = lo;
-  *x2 = hi;
-  return true;
-}
+
+  Eigen::Vector3d a_, b_, u_ = Eigen::Vector3d::Zero(), q_ = Eigen::Vector3d::Zero();
+  double r2_, len_ = 0.0, qa_ = 0.0, slope_ = 0.0;
+  bool caps_;
+  double t0_, t1_;
+};
 
 }  // namespace
 
@@ -133,9 +156,11 @@ std::vector<Eigen::Vector3d> SweptVolumeBuilder::keyPoints(const JointVector& q,
     if (s.kind != CabShape::kBox) {
       pts.push_back(s.a);
       pts.push_back(s.b);
-      // The rim moves with rotation too; a point off the axis by the radius tracks it.
-      const Eigen::Vector3d axis = (s.b - s.a).norm() > 1e-9 ? (s.b - s.a).normalized() : Eigen::Vector3d::UnitZ();
-      const Eigen::Vector3d side = axis.unitOrthogonal() * s.radius;
+      // The rim moves with rotation too; a point off the axis by the radius, fixed in the shape's
+      // own frame, tracks it. (It must move continuously with the shape: a direction derived from
+      // the axis alone, like unitOrthogonal(), flips between samples and forces the subdivision
+      // to its depth limit.)
+      const Eigen::Vector3d side = s.rim * s.radius;
       pts.push_back(s.a + side);
       pts.push_back(s.b + side);
     } else {
@@ -165,27 +190,24 @@ void SweptVolumeBuilder::mark(const JointVector& q, const HeldObject* held, std:
     if ((hi.array() < gmin.array()).any() || (lo.array() > gmax.array()).any()) continue;
     const Eigen::Vector3i c0 = grid_.cellOf(lo.cwiseMax(gmin)).cwiseMax(Eigen::Vector3i::Zero());
     const Eigen::Vector3i c1 = grid_.cellOf(hi.cwiseMin(gmax)).cwiseMin(Eigen::Vector3i(grid_.nx - 1, grid_.ny - 1, grid_.nz - 1));
-    const Eigen::Vector3d ab = s.b - s.a;
-    const double len = std::max(ab.norm(), 1e-9);
+    const double len = std::max((s.b - s.a).norm(), 1e-9);
+    const bool caps = s.kind == CabShape::kCapsule;
+    const RowIntervals rows(s.a, s.b, s.radius + grow, caps, caps ? 0.0 : -grow / len, caps ? 1.0 : 1.0 + grow / len);
+    // A box meets a row in the intersection of three slabs, each linear in x (box frame: l0 + x dl).
     const Eigen::Matrix3d rt = s.kind == CabShape::kBox ? Eigen::Matrix3d(s.pose.linear().transpose()) : Eigen::Matrix3d::Identity();
-    const Eigen::Vector3d half = s.half + Eigen::Vector3d::Constant(grow);
+    const Eigen::Vector3d half = s.half + Eigen::Vector3d::Constant(grow), dl = rt.col(0);
+    const double x_origin = grid_.origin.x();
     for (int k = c0.z(); k <= c1.z(); ++k)
       for (int j = c0.y(); j <= c1.y(); ++j) {
-        int i0 = c0.x(), i1 = c1.x();
+        const double yj = grid_.origin.y() + (j + 0.5) * res, zk = grid_.origin.z() + (k + 0.5) * res;
+        double x1, x2;
         if (s.kind != CabShape::kBox) {
           // Capsules and cylinders meet a row of cells in one interval: mark it directly.
-          const double yj = grid_.origin.y() + (j + 0.5) * res, zk = grid_.origin.z() + (k + 0.5) * res;
-          const bool caps = s.kind == CabShape::kCapsule;
-          const double t0 = caps ? 0.0 : -grow / len, t1 = caps ? 1.0 : 1.0 + grow / len;
-          double x1, x2;
-          if (!rowInterval(s.a, s.b, s.radius + grow, caps, t0, t1, yj, zk, &x1, &x2)) continue;
-          i0 = std::max(i0, static_cast<int>(std::ceil((x1 - grid_.origin.x()) / res - 0.5)));
-          i1 = std::min(i1, static_cast<int>(std::floor((x2 - grid_.origin.x()) / res - 0.5)));
+          if (!rows(yj, zk, &x1, &x2)) continue;
         } else {
-          // A box meets a row in the intersection of three slabs, each linear in x.
-          const Eigen::Vector3d p0(0.0, grid_.origin.y() + (j + 0.5) * res, grid_.origin.z() + (k + 0.5) * res);
-          const Eigen::Vector3d l0 = rt * (p0 - s.pose.translation()), dl = rt.col(0);
-          double x1 = -1e18, x2 = 1e18;
+          const Eigen::Vector3d l0 = rt * (Eigen::Vector3d(0.0, yj, zk) - s.pose.translation());
+          x1 = -1e18;
+          x2 = 1e18;
           for (int a = 0; a < 3 && x1 <= x2; ++a) {
             if (std::abs(dl[a]) < 1e-12) {
               if (std::abs(l0[a]) > half[a]) x1 = 1e18;
@@ -197,9 +219,11 @@ void SweptVolumeBuilder::mark(const JointVector& q, const HeldObject* held, std:
             x2 = std::min(x2, e2);
           }
           if (x1 > x2) continue;
-          i0 = std::max(i0, static_cast<int>(std::ceil((x1 - grid_.origin.x()) / res - 0.5)));
-          i1 = std::min(i1, static_cast<int>(std::floor((x2 - grid_.origin.x()) / res - 0.5)));
         }
+        // (Divisions, not a reciprocal: cell centres often lie exactly on a face of a grid-aligned
+        // shape, and the rounding must stay that of the brute-force definition.)
+        const int i0 = std::max(c0.x(), static_cast<int>(std::ceil((x1 - x_origin) / res - 0.5)));
+        const int i1 = std::min(c1.x(), static_cast<int>(std::floor((x2 - x_origin) / res - 0.5)));
         for (int i = i0; i <= i1; ++i) {
           const uint32_t idx = grid_.linear(i, j, k);
           if (marks[idx]) continue;
