@@ -13,9 +13,10 @@ using retrieval_core::WorldModel;
 
 namespace {
 
-// Per-cell code for the inner loop: one byte lookup decides pass / count / stop. kCounted marks a
-// cell already counted for the current pose (it passes like kPass).
-enum Code : uint8_t { kPass = 0, kCount = 1, kStop = 2, kCounted = 3 };
+// Per-cell code for the inner loop: one byte lookup decides stop / pass / count. A cell to count
+// that a ray of the current pose already counted holds that pose's stamp (kFirstStamp and up)
+// instead of kCount, so "counted once per pose" needs neither a visited set nor an undo pass.
+enum Code : uint8_t { kStop = 0, kPass = 1, kCount = 2, kFirstStamp = 3 };
 
 // The codes on a grid padded by one cell of kStop all round: a ray leaving the inner box (a wall,
 // or back out of the opening) stops on the border, so the inner loop needs no bounds checks.
@@ -49,52 +50,64 @@ PaddedCodes codes(const WorldModel& map, const VoxelSet* region) {
   return out;
 }
 
-// One ray by 3-D DDA over the padded codes, counting kCount cells (marking them kCounted and
-// remembering them in `counted`). The axis choice is branch-free: along a ray it is close to
-// random, and mispredicted branches would dominate the loop.
-void castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
-                  const Eigen::Vector3d& d, double max_range, uint32_t* counted, size_t& n_counted) {
+// The counting loop of castCounting from cell `p` with the fixed-point boundary distances t* and
+// steps d*, s*. Branches choose the axis (speculation keeps the loop-carried chain to one add;
+// counting and stamping are branch-free). kBounded: also ends past t_end.
+template <bool kBounded>
+size_t walk(uint8_t* p, int64_t tx, int64_t ty, int64_t tz, const int64_t dx, const int64_t dy, const int64_t dz,
+            const long sx, const long sy, const long sz, const int64_t t_end, const uint8_t stamp) {
+  // Stamps grow pose by pose, so "to count" is kCount <= code < stamp: one unsigned compare.
+  const unsigned since = static_cast<unsigned>(stamp - kCount);
+  size_t counted = 0;
+  while (true) {
+    const uint8_t k = *p;
+    if (k == kStop) return counted;
+    // Whether a neighbouring ray already counted a cell is unpredictable near the camera, so no
+    // branch here: pass cells keep their code, cells to count take the stamp.
+    counted += static_cast<unsigned>(k - kCount) < since;
+    *p = k < kCount ? k : stamp;
+    const int64_t t = std::min(tx, std::min(ty, tz));
+    if (kBounded && t > t_end) return counted;
+    const bool cx = tx == t, cy = !cx && ty == t, cz = !cx && !cy;  // ties: x, then y, then z
+    p += (cx ? sx : 0) + (cy ? sy : 0) + (cz ? sz : 0);
+    tx += cx ? dx : 0;
+    ty += cy ? dy : 0;
+    tz += cz ? dz : 0;
+  }
+}
+
+// One ray by 3-D DDA over the padded codes; returns how many cells it counted for pose `stamp`
+// (cells of kCount or of an older stamp), stamping them.
+size_t castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
+                    const Eigen::Vector3d& d, double max_range, uint8_t stamp) {
   const double t0 = gridEntry(g, o, d);
-  if (t0 < 0.0 || t0 > max_range) return;
+  if (t0 < 0.0 || t0 > max_range) return 0;
   const Eigen::Vector3d u = (o + t0 * d - g.origin) / g.resolution;
   const int n[3] = {g.nx, g.ny, g.nz};
   const long stride[3] = {1, pad.px, static_cast<long>(pad.px) * pad.py};
   int cell[3];
   long step[3];
   double t_next[3], t_delta[3];
+  double t_exit = 1e300;  // where the ray leaves the grid box
   for (int a = 0; a < 3; ++a) {
     cell[a] = std::min(std::max(static_cast<int>(std::floor(u[a])), 0), n[a] - 1);
     step[a] = d[a] > 0 ? stride[a] : -stride[a];
     t_delta[a] = d[a] != 0.0 ? std::abs(g.resolution / d[a]) : 1e300;
     t_next[a] = d[a] != 0.0 ? t0 + (d[a] > 0 ? cell[a] + 1 - u[a] : u[a] - cell[a]) * t_delta[a] : 1e300;
+    t_exit = std::min(t_exit, t_next[a] + (d[a] > 0 ? n[a] - 1 - cell[a] : cell[a]) * t_delta[a]);
   }
-  long idx = pad.index(cell[0], cell[1], cell[2]);
-  // Distances in fixed point (2^-32 m): integer min/compare/add have the shortest latency, and the
-  // loop is one long dependency chain through these three values.
+  // Distances in fixed point (2^-32 m): integer compares and adds, exact whatever the order.
   constexpr double kScale = 4294967296.0;
   constexpr int64_t kFar = int64_t(1) << 62;
   auto fixed = [&](double t) { return t * kScale < static_cast<double>(kFar) ? static_cast<int64_t>(t * kScale) : kFar; };
-  int64_t tx = fixed(t_next[0]), ty = fixed(t_next[1]), tz = fixed(t_next[2]);
+  uint8_t* p = code + pad.index(cell[0], cell[1], cell[2]);
+  const int64_t tx = fixed(t_next[0]), ty = fixed(t_next[1]), tz = fixed(t_next[2]);
   const int64_t dx = fixed(t_delta[0]), dy = fixed(t_delta[1]), dz = fixed(t_delta[2]);
-  const int64_t t_end = fixed(max_range);
-  const long sx = step[0], sy = step[1], sz = step[2];
-  while (true) {
-    const uint8_t k = code[idx];
-    if (k == kStop) return;
-    // Counting without a branch: whether a cell was already counted by a neighbouring ray is
-    // unpredictable near the camera. Always store; advance the list only for a new cell.
-    const bool fresh = k == kCount;
-    code[idx] = fresh ? static_cast<uint8_t>(kCounted) : k;
-    counted[n_counted] = static_cast<uint32_t>(idx);
-    n_counted += fresh;
-    const int64_t t = std::min(tx, std::min(ty, tz));
-    if (t > t_end) return;
-    const bool cx = tx == t, cy = !cx && ty == t, cz = !cx && !cy;
-    idx += (cx ? sx : 0) + (cy ? sy : 0) + (cz ? sz : 0);
-    tx += cx ? dx : 0;
-    ty += cy ? dy : 0;
-    tz += cz ? dz : 0;
-  }
+  // A ray that leaves the box a cell short of max range or nearer ends on the stop border first,
+  // so its loop can skip the range test.
+  if (t_exit + g.resolution < max_range)
+    return walk<false>(p, tx, ty, tz, dx, dy, dz, step[0], step[1], step[2], 0, stamp);
+  return walk<true>(p, tx, ty, tz, dx, dy, dz, step[0], step[1], step[2], fixed(max_range), stamp);
 }
 
 }  // namespace
@@ -136,6 +149,12 @@ RayScorer::RayScorer(const retrieval_core::CameraIntrinsics& in, int cols, int r
       const double v = (r + 0.5) * in.height / rows - 0.5;
       directions_.push_back(in.ray(u, v).normalized());
     }
+  constexpr int tile = 4;
+  walk_order_.reserve(directions_.size());
+  for (int r0 = 0; r0 < rows; r0 += tile)
+    for (int c0 = 0; c0 < cols; c0 += tile)
+      for (int r = r0; r < std::min(rows, r0 + tile); ++r)
+        for (int c = c0; c < std::min(cols, c0 + tile); ++c) walk_order_.push_back(directions_[r * cols + c]);
 }
 
 std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Eigen::Isometry3d>& cameras,
@@ -145,19 +164,21 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
   const PaddedCodes pad = codes(map, region);
   const int workers = std::max(1, std::min<int>(threads, static_cast<int>(cameras.size())));
   auto work = [&](int w) {
-    // Each worker marks counted cells in its own copy of the codes and undoes the marks after each
-    // pose: one byte array per step (cache friendlier than a separate visited set).
+    // Each worker stamps counted cells in its own copy of the codes, one stamp value per pose; when
+    // the stamps run out the copy is refreshed.
     std::vector<uint8_t> local = pad.code;
-    // Room for every cell once plus the one scratch write past the last counted cell.
-    std::vector<uint32_t> counted(pad.code.size() + 1);
-    for (size_t i = w; i < cameras.size(); i += workers) {
+    unsigned stamp = kFirstStamp;
+    for (size_t i = w; i < cameras.size(); i += workers, ++stamp) {
+      if (stamp > 255) {
+        local = pad.code;
+        stamp = kFirstStamp;
+      }
       const Eigen::Vector3d o = cameras[i].translation();
       const Eigen::Matrix3d R = cameras[i].linear();
       size_t n = 0;
-      for (const Eigen::Vector3d& d : directions_)
-        castCounting(map.grid(), pad, local.data(), o, R * d, max_range_, counted.data(), n);
+      for (const Eigen::Vector3d& d : walk_order_)
+        n += castCounting(map.grid(), pad, local.data(), o, R * d, max_range_, static_cast<uint8_t>(stamp));
       gains[i] = static_cast<double>(n);
-      for (size_t c = 0; c < n; ++c) local[counted[c]] = kCount;
     }
   };
   std::vector<std::thread> pool;

@@ -131,6 +131,36 @@ TEST(RayScorer, ParallelScoringMatchesSerialScoring) {
   EXPECT_TRUE(scorer.score(map, {}, nullptr).empty());
 }
 
+TEST(RayScorer, GainEqualsTheReachedCellsWhateverTheMaxRange) {
+  // Short ranges end rays inside the grid (the scoring loop's range test), long ones on a wall.
+  const WorldModel map = mixedMap();
+  const Eigen::Isometry3d inside = lookAt({0.05, -0.08, 0.12}, {0.33, 0.07, 0.09}, 0.2);
+  const Eigen::Isometry3d outside = lookAt({-0.25, 0.03, 0.2}, {0.3, -0.02, 0.1}, -0.1);
+  for (double range : {0.1, 0.3, 0.45, 0.6, 2.0}) {
+    CameraIntrinsics in = CameraIntrinsics::wristCamera();
+    in.max_range = range;
+    const RayScorer scorer(in, 32, 18);
+    for (const Eigen::Isometry3d& cam : {inside, outside})
+      EXPECT_EQ(scorer.score(map, {cam}, nullptr)[0], static_cast<double>(scorer.reachedCells(map, cam).size()))
+          << "max range " << range;
+  }
+}
+
+TEST(RayScorer, EveryPoseCountsOnItsOwnHoweverManyAWorkerScores) {
+  // One worker scoring more poses than it has per-pose stamps (253) must still count each pose alone.
+  const WorldModel map = mixedMap();
+  const RayScorer scorer(CameraIntrinsics::wristCamera(), 8, 5);
+  std::vector<Eigen::Isometry3d> cams;
+  for (int i = 0; i < 600; ++i)
+    cams.push_back(lookAt({-0.2 + 0.0004 * i, 0.1 - 0.0003 * i, 0.1 + 0.0001 * i}, {0.3, 0.0, 0.1}));
+  const std::vector<double> together = scorer.score(map, cams, nullptr, 1);
+  ASSERT_EQ(together.size(), cams.size());
+  for (size_t i = 0; i < cams.size(); ++i) {
+    ASSERT_GT(together[i], 0.0);
+    EXPECT_EQ(together[i], scorer.score(map, {cams[i]}, nullptr, 1)[0]) << "pose " << i;
+  }
+}
+
 TEST(RayScorer, RejectsAnEmptyRayGrid) {
   EXPECT_THROW(RayScorer(CameraIntrinsics::wristCamera(), 0, 36), std::invalid_argument);
   EXPECT_THROW(RayScorer(CameraIntrinsics::wristCamera(), 64, -1), std::invalid_argument);

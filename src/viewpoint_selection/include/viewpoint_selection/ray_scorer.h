@@ -50,6 +50,9 @@ class RayScorer {
  private:
   std::vector<Eigen::Vector3d> directions_;
   double max_range_;
+  // directions_ in small tiles of the image, the order score() walks them: neighbouring rays run
+  // one after the other and find the cells they share still in cache.
+  std::vector<Eigen::Vector3d> walk_order_;
 };
 
 // Entry of a ray into the grid box: t >= 0 where it first lies inside, or < 0 when it misses the box
