@@ -75,20 +75,23 @@ bool capsuleClearsBox(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double
 }
 
 bool boxesClear(const OrientedBox& a, const OrientedBox& b, double margin) {
-  const Eigen::Matrix3d ra = a.pose.linear(), rb = b.pose.linear();
   const Eigen::Vector3d ha = 0.5 * a.size + Eigen::Vector3d::Constant(margin), hb = 0.5 * b.size;
   const Eigen::Vector3d d = b.pose.translation() - a.pose.translation();
-  std::vector<Eigen::Vector3d> axes;
-  for (int i = 0; i < 3; ++i) axes.push_back(ra.col(i)), axes.push_back(rb.col(i));
+  // Bounding spheres apart: clear (most link/wall pairs end here).
+  const double reach = ha.norm() + hb.norm();
+  if (d.squaredNorm() > reach * reach) return true;
+  const Eigen::Matrix3d ra = a.pose.linear(), rb = b.pose.linear();
+  auto separates = [&](const Eigen::Vector3d& n) {
+    const double pa = (ra.transpose() * n).cwiseAbs().dot(ha), pb = (rb.transpose() * n).cwiseAbs().dot(hb);
+    return std::abs(d.dot(n)) > pa + pb;
+  };
+  for (int i = 0; i < 3; ++i)
+    if (separates(ra.col(i)) || separates(rb.col(i))) return true;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
       const Eigen::Vector3d c = ra.col(i).cross(rb.col(j));
-      if (c.squaredNorm() > 1e-12) axes.push_back(c.normalized());
+      if (c.squaredNorm() > 1e-12 && separates(c.normalized())) return true;
     }
-  for (const Eigen::Vector3d& n : axes) {
-    const double pa = (ra.transpose() * n).cwiseAbs().dot(ha), pb = (rb.transpose() * n).cwiseAbs().dot(hb);
-    if (std::abs(d.dot(n)) > pa + pb) return true;
-  }
   return false;
 }
 

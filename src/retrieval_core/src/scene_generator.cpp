@@ -197,7 +197,8 @@ bool attempt(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& obje
   auto firstFree = [&]() {
     for (size_t g = 0; g < grasps.size(); ++g) {
       if (blocked[g] || reachable[g] == 0) continue;
-      if (reachable[g] < 0) reachable[g] = graspReachable(model(), cabinet, grasps[g].grasp.grasp_in_cabinet, dense);
+      if (reachable[g] < 0)
+        reachable[g] = graspReachable(model(), cabinet, target, grasps[g].grasp.grasp_in_cabinet, dense);
       if (reachable[g]) return g;
     }
     return grasps.size();
@@ -255,7 +256,11 @@ bool attempt(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& obje
 }  // namespace
 
 const std::vector<ObjectClass>& generatorObjectClasses() {
-  // YCB-like sizes (m); each narrow side + 2 x 5 mm jaw clearance fits the 0.085 m stroke.
+  // YCB-like sizes (m); each narrow side + 2 x 5 mm jaw clearance fits the 0.085 m stroke. No
+  // cracker box (0.16 m) or banana (0.18 m): the only sides the jaws fit across leave them that
+  // deep along the approach (half of it beyond 8 cm) that the palm, 5 cm behind the TCP, meets them
+  // unless the grasp sits back further than the planner and the simulator accept (2.5 cm / 3 cm
+  // off the object's axis).
   static const std::vector<ObjectClass> classes = {
       {"soup_can", ShapeType::kCylinder, {0.068, 0.068, 0.10}},
       {"chips_can", ShapeType::kCylinder, {0.074, 0.074, 0.25}},
@@ -263,12 +268,10 @@ const std::vector<ObjectClass>& generatorObjectClasses() {
       {"orange", ShapeType::kCylinder, {0.07, 0.07, 0.07}},
       {"mustard_bottle", ShapeType::kBox, {0.095, 0.06, 0.19}},
       {"sugar_box", ShapeType::kBox, {0.09, 0.045, 0.175}},
-      {"cracker_box", ShapeType::kBox, {0.16, 0.06, 0.21}},
       {"bleach_cleanser", ShapeType::kBox, {0.10, 0.065, 0.25}},
       {"potted_meat_can", ShapeType::kBox, {0.10, 0.05, 0.08}},
       {"pudding_box", ShapeType::kBox, {0.11, 0.035, 0.09}},
       {"gelatin_box", ShapeType::kBox, {0.085, 0.03, 0.07}},
-      {"banana", ShapeType::kBox, {0.18, 0.04, 0.04}},
   };
   return classes;
 }
@@ -278,6 +281,12 @@ ReachabilityParams blockingCheckParams() {
   p.grasps.yaw_steps = 33;
   p.grasps.tilt_steps = 7;
   p.grasps.height_fractions = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
+  // Thousands of grasps: a cheaper and looser reachability (no seating, nothing carried, coarser
+  // insertion steps) counts more of them reachable, and so asks for more of them to be blocked.
+  p.seat = false;
+  p.carry = false;
+  p.insertion_step = 0.04;
+  p.max_joint_step = 0.5;
   return p;
 }
 
@@ -299,7 +308,7 @@ bool targetDirectlyRetrievable(const Scene& scene, ReachableGrasp* free_grasp) {
     for (size_t i = 0; i < scene.objects.size() && !hit; ++i)
       hit = static_cast<int>(i) != t && corridorHitsObject(scene.cabinet, g, scene.objects[i]);
     if (hit) continue;
-    if (graspReachable(model(), scene.cabinet, g.grasp.grasp_in_cabinet, params, &g)) {
+    if (graspReachable(model(), scene.cabinet, scene.objects[t], g.grasp.grasp_in_cabinet, params, &g)) {
       if (free_grasp) *free_grasp = g;
       return true;
     }

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <mutex>
 
+#include "retrieval_core/reachability.h"
+
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
@@ -101,15 +103,13 @@ std::optional<JointPath> MotionPlanner::connect(const JointVector& start, const 
   return plan(start, goal, held, budget);
 }
 
-std::optional<Eigen::Isometry3d> MotionPlanner::seatGrasp(const Eigen::Isometry3d& grasp, const SceneObject& object,
-                                                          const JointVector& seed) const {
-  for (double back = 0.0; back <= options_.max_seat_back + 1e-9; back += options_.seat_step) {
-    Eigen::Isometry3d g = grasp;
-    g.translation() -= grasp.linear().col(2) * back;
-    for (const JointVector& q : graspIK(g, seed))
-      if (world_.robotClearOf(q, object)) return g;
-  }
-  return std::nullopt;
+std::optional<Eigen::Isometry3d> MotionPlanner::seatGrasp(const Eigen::Isometry3d& grasp,
+                                                          const SceneObject& object) const {
+  retrieval_core::ReachabilityParams p;
+  p.max_seat_back = options_.max_seat_back;
+  p.seat_step = options_.seat_step;
+  p.object_clearance = options_.object_clearance;
+  return retrieval_core::seatGrasp(world_.robot(), world_.cabinet(), object, grasp, p);
 }
 
 Eigen::Isometry3d MotionPlanner::preGrasp(const Eigen::Isometry3d& grasp, double extra) const {
@@ -133,7 +133,8 @@ std::vector<JointVector> MotionPlanner::graspIK(const Eigen::Isometry3d& grasp_i
 }
 
 std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3d& grasp, const HeldObject* held,
-                                                          const JointVector& seed, const Budget* budget) const {
+                                                          const JointVector& seed, const Budget* budget,
+                                                          const SceneObject* clear_of) const {
   // Carrying, the object too must be out of the cabinet before the arm turns towards the next place.
   const double extra = held ? held->model.footprintRadius() + 0.01 : 0.0;
   const Eigen::Isometry3d pre = preGrasp(grasp, extra);
@@ -152,7 +153,9 @@ std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3
            world_.segmentValid(path.back(), sols.front(), held, options_.check_step);
       if (ok) path.push_back(sols.front());
     }
-    if (ok) return path;
+    // Another branch may end around the object where this one cuts into it.
+    if (ok && (clear_of == nullptr || world_.robotClearOf(path.back(), *clear_of, options_.object_clearance)))
+      return path;
   }
   return std::nullopt;
 }

@@ -31,7 +31,7 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
                                            const Eigen::Isometry3d& nominal, bool ompl_fallback, const Budget& budget,
                                            bool seat) {
   const JointVector home = planner.world().robot().homeConfiguration();
-  const auto seated = seat ? planner.seatGrasp(nominal, object, home) : std::optional<Eigen::Isometry3d>(nominal);
+  const auto seated = seat ? planner.seatGrasp(nominal, object) : std::optional<Eigen::Isometry3d>(nominal);
   if (!seated) return std::nullopt;
   const Eigen::Isometry3d grasp = *seated;
   GraspMotion m;
@@ -40,8 +40,7 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   m.held.model = object;
   m.held.object_in_grasp = grasp.inverse() * object.poseInCabinet();
   // The straight insertion is checked carrying the object: the retreat is the same line.
-  auto line = planner.straightInsertion(grasp, &m.held, home, &budget);
-  if (line && !planner.world().robotClearOf(line->back(), object)) line.reset();  // another IK branch cut in
+  auto line = planner.straightInsertion(grasp, &m.held, home, &budget, &object);
   if (line) {
     m.reach = std::move(*line);
   } else {
@@ -50,7 +49,9 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
     if (pre.empty()) return std::nullopt;
     std::optional<JointPath> found;
     for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
-      if (!planner.world().valid(goal, &m.held) || !planner.world().robotClearOf(goal, object)) continue;
+      if (!planner.world().valid(goal, &m.held) ||
+          !planner.world().robotClearOf(goal, object, planner.options().object_clearance))
+        continue;
       found = planner.plan(pre.front(), goal, &m.held, budget);
       if (found) break;
       if (budget.stopRequested()) return std::nullopt;
@@ -71,13 +72,20 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
                                            const GraspGenerator& grasps, const WorldModel& map, int object_index,
                                            bool ompl_fallback, const Budget& budget) {
   const auto& object = map.objects[object_index].model;
-  std::optional<GraspMotion> best;
-  for (const auto& g : grasps.grasps(object)) {
-    if (budget.stopRequested()) break;
-    auto m = planGraspMotion(planner, sweeper, map, object_index, object, g.grasp_in_cabinet, ompl_fallback, budget);
-    if (m && (!best || m->swept.size() < best->swept.size())) best = std::move(m);
+  const auto candidates = grasps.grasps(object);
+  // Straight insertions of every grasp first: cheap, deterministic, and what the scene generator
+  // promises; RRTConnect (up to max_time per grasp) only when none of them works.
+  for (bool rrt : {false, true}) {
+    if (rrt && !ompl_fallback) break;
+    std::optional<GraspMotion> best;
+    for (const auto& g : candidates) {
+      if (budget.stopRequested()) break;
+      auto m = planGraspMotion(planner, sweeper, map, object_index, object, g.grasp_in_cabinet, rrt, budget);
+      if (m && (!best || m->swept.size() < best->swept.size())) best = std::move(m);
+    }
+    if (best) return best;
   }
-  return best;
+  return std::nullopt;
 }
 
 ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const WorldModel& map,

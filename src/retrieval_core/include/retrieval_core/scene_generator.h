@@ -35,7 +35,8 @@ struct GeneratorStats {
 Scene generateScene(uint64_t seed, SceneSize size, GeneratorStats* stats = nullptr);
 
 // Grasp sampling used for "every reachable grasp is blocked": denser than the planner's default
-// (2.5 deg yaw steps, 2.5 deg tilt steps, heights every 10 % of the object, both rolls), a superset of it.
+// (2.5 deg yaw steps, 2.5 deg tilt steps, heights every 10 % of the object, both rolls), a superset of it,
+// with a looser reachability test (no seating, nothing carried, 4 cm insertion steps).
 ReachabilityParams blockingCheckParams();
 
 // Indices of the objects (other than `target_index`) met by the gripper, camera and wrist 3

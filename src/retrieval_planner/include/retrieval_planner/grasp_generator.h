@@ -17,13 +17,14 @@ class GraspGenerator {
   virtual std::vector<retrieval_core::GraspCandidate> grasps(const retrieval_core::SceneObject& object) const = 0;
 };
 
-// The planner's default grasp cone is wider than the generator's reachability check (+-40 deg):
-// boxes standing with their narrow side across the cabinet need a steep yaw, and IK and the walls
-// decide which of those work.
+// The planner's default grasp cone is wider than the generator's reachability check (+-40 deg in
+// 20 deg steps): boxes standing with their narrow side across the cabinet need a steep yaw, and IK
+// and the walls decide which of those work. Its 20 deg grid holds every yaw of the generator's, so
+// the grasp the generator found an object pickable with is among the planner's.
 inline retrieval_core::SideGraspParams plannerGraspParams() {
   retrieval_core::SideGraspParams p;
-  p.max_yaw = 75.0 * M_PI / 180.0;
-  p.yaw_steps = 11;
+  p.max_yaw = 80.0 * M_PI / 180.0;
+  p.yaw_steps = 9;
   return p;
 }
 

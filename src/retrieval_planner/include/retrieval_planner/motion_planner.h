@@ -21,7 +21,10 @@ struct MotionPlannerOptions {
   double pregrasp_outside = 0.03;  // the pre-grasp TCP stands this far outside the opening (cabinet x)
   double max_seat_back = 0.025;    // a grasp may sit back along its approach this much to clear the object
   double seat_step = 0.005;
+  double object_clearance = 0.003; // the hand at a grasp this far from the object it takes
 };
+// These rules are also those of retrieval_core's reachability check (ReachabilityParams), which
+// the scene generator uses to promise pickable objects; test_generator_agreement keeps them equal.
 
 class MotionPlanner {
  public:
@@ -37,13 +40,15 @@ class MotionPlanner {
   // Straight-line insertion along the grasp's approach axis (z), from the pre-grasp pose outside
   // the opening to the grasp: IK at every sample, the IK branch followed from the pre-grasp, every
   // sample and segment checked (with `held` when not null). Returns pre-grasp ... grasp.
-  // Gives up (nullopt) as soon as `budget` (when given) asks to stop.
+  // Gives up (nullopt) as soon as `budget` (when given) asks to stop. With `clear_of`, a branch
+  // only counts when it ends with the robot clear of that object (the one being grasped).
   std::optional<JointPath> straightInsertion(const Eigen::Isometry3d& grasp_in_cabinet, const HeldObject* held,
-                                             const JointVector& seed, const Budget* budget = nullptr) const;
-  // The grasp moved back along its approach (by at most max_seat_back) until some valid IK solution
-  // keeps the robot clear of the object itself; nullopt when none does.
-  std::optional<Eigen::Isometry3d> seatGrasp(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,
-                                             const JointVector& seed) const;
+                                             const JointVector& seed, const Budget* budget = nullptr,
+                                             const SceneObject* clear_of = nullptr) const;
+  // The grasp moved back along its approach (by at most max_seat_back) until some IK solution keeps
+  // the robot object_clearance clear of the object itself (retrieval_core::seatGrasp, the scene
+  // generator's own rule); nullopt when none does.
+  std::optional<Eigen::Isometry3d> seatGrasp(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object) const;
   // The pre-grasp pose (cabinet frame) of a grasp: the TCP pregrasp_outside + extra in front of the opening.
   Eigen::Isometry3d preGrasp(const Eigen::Isometry3d& grasp_in_cabinet, double extra = 0.0) const;
   // IK solutions of a grasp-frame pose in the cabinet frame, nearest to `seed` first.

@@ -54,7 +54,8 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
                                            const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
                                            const Budget& budget, bool seat = true);
 
-// Of all grasps the one with the smallest swept volume.
+// Of all grasps with a straight insertion the one with the smallest swept volume; when no grasp
+// has one (and ompl_fallback), the smallest among those RRTConnect reaches.
 std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const GraspGenerator& grasps, const retrieval_core::WorldModel& map,
                                            int object_index, bool ompl_fallback, const Budget& budget);
