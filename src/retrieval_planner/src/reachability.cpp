@@ -1,6 +1,7 @@
 #include "retrieval_planner/reachability.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace retrieval_planner {
 
@@ -24,6 +25,40 @@ std::vector<int> objectsIn(const WorldModel& map, const VoxelSet& volume, int ex
       out.push_back(static_cast<int>(i));
   return out;
 }
+
+namespace {
+
+// The robot along the path (joint segments at the planner's check step) keeps object_clearance
+// from `object`.
+bool pathClearOf(const MotionPlanner& planner, const JointPath& path, const retrieval_core::SceneObject& object) {
+  const double step = std::max(planner.options().check_step, 1e-4), clearance = planner.options().object_clearance;
+  for (size_t k = 0; k < path.size(); ++k) {
+    const JointVector from = k == 0 ? path[0] : path[k - 1];
+    const int n = k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((path[k] - from).cwiseAbs().maxCoeff() / step)));
+    for (int i = 1; i <= n; ++i)
+      if (!planner.world().robotClearOf(from + (path[k] - from) * (static_cast<double>(i) / n), object, clearance))
+        return false;
+  }
+  return true;
+}
+
+// `volume` with every cell next to one of its cells (26-neighbourhood) added.
+VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGrid& grid) {
+  std::vector<uint32_t> out;
+  out.reserve(volume.size() * 4);
+  for (uint32_t cell : volume.cells()) {
+    const Eigen::Vector3i c = grid.cell(cell);
+    for (int dk = -1; dk <= 1; ++dk)
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          const Eigen::Vector3i n = c + Eigen::Vector3i(di, dj, dk);
+          if (grid.inside(n)) out.push_back(grid.linear(n));
+        }
+  }
+  return VoxelSet(std::move(out));
+}
+
+}  // namespace
 
 std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const WorldModel& map, int object_index,
@@ -64,7 +99,17 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   bool complete = true;
   m.swept = sweeper.sweep(m.reach, &m.held, &budget, &complete);
   if (!complete) return std::nullopt;
-  m.unobserved = map.cellsInState(CellState::kUnobserved, m.swept);
+  // The sweep marks cells whose centres lie within half a cell of the moving shapes, and an object
+  // meets a volume through its cells' centres, so an object the path grazes by a few millimetres
+  // can slip between the two. An object the robot comes within object_clearance of on the exact
+  // path joins the volume with its cells.
+  for (size_t i = 0; i < map.objects.size(); ++i) {
+    if (static_cast<int>(i) == object_index) continue;
+    const retrieval_core::SceneObject& other = map.objects[i].model;
+    const VoxelSet cells = map.objectCells(other);
+    if (!cells.intersects(m.swept) && !pathClearOf(planner, m.reach, other)) m.swept = m.swept.unionWith(cells);
+  }
+  m.unobserved = map.unexplainedUnobserved(m.swept);
   return m;
 }
 
@@ -112,6 +157,10 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     return r;
   }
   r.target = std::move(*t);
+  // V_target one cell wider: objects are placed outside it by a test of their cells' centres
+  // against its cells, which lets a placement graze the exact path by a few mm (the simulator
+  // takes 1 mm); the extra layer keeps them a cell away. (`unobserved` stays the path's own.)
+  r.target.swept = grownByOneCell(r.target.swept, map.grid());
   r.blocking = objectsIn(map, r.target.swept, target);
 
   // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)
