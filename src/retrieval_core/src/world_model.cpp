@@ -134,4 +134,21 @@ VoxelSet WorldModel::objectCells(const SceneObject& o, double margin) const {
   return VoxelSet(std::move(out));
 }
 
+std::vector<uint8_t> WorldModel::objectMask(double margin) const {
+  std::vector<uint8_t> mask(grid_.size(), 0);
+  for (const ObjectEstimate& e : objects) {
+    const VoxelSet cells = objectCells(e.model, margin);
+    for (uint32_t cell : cells.cells()) mask[cell] = 1;
+  }
+  return mask;
+}
+
+VoxelSet WorldModel::unexplainedUnobserved(const VoxelSet& among) const {
+  const std::vector<uint8_t> mask = objectMask(objectSurfaceMargin());
+  std::vector<uint32_t> out;
+  for (uint32_t cell : among.cells())
+    if (cell < grid_.size() && !mask[cell] && state(cell) == CellState::kUnobserved) out.push_back(cell);
+  return VoxelSet(std::move(out));
+}
+
 }  // namespace retrieval_core

@@ -56,17 +56,15 @@ CollisionWorld::CollisionWorld(const retrieval_core::UR5eModel& robot, const ret
   wall({0, -w / 2 - t, 0}, {d, -w / 2, h});             // right
   wall({d, -w / 2 - t, 0}, {d + t, w / 2 + t, h});      // back
 
-  // Static obstacles: cells that are unobserved, or occupied by nothing we know of.
+  // Static obstacles: cells that are unobserved and no known object crosses (its inside is never
+  // observed), or occupied and no known object explains (within the fitting margin).
   const auto& grid = map.grid();
-  std::vector<uint8_t> belongs(grid.size(), 0);
-  for (const auto& e : map.objects) {
-    const VoxelSet cells = map.objectCells(e.model, options_.object_cell_margin);
-    for (uint32_t cell : cells.cells()) belongs[cell] = 1;
-  }
+  const std::vector<uint8_t> inside = map.objectMask(map.objectSurfaceMargin());
+  const std::vector<uint8_t> belongs = map.objectMask(options_.object_cell_margin);
   auto tree = std::make_shared<octomap::OcTree>(grid.resolution);
   for (uint32_t cell = 0; cell < grid.size(); ++cell) {
     const CellState s = map.state(cell);
-    const bool obstacle = (s == CellState::kUnobserved && options_.unobserved_is_obstacle) ||
+    const bool obstacle = (s == CellState::kUnobserved && options_.unobserved_is_obstacle && !inside[cell]) ||
                           (s == CellState::kOccupied && !belongs[cell]);
     if (!obstacle) continue;
     const Eigen::Vector3d p = grid.centre(cell);

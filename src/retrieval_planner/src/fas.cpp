@@ -10,7 +10,8 @@ using retrieval_core::WorldModel;
 std::vector<VoxelSet> clusterUnobserved(const WorldModel& map, double max_height, size_t min_cells) {
   const auto& g = map.grid();
   const int kmax = std::min(g.nz, static_cast<int>(std::ceil(max_height / g.resolution)));
-  std::vector<uint8_t> seen(g.size(), 0);
+  // Cells inside a known object are never observable: start them as seen so no cluster holds them.
+  std::vector<uint8_t> seen = map.objectMask(map.objectSurfaceMargin());
   std::vector<VoxelSet> out;
   for (int k = 0; k < kmax; ++k)
     for (int j = 0; j < g.ny; ++j)

@@ -64,16 +64,55 @@ TEST(Reachability, ReportsUnobservedSweptCells) {
     if (map.grid().centre(c).x() < 0.2 && map.state(c) == CellState::kFree) map.setState(c, CellState::kUnobserved);
   auto b = makeBundle(map);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
-  const VoxelSet expected = map.cellsInState(CellState::kUnobserved, b->reach.target.swept);
+  // Every unobserved swept cell but those an object's primitive crosses (within half a cell).
+  const auto unobservedOutsideObjects = [&](const VoxelSet& swept) {
+    VoxelSet cells = map.cellsInState(CellState::kUnobserved, swept);
+    for (const auto& o : s.objects) cells = cells.minus(map.objectCells(o, 0.005));
+    return cells;
+  };
+  const VoxelSet expected = unobservedOutsideObjects(b->reach.target.swept);
   EXPECT_FALSE(expected.empty());
   EXPECT_EQ(b->reach.target.unobserved, expected);
   ASSERT_FALSE(b->reach.picks.empty());
   ASSERT_TRUE(b->reach.picks[0].has_value());
-  EXPECT_EQ(b->reach.picks[0]->unobserved, map.cellsInState(CellState::kUnobserved, b->reach.picks[0]->swept));
+  EXPECT_EQ(b->reach.picks[0]->unobserved, unobservedOutsideObjects(b->reach.picks[0]->swept));
   // The search cannot use a V_target that crosses unobserved cells.
   std::string why;
   EXPECT_EQ(precheck(*b->problem, &why), FailureReason::kUnreachable);
   EXPECT_FALSE(why.empty());
+}
+
+// The inside of an object is never observed: with everything else known, the plan must not wait
+// for it (no unobserved swept cell reported, the search may start) although it is unobserved.
+TEST(Reachability, UnobservedInsideOfAnObjectIsTheObjects) {
+  Scene s = emptyCabinet();
+  s.objects.push_back(cylinder("target", 0.38, 0.0, 0.034, 0.12, true));
+  s.objects.push_back(cylinder("a", 0.15, 0.0));
+  WorldModel map = WorldModel::fromScene(s, 0.01);
+  size_t hidden = 0;
+  for (const auto& o : s.objects) {
+    const VoxelSet inside = map.objectCells(o);
+    for (uint32_t c : inside.cells()) map.setState(c, CellState::kUnobserved);
+    hidden += inside.size();
+  }
+  ASSERT_GT(hidden, 100u);
+  auto b = makeBundle(map);
+  ASSERT_TRUE(b->reach.ok) << b->reach.message;
+  ASSERT_EQ(b->reach.blocking.size(), 1u);  // "a" stands in front of the target
+  EXPECT_TRUE(b->reach.target.unobserved.empty()) << b->reach.target.unobserved.size() << " cells";
+  ASSERT_TRUE(b->reach.picks[0].has_value());
+  EXPECT_TRUE(b->reach.picks[0]->unobserved.empty());
+  std::string why;
+  EXPECT_EQ(precheck(*b->problem, &why), FailureReason::kNone) << why;
+  // The same cells just outside the objects are unknown space: reported.
+  WorldModel shell = WorldModel::fromScene(s, 0.01);
+  for (const auto& o : s.objects) {
+    const VoxelSet around = shell.objectCells(o, 0.03).minus(shell.objectCells(o, 0.01));
+    for (uint32_t c : around.cells()) shell.setState(c, CellState::kUnobserved);
+  }
+  auto bs = makeBundle(shell);
+  ASSERT_TRUE(bs->reach.ok) << bs->reach.message;
+  EXPECT_FALSE(bs->reach.target.unobserved.empty());
 }
 
 TEST(Reachability, BadInputIsReported) {

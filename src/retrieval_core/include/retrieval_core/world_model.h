@@ -71,6 +71,14 @@ class WorldModel {
 
   // Cells whose centres lie inside an object's primitive (cabinet frame), grown by `margin`.
   VoxelSet objectCells(const SceneObject& object, double margin = 0.0) const;
+  // Per cell, 1 when its centre lies inside some listed object's primitive grown by `margin`.
+  std::vector<uint8_t> objectMask(double margin) const;
+  // Half a cell: a cell whose centre is this close to an object's primitive is crossed by it. Such
+  // a cell is the object's whatever its state: the inside of an object is never observed, so an
+  // unobserved cell there is not unknown space a planner must avoid or a camera could uncover.
+  double objectSurfaceMargin() const { return 0.5 * grid_.resolution; }
+  // The unobserved cells of `among` that no listed object crosses (objectMask(objectSurfaceMargin())).
+  VoxelSet unexplainedUnobserved(const VoxelSet& among) const;
 
   std::vector<ObjectEstimate> objects;
 
