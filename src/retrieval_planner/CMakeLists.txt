@@ -38,6 +38,12 @@ if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
   target_compile_definitions(retrieval_planner_bench PRIVATE RETRIEVAL_BENCH_FRONT=1)
   target_include_directories(retrieval_planner_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
   target_link_libraries(retrieval_planner_bench ${ur5e_bullet_sim_LIBRARIES} ${octomap_fusion_LIBRARIES})
+  find_package(viewpoint_selection QUIET)
+  if(viewpoint_selection_FOUND)
+    target_compile_definitions(retrieval_planner_bench PRIVATE RETRIEVAL_BENCH_SENSED=1)
+    target_include_directories(retrieval_planner_bench PRIVATE ${viewpoint_selection_INCLUDE_DIRS})
+    target_link_libraries(retrieval_planner_bench ${viewpoint_selection_LIBRARIES})
+  endif()
 endif()
 
 install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

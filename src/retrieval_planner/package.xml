@@ -16,4 +16,5 @@
   <test_depend>ur5e_bullet_sim</test_depend>
   <build_depend>ur5e_bullet_sim</build_depend>
   <build_depend>octomap_fusion</build_depend>
+  <build_depend>viewpoint_selection</build_depend>
 </package>

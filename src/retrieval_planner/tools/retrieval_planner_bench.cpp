@@ -5,7 +5,11 @@
 //   --seed S         first scene seed (default 1)
 //   --budget B       seconds per planner call (default 30, the paper's)
 //   --observation O  true: the fully known scene (default); front: the fused map of one view of
-//                    the simulator camera from the home pose (unobserved cells are obstacles)
+//                    the simulator camera from the home pose (unobserved cells are obstacles);
+//                    sensed: IAS then SAS (paper §III-A, Algorithm 1 lines 2-4) with the
+//                    viewpoint_selection core, the simulator camera and the fusion core: views
+//                    until the target is detected, f_orp, pi_rs on the unobserved cells of V_target
+//                    and of the blockers' pick volumes; every planner then plans on that map
 // BENCH_VERBOSE=1 in the environment adds each failure's message to the per-scene lines.
 #include <algorithm>
 #include <cmath>
@@ -23,6 +27,10 @@
 #include "octomap_fusion/fusion.h"
 #include "ur5e_bullet_sim/sim_world.h"
 #include "ur5e_bullet_sim/ur5e_arm.h"
+#endif
+#ifdef RETRIEVAL_BENCH_SENSED
+// The simulator + fusion sensing backend of viewpoint_selection's tests (bench-only, DESIGN §3).
+#include "../../viewpoint_selection/test/sim_fusion_sensing.h"
 #endif
 
 using namespace retrieval_core;
@@ -74,8 +82,38 @@ WorldModel observe(const Scene& scene, const std::string& observation) {
 #endif
 }
 
+// What the sensed observation cost: views by stage.
+struct SensingCost {
+  int ias_views = 0, sas_views = 0;
+  bool target_found = true;
+};
+
+#ifdef RETRIEVAL_BENCH_SENSED
+WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerator& grasps, uint64_t seed,
+                 double budget, SensingCost* cost) {
+  using namespace viewpoint_selection;
+  SimFusionSensing backend(scene, robot);
+  SelectorParams sp;
+  sp.seed = seed;
+  ViewpointSelector selector(robot, CameraIntrinsics::wristCamera(), sp);
+  const SensingParams params;
+  const SensingResult ias = runIAS(selector, backend, params);
+  cost->ias_views = static_cast<int>(ias.views.size());
+  cost->target_found = ias.reason == StopReason::kTargetDetected;
+  if (!cost->target_found) return backend.map();
+  // SAS: the unobserved cells of V_target and of every blocker's pick volume.
+  const ReachabilityResult reach = planReachability(robot, backend.map(), grasps, ReachabilityOptions{}, Budget(budget));
+  if (!reach.ok) return backend.map();
+  VoxelSet region = reach.target.unobserved;
+  for (const auto& pick : reach.picks)
+    if (pick) region = region.unionWith(pick->unobserved);
+  if (!region.empty()) cost->sas_views = static_cast<int>(regionSensing(selector, backend, region, params).views.size());
+  return backend.map();
+}
+#endif
+
 int usage(const char* why) {
-  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front]\n", why);
+  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front|sensed]\n", why);
   return 2;
 }
 
@@ -103,9 +141,13 @@ int main(int argc, char** argv) {
       if (*end || !(budget > 0)) return usage("--budget must be a positive number of seconds");
     } else if (a == "--observation") {
       observation = v;
-      if (observation != "true" && observation != "front") return usage("--observation must be true or front");
+      if (observation != "true" && observation != "front" && observation != "sensed")
+        return usage("--observation must be true, front or sensed");
 #ifndef RETRIEVAL_BENCH_FRONT
       if (observation == "front") return usage("--observation front: built without ur5e_bullet_sim / octomap_fusion");
+#endif
+#ifndef RETRIEVAL_BENCH_SENSED
+      if (observation == "sensed") return usage("--observation sensed: built without viewpoint_selection");
 #endif
     } else {
       return usage(("unknown option " + a).c_str());
@@ -115,7 +157,8 @@ int main(int argc, char** argv) {
   const UR5eModel robot;
   const SideGraspGenerator grasps;
   std::map<std::string, Stats> stats;
-  std::vector<double> forp_time;
+  std::vector<double> forp_time, ias_views, sas_views;
+  int targets_found = 0;
   double ratio_or = 0.0, ratio_oracle = 0.0;
   int ratio_scenes = 0, oracle_bounds = 0;
   std::printf("%-6s %-6s %-8s %-10s %s\n", "scene", "size", "blockers", "f_orp[s]", "planner: ok moved dist[m] time[s]");
@@ -123,7 +166,15 @@ int main(int argc, char** argv) {
     const uint64_t s = seed + static_cast<uint64_t>(i);
     const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
     const Scene scene = generateScene(s, size);
+    SensingCost cost;
+#ifdef RETRIEVAL_BENCH_SENSED
+    const WorldModel map = observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, observation);
+#else
     const WorldModel map = observe(scene, observation);
+#endif
+    ias_views.push_back(cost.ias_views);
+    sas_views.push_back(cost.sas_views);
+    targets_found += cost.target_found;
     const Budget forp_budget(budget);
     const ReachabilityResult reach = planReachability(robot, map, grasps, ReachabilityOptions{}, forp_budget);
     forp_time.push_back(forp_budget.elapsed());
@@ -156,6 +207,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
       results[name] = std::move(r);
     }
+    if (observation == "sensed") std::printf("  views IAS %d SAS %d%s", cost.ias_views, cost.sas_views, cost.target_found ? "" : " (target not found)");
     std::printf("\n");
     const PlanResult& orm = results["or_mcts"];
     const PlanResult& ora = results["oracle"];
@@ -168,6 +220,9 @@ int main(int argc, char** argv) {
   }
   std::printf("\nobservation=%s scenes=%d budget=%.1fs per planner call; f_orp %.3f +- %.3f s (median %.3f)\n",
               observation.c_str(), n, budget, mean(forp_time), sd(forp_time), median(forp_time));
+  if (observation == "sensed")
+    std::printf("sensing: IAS %.2f +- %.2f views (target found in %d of %d scenes), SAS %.2f +- %.2f views\n", mean(ias_views),
+                sd(ias_views), targets_found, n, mean(sas_views), sd(sas_views));
   std::printf("%-8s %6s %20s %8s %16s %18s  %s\n", "planner", "SR", "time mean+-sd [s]", "median", "moved mean+-sd",
               "dist mean+-sd [m]", "failures");
   for (const auto& name : plannerNames()) {
