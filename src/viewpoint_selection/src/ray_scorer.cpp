@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include "ray_walk.h"
+
 namespace viewpoint_selection {
 
 using retrieval_core::CabinetGrid;
@@ -13,10 +15,7 @@ using retrieval_core::WorldModel;
 
 namespace {
 
-// Per-cell code for the inner loop: one byte lookup decides stop / pass / count. A cell to count
-// that a ray of the current pose already counted holds that pose's stamp (kFirstStamp and up)
-// instead of kCount, so "counted once per pose" needs neither a visited set nor an undo pass.
-enum Code : uint8_t { kStop = 0, kPass = 1, kCount = 2, kFirstStamp = 3 };
+using namespace ray_walk;  // Code values
 
 // The codes on a grid padded by one cell of kStop all round: a ray leaving the inner box (a wall,
 // or back out of the opening) stops on the border, so the inner loop needs no bounds checks.
@@ -50,36 +49,11 @@ PaddedCodes codes(const WorldModel& map, const VoxelSet* region) {
   return out;
 }
 
-// The counting loop of castCounting from cell `p` with the fixed-point boundary distances t* and
-// steps d*, s*. Branches choose the axis (speculation keeps the loop-carried chain to one add;
-// counting and stamping are branch-free). kBounded: also ends past t_end.
-template <bool kBounded>
-size_t walk(uint8_t* p, int64_t tx, int64_t ty, int64_t tz, const int64_t dx, const int64_t dy, const int64_t dz,
-            const long sx, const long sy, const long sz, const int64_t t_end, const uint8_t stamp) {
-  // Stamps grow pose by pose, so "to count" is kCount <= code < stamp: one unsigned compare.
-  const unsigned since = static_cast<unsigned>(stamp - kCount);
-  size_t counted = 0;
-  while (true) {
-    const uint8_t k = *p;
-    if (k == kStop) return counted;
-    // Whether a neighbouring ray already counted a cell is unpredictable near the camera, so no
-    // branch here: pass cells keep their code, cells to count take the stamp.
-    counted += static_cast<unsigned>(k - kCount) < since;
-    *p = k < kCount ? k : stamp;
-    const int64_t t = std::min(tx, std::min(ty, tz));
-    if (kBounded && t > t_end) return counted;
-    const bool cx = tx == t, cy = !cx && ty == t, cz = !cx && !cy;  // ties: x, then y, then z
-    p += (cx ? sx : 0) + (cy ? sy : 0) + (cz ? sz : 0);
-    tx += cx ? dx : 0;
-    ty += cy ? dy : 0;
-    tz += cz ? dz : 0;
-  }
-}
-
-// One ray by 3-D DDA over the padded codes; returns how many cells it counted for pose `stamp`
-// (cells of kCount or of an older stamp), stamping them.
-size_t castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
-                    const Eigen::Vector3d& d, double max_range, uint8_t stamp) {
+// Sets up one ray's DDA at its entry into the grid. A ray that leaves the box a cell short of
+// max range or nearer ends on the stop border first: it joins `unbounded`, whose loop skips the
+// range test. Any other ray is walked here with the range test; returns what it counted.
+size_t startRay(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
+                const Eigen::Vector3d& d, double max_range, uint8_t stamp, std::vector<ray_walk::Ray>& unbounded) {
   const double t0 = gridEntry(g, o, d);
   if (t0 < 0.0 || t0 > max_range) return 0;
   const Eigen::Vector3d u = (o + t0 * d - g.origin) / g.resolution;
@@ -96,18 +70,18 @@ size_t castCounting(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code,
     t_next[a] = d[a] != 0.0 ? t0 + (d[a] > 0 ? cell[a] + 1 - u[a] : u[a] - cell[a]) * t_delta[a] : 1e300;
     t_exit = std::min(t_exit, t_next[a] + (d[a] > 0 ? n[a] - 1 - cell[a] : cell[a]) * t_delta[a]);
   }
-  // Distances in fixed point (2^-32 m): integer compares and adds, exact whatever the order.
-  constexpr double kScale = 4294967296.0;
+  constexpr double kScale = 4294967296.0;  // fixed point, 2^-32 m
   constexpr int64_t kFar = int64_t(1) << 62;
   auto fixed = [&](double t) { return t * kScale < static_cast<double>(kFar) ? static_cast<int64_t>(t * kScale) : kFar; };
-  uint8_t* p = code + pad.index(cell[0], cell[1], cell[2]);
-  const int64_t tx = fixed(t_next[0]), ty = fixed(t_next[1]), tz = fixed(t_next[2]);
-  const int64_t dx = fixed(t_delta[0]), dy = fixed(t_delta[1]), dz = fixed(t_delta[2]);
-  // A ray that leaves the box a cell short of max range or nearer ends on the stop border first,
-  // so its loop can skip the range test.
-  if (t_exit + g.resolution < max_range)
-    return walk<false>(p, tx, ty, tz, dx, dy, dz, step[0], step[1], step[2], 0, stamp);
-  return walk<true>(p, tx, ty, tz, dx, dy, dz, step[0], step[1], step[2], fixed(max_range), stamp);
+  const ray_walk::Ray r{code + pad.index(cell[0], cell[1], cell[2]),
+                        fixed(t_next[0]), fixed(t_next[1]), fixed(t_next[2]),
+                        fixed(t_delta[0]), fixed(t_delta[1]), fixed(t_delta[2]),
+                        step[0], step[1], step[2]};
+  if (t_exit + g.resolution < max_range) {
+    unbounded.push_back(r);
+    return 0;
+  }
+  return ray_walk::walk<true>(r, stamp, fixed(max_range));
 }
 
 }  // namespace
@@ -137,7 +111,8 @@ double gridEntry(const CabinetGrid& g, const Eigen::Vector3d& origin, const Eige
   return t_near;
 }
 
-RayScorer::RayScorer(const retrieval_core::CameraIntrinsics& in, int cols, int rows) : max_range_(in.max_range) {
+RayScorer::RayScorer(const retrieval_core::CameraIntrinsics& in, int cols, int rows)
+    : max_range_(in.max_range), vector_walk_(ray_walk::cpuHasAvx2()) {
   if (cols < 1 || rows < 1 || in.width < 1 || in.height < 1 || !(in.fx > 0) || !(in.fy > 0))
     throw std::invalid_argument("RayScorer: ray grid and intrinsics must be positive (cols " + std::to_string(cols) +
                                 ", rows " + std::to_string(rows) + ")");
@@ -167,17 +142,20 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
     // Each worker stamps counted cells in its own copy of the codes, one stamp value per pose; when
     // the stamps run out the copy is refreshed.
     std::vector<uint8_t> local = pad.code;
+    std::vector<Ray> unbounded;
     unsigned stamp = kFirstStamp;
     for (size_t i = w; i < cameras.size(); i += workers, ++stamp) {
-      if (stamp > 255) {
+      if (stamp > kLastStamp) {
         local = pad.code;
         stamp = kFirstStamp;
       }
       const Eigen::Vector3d o = cameras[i].translation();
       const Eigen::Matrix3d R = cameras[i].linear();
       size_t n = 0;
+      unbounded.clear();
       for (const Eigen::Vector3d& d : walk_order_)
-        n += castCounting(map.grid(), pad, local.data(), o, R * d, max_range_, static_cast<uint8_t>(stamp));
+        n += startRay(map.grid(), pad, local.data(), o, R * d, max_range_, static_cast<uint8_t>(stamp), unbounded);
+      n += walkAll(unbounded, static_cast<uint8_t>(stamp), vector_walk_);
       gains[i] = static_cast<double>(n);
     }
   };
@@ -187,6 +165,8 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
   for (std::thread& t : pool) t.join();
   return gains;
 }
+
+void RayScorer::setVectorWalk(bool on) { vector_walk_ = on && ray_walk::cpuHasAvx2(); }
 
 VoxelSet RayScorer::reachedCells(const WorldModel& map, const Eigen::Isometry3d& camera, const VoxelSet* region) const {
   // The plain visitor walk (not the scoring loop above), so tests can hold one against the other.

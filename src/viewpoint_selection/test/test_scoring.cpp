@@ -161,6 +161,36 @@ TEST(RayScorer, EveryPoseCountsOnItsOwnHoweverManyAWorkerScores) {
   }
 }
 
+TEST(RayScorer, FourRayAndOneRayWalksGiveTheSameGains) {
+  // On a CPU without AVX2 both runs take the one-ray walk (setVectorWalk(true) cannot enable it).
+  const WorldModel map = mixedMap();
+  VoxelSet region;
+  {
+    std::vector<uint32_t> cells;
+    for (uint32_t c = 0; c < map.grid().size(); c += 2) cells.push_back(c);
+    region = VoxelSet(cells);
+  }
+  std::vector<Eigen::Isometry3d> cams;
+  for (int i = 0; i < 12; ++i)
+    cams.push_back(lookAt({-0.3 + 0.04 * i, 0.015 * i - 0.09, 0.05 + 0.015 * i}, {0.3, 0.05 - 0.01 * i, 0.12}, 0.1 * i));
+  for (double range : {0.3, 2.0}) {
+    CameraIntrinsics in = CameraIntrinsics::wristCamera();
+    in.max_range = range;
+    RayScorer scorer(in, 64, 36);
+    for (const VoxelSet* r : std::vector<const VoxelSet*>{nullptr, &region}) {
+      scorer.setVectorWalk(true);
+      const std::vector<double> four = scorer.score(map, cams, r, 2);
+      scorer.setVectorWalk(false);
+      EXPECT_FALSE(scorer.vectorWalk());
+      const std::vector<double> one = scorer.score(map, cams, r, 1);
+      EXPECT_EQ(four, one) << "max range " << range << (r ? ", region" : "");
+      EXPECT_GT(*std::max_element(one.begin(), one.end()), 0.0);
+      for (size_t i = 0; i < cams.size(); ++i)
+        EXPECT_EQ(one[i], static_cast<double>(scorer.reachedCells(map, cams[i], r).size())) << "pose " << i;
+    }
+  }
+}
+
 TEST(RayScorer, RejectsAnEmptyRayGrid) {
   EXPECT_THROW(RayScorer(CameraIntrinsics::wristCamera(), 0, 36), std::invalid_argument);
   EXPECT_THROW(RayScorer(CameraIntrinsics::wristCamera(), 64, -1), std::invalid_argument);

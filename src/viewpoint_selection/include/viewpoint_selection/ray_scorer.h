@@ -35,6 +35,11 @@ class RayScorer {
   std::vector<double> score(const retrieval_core::WorldModel& map, const std::vector<Eigen::Isometry3d>& cameras,
                             const retrieval_core::VoxelSet* region = nullptr, int threads = 2) const;
 
+  // score() walks four rays at once with AVX2 where the CPU has it (the default), else one at a
+  // time; the gains are the same. false forces the one-at-a-time walk (tests compare the two).
+  void setVectorWalk(bool on);
+  bool vectorWalk() const { return vector_walk_; }
+
   // The unobserved region cells one pose would reach (tests, markers).
   retrieval_core::VoxelSet reachedCells(const retrieval_core::WorldModel& map, const Eigen::Isometry3d& camera,
                                         const retrieval_core::VoxelSet* region = nullptr) const;
@@ -53,6 +58,7 @@ class RayScorer {
   // directions_ in small tiles of the image, the order score() walks them: neighbouring rays run
   // one after the other and find the cells they share still in cache.
   std::vector<Eigen::Vector3d> walk_order_;
+  bool vector_walk_;
 };
 
 // Entry of a ray into the grid box: t >= 0 where it first lies inside, or < 0 when it misses the box
