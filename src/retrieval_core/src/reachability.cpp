@@ -108,6 +108,14 @@ bool graspReachable(const UR5eModel& model, const Cabinet& cabinet, const SceneO
   auto clear = [&](const JointVector& q) {
     return model.withinLimits(q) && configurationClear(model, q, walls, params, carried_ptr);
   };
+  // A branch ends in one of the grasp's IK solutions (the same ones whatever the seed, up to turns
+  // of 2 pi, which change no shape's pose): when none of them is clear, no branch is.
+  auto endClear = [&](const JointVector& q) {
+    return configurationClear(model, q, walls, params, carried_ptr) &&
+           (!params.seat || armClearsObject(model, cabinet, q, object, yaw, params.object_clearance));
+  };
+  const auto at_grasp = graspIK(model, cabinet, grasp, model.homeConfiguration());
+  if (std::none_of(at_grasp.begin(), at_grasp.end(), endClear)) return false;
   // Branch by branch from the pre-grasp, as the planner does: each step takes the IK solution
   // nearest the last one; a jump means the branch is lost.
   for (const JointVector& first : graspIK(model, cabinet, pre, model.homeConfiguration())) {
@@ -126,7 +134,7 @@ bool graspReachable(const UR5eModel& model, const Cabinet& cabinet, const SceneO
       if (ok) q = sols.front();
     }
     if (!ok) continue;
-    if (params.seat && !armClearsObject(model, cabinet, q, object, yaw, params.object_clearance)) continue;
+    if (!endClear(q)) continue;
     if (out) {
       out->grasp.grasp_in_cabinet = grasp;
       out->pregrasp_in_cabinet = pre;

@@ -42,18 +42,18 @@ bool pathClearOf(const MotionPlanner& planner, const JointPath& path, const retr
   return true;
 }
 
-// `volume` with every cell next to one of its cells (26-neighbourhood) added.
+// `volume` with every cell beside one of its cells in the same layer (8-neighbourhood) added: the
+// placement test is per floor column.
 VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGrid& grid) {
   std::vector<uint32_t> out;
   out.reserve(volume.size() * 4);
   for (uint32_t cell : volume.cells()) {
     const Eigen::Vector3i c = grid.cell(cell);
-    for (int dk = -1; dk <= 1; ++dk)
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          const Eigen::Vector3i n = c + Eigen::Vector3i(di, dj, dk);
-          if (grid.inside(n)) out.push_back(grid.linear(n));
-        }
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const Eigen::Vector3i n = c + Eigen::Vector3i(di, dj, 0);
+        if (grid.inside(n)) out.push_back(grid.linear(n));
+      }
   }
   return VoxelSet(std::move(out));
 }
@@ -157,7 +157,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     return r;
   }
   r.target = std::move(*t);
-  // V_target one cell wider: objects are placed outside it by a test of their cells' centres
+  // V_target one cell wider sideways: objects are placed outside it by a test of their cells' centres
   // against its cells, which lets a placement graze the exact path by a few mm (the simulator
   // takes 1 mm); the extra layer keeps them a cell away. (`unobserved` stays the path's own.)
   r.target.swept = grownByOneCell(r.target.swept, map.grid());
