@@ -64,7 +64,8 @@ size_t startRay(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, con
   double t_next[3], t_delta[3];
   double t_exit = 1e300;  // where the ray leaves the grid box
   for (int a = 0; a < 3; ++a) {
-    cell[a] = std::min(std::max(static_cast<int>(std::floor(u[a])), 0), n[a] - 1);
+    // Truncation instead of floor: they differ only below 0, where the clamp gives 0 either way.
+    cell[a] = std::min(std::max(static_cast<int>(u[a]), 0), n[a] - 1);
     step[a] = d[a] > 0 ? stride[a] : -stride[a];
     t_delta[a] = d[a] != 0.0 ? std::abs(g.resolution / d[a]) : 1e300;
     t_next[a] = d[a] != 0.0 ? t0 + (d[a] > 0 ? cell[a] + 1 - u[a] : u[a] - cell[a]) * t_delta[a] : 1e300;

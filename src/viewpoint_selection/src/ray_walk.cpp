@@ -65,11 +65,12 @@ VS_AVX2 size_t walkFour(const std::vector<Ray>& rays, uint8_t stamp) {
       reload();
       continue;
     }
-    // x where tx <= ty and tx <= tz; else y where ty <= tz; else z (the one-ray loop's ties).
-    const __m256i y_after_z = _mm256_cmpgt_epi64(ty, tz);
-    const __m256i mx = _mm256_andnot_si256(_mm256_or_si256(_mm256_cmpgt_epi64(tx, ty), _mm256_cmpgt_epi64(tx, tz)), ones);
-    const __m256i my = _mm256_andnot_si256(_mm256_or_si256(mx, y_after_z), ones);
-    const __m256i mz = _mm256_andnot_si256(mx, y_after_z);
+    // The one-ray loop's choice and ties: x where tx <= ty and tx <= tz, y where ty < tx and
+    // ty <= tz, z where tz < tx and tz < ty.
+    const __m256i gxy = _mm256_cmpgt_epi64(tx, ty), gxz = _mm256_cmpgt_epi64(tx, tz), gyz = _mm256_cmpgt_epi64(ty, tz);
+    const __m256i mx = _mm256_andnot_si256(_mm256_or_si256(gxy, gxz), ones);
+    const __m256i my = _mm256_andnot_si256(gyz, gxy);
+    const __m256i mz = _mm256_and_si256(gxz, gyz);
     p = _mm256_add_epi64(p, _mm256_or_si256(_mm256_or_si256(_mm256_and_si256(sx, mx), _mm256_and_si256(sy, my)),
                                             _mm256_and_si256(sz, mz)));
     tx = _mm256_add_epi64(tx, _mm256_and_si256(dx, mx));
