@@ -53,7 +53,7 @@ PaddedCodes codes(const WorldModel& map, const VoxelSet* region) {
 // max range or nearer ends on the stop border first: it joins `unbounded`, whose loop skips the
 // range test. Any other ray is walked here with the range test; returns what it counted.
 size_t startRay(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, const Eigen::Vector3d& o,
-                const Eigen::Vector3d& d, double max_range, uint8_t stamp, std::vector<ray_walk::Ray>& unbounded) {
+                const Eigen::Vector3d& d, double max_range, uint8_t stamp, std::vector<Ray>& unbounded) {
   const double t0 = gridEntry(g, o, d);
   if (t0 < 0.0 || t0 > max_range) return 0;
   const Eigen::Vector3d u = (o + t0 * d - g.origin) / g.resolution;
@@ -74,7 +74,7 @@ size_t startRay(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, con
   constexpr double kScale = 4294967296.0;  // fixed point, 2^-32 m
   constexpr int64_t kFar = int64_t(1) << 62;
   auto fixed = [&](double t) { return t * kScale < static_cast<double>(kFar) ? static_cast<int64_t>(t * kScale) : kFar; };
-  const ray_walk::Ray r{code + pad.index(cell[0], cell[1], cell[2]),
+  const Ray r{code + pad.index(cell[0], cell[1], cell[2]),
                         fixed(t_next[0]), fixed(t_next[1]), fixed(t_next[2]),
                         fixed(t_delta[0]), fixed(t_delta[1]), fixed(t_delta[2]),
                         step[0], step[1], step[2]};
@@ -82,7 +82,7 @@ size_t startRay(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, con
     unbounded.push_back(r);
     return 0;
   }
-  return ray_walk::walk<true>(r, stamp, fixed(max_range));
+  return walk<true>(r, stamp, fixed(max_range));
 }
 
 }  // namespace

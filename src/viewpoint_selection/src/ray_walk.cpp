@@ -90,7 +90,10 @@ size_t walkAll(const std::vector<Ray>& rays, uint8_t stamp, bool vectorised) {
   return counted;
 }
 
-bool cpuHasAvx2() { return __builtin_cpu_supports("avx2"); }
+bool cpuHasAvx2() {
+  __builtin_cpu_init();  // needed when called before main (a RayScorer in a static initialiser)
+  return __builtin_cpu_supports("avx2");
+}
 
 }  // namespace ray_walk
 }  // namespace viewpoint_selection
