@@ -75,9 +75,9 @@ size_t startRay(const CabinetGrid& g, const PaddedCodes& pad, uint8_t* code, con
   constexpr int64_t kFar = int64_t(1) << 62;
   auto fixed = [&](double t) { return t * kScale < static_cast<double>(kFar) ? static_cast<int64_t>(t * kScale) : kFar; };
   const Ray r{code + pad.index(cell[0], cell[1], cell[2]),
-                        fixed(t_next[0]), fixed(t_next[1]), fixed(t_next[2]),
-                        fixed(t_delta[0]), fixed(t_delta[1]), fixed(t_delta[2]),
-                        step[0], step[1], step[2]};
+              fixed(t_next[0]), fixed(t_next[1]), fixed(t_next[2]),
+              fixed(t_delta[0]), fixed(t_delta[1]), fixed(t_delta[2]),
+              step[0], step[1], step[2]};
   if (t_exit + g.resolution < max_range) {
     unbounded.push_back(r);
     return 0;
