@@ -1,6 +1,7 @@
 #include "viewpoint_selection/ray_scorer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <stdexcept>
 #include <thread>
 
@@ -139,13 +140,16 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
   if (cameras.empty()) return gains;
   const PaddedCodes pad = codes(map, region);
   const int workers = std::max(1, std::min<int>(threads, static_cast<int>(cameras.size())));
-  auto work = [&](int w) {
+  // Workers take the next pose as they become free (on a shared machine one may get fewer turns);
+  // a pose's gain does not depend on which worker scores it, or after which poses.
+  std::atomic<size_t> next_pose{0};
+  auto work = [&]() {
     // Each worker stamps counted cells in its own copy of the codes, one stamp value per pose; when
     // the stamps run out the copy is refreshed.
     std::vector<uint8_t> local = pad.code;
     std::vector<Ray> unbounded;
     unsigned stamp = kFirstStamp;
-    for (size_t i = w; i < cameras.size(); i += workers, ++stamp) {
+    for (size_t i; (i = next_pose++) < cameras.size(); ++stamp) {
       if (stamp > kLastStamp) {
         local = pad.code;
         stamp = kFirstStamp;
@@ -161,8 +165,8 @@ std::vector<double> RayScorer::score(const WorldModel& map, const std::vector<Ei
     }
   };
   std::vector<std::thread> pool;
-  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-  work(0);
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
   for (std::thread& t : pool) t.join();
   return gains;
 }
