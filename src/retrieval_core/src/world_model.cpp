@@ -143,12 +143,36 @@ std::vector<uint8_t> WorldModel::objectMask(double margin) const {
   return mask;
 }
 
-VoxelSet WorldModel::unexplainedUnobserved(const VoxelSet& among) const {
-  const std::vector<uint8_t> mask = objectMask(objectSurfaceMargin());
-  std::vector<uint32_t> out;
-  for (uint32_t cell : among.cells())
-    if (cell < grid_.size() && !mask[cell] && state(cell) == CellState::kUnobserved) out.push_back(cell);
-  return VoxelSet(std::move(out));
+std::vector<uint8_t> WorldModel::unknownSpaceMask() const {
+  std::vector<uint8_t> unknown = objectMask(0.5 * grid_.resolution);  // 1 = the object's, for now
+  for (uint32_t c = 0; c < grid_.size(); ++c) unknown[c] = state(c) == CellState::kUnobserved && !unknown[c] ? 2 : 0;
+  // Region growing over the candidates (2); pockets too small to hide an object drop out (0).
+  const double cell_volume = grid_.resolution * grid_.resolution * grid_.resolution;
+  const size_t min_cells = static_cast<size_t>(std::ceil(kMinHiddenObjectVolume / cell_volume));
+  static const int nb[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  std::vector<uint32_t> pocket, stack;
+  for (uint32_t start = 0; start < grid_.size(); ++start) {
+    if (unknown[start] != 2) continue;
+    pocket.assign(1, start);
+    stack.assign(1, start);
+    unknown[start] = 3;  // visited
+    while (!stack.empty()) {
+      const Eigen::Vector3i c = grid_.cell(stack.back());
+      stack.pop_back();
+      for (const auto& d : nb) {
+        const Eigen::Vector3i n(c.x() + d[0], c.y() + d[1], c.z() + d[2]);
+        if (!grid_.inside(n)) continue;
+        const uint32_t idx = grid_.linear(n);
+        if (unknown[idx] != 2) continue;
+        unknown[idx] = 3;
+        pocket.push_back(idx);
+        stack.push_back(idx);
+      }
+    }
+    const uint8_t verdict = pocket.size() >= min_cells ? 1 : 0;
+    for (uint32_t idx : pocket) unknown[idx] = verdict;
+  }
+  return unknown;
 }
 
 }  // namespace retrieval_core

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "retrieval_core/world_model.h"
 
 using namespace retrieval_core;
@@ -72,6 +74,44 @@ TEST(WorldModel, FromSceneMarksObjectCellsOccupied) {
   EXPECT_EQ(inside, 320u);  // 32 lattice points per 1 cm layer, 10 layers
   ASSERT_EQ(m.objects.size(), 1u);
   EXPECT_EQ(m.objects[0].label, 1);
+}
+
+// Unknown space: unobserved, not inside a known object, in a pocket big enough to hide one.
+TEST(WorldModel, UnknownSpaceLeavesOutObjectInsidesAndTinyPockets) {
+  const Scene s = oneCanScene();
+  WorldModel map = WorldModel::fromScene(s, 0.01);
+  const CabinetGrid& g = map.grid();
+  const auto cube = [&](int i0, int j0, int n) {
+    std::vector<uint32_t> cells;
+    for (int k = 1; k < 1 + n; ++k)
+      for (int j = j0; j < j0 + n; ++j)
+        for (int i = i0; i < i0 + n; ++i) cells.push_back(g.linear(i, j, k));
+    return cells;
+  };
+  const std::vector<uint32_t> small = cube(5, 5, 4);    // 64 cells: 64 cm^3 < 100 cm^3
+  const std::vector<uint32_t> large = cube(5, 30, 5);   // 125 cells
+  const VoxelSet inside = map.objectCells(s.objects[0]);
+  for (uint32_t c : small) map.setState(c, CellState::kUnobserved);
+  for (uint32_t c : large) map.setState(c, CellState::kUnobserved);
+  for (uint32_t c : inside.cells()) map.setState(c, CellState::kUnobserved);
+  ASSERT_GT(inside.size(), 200u);
+  const std::vector<uint8_t> unknown = map.unknownSpaceMask();
+  ASSERT_EQ(unknown.size(), g.size());
+  size_t n_unknown = 0;
+  for (uint8_t u : unknown) n_unknown += u;
+  EXPECT_EQ(n_unknown, large.size());
+  for (uint32_t c : large) EXPECT_TRUE(unknown[c]);
+  for (uint32_t c : small) EXPECT_FALSE(unknown[c]);
+  for (uint32_t c : inside.cells()) EXPECT_FALSE(unknown[c]);
+  // Joined to the big pocket, the small one is part of unknown space too.
+  for (int k = 1; k < 5; ++k)
+    for (int j = 9; j < 30; ++j) map.setState(g.linear(6, j, k), CellState::kUnobserved);
+  const std::vector<uint8_t> joined = map.unknownSpaceMask();
+  for (uint32_t c : small) EXPECT_TRUE(joined[c]);
+  // A fresh map is all unknown space.
+  const WorldModel fresh(s.cabinet, 0.01);
+  const std::vector<uint8_t> all = fresh.unknownSpaceMask();
+  EXPECT_EQ(static_cast<size_t>(std::count(all.begin(), all.end(), 1)), g.size());
 }
 
 TEST(VoxelSet, SetOperations) {

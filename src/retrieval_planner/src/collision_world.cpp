@@ -56,16 +56,15 @@ CollisionWorld::CollisionWorld(const retrieval_core::UR5eModel& robot, const ret
   wall({0, -w / 2 - t, 0}, {d, -w / 2, h});             // right
   wall({d, -w / 2 - t, 0}, {d + t, w / 2 + t, h});      // back
 
-  // Static obstacles: cells that are unobserved and no known object crosses (its inside is never
-  // observed), or occupied and no known object explains (within the fitting margin).
+  // Static obstacles: unknown space (WorldModel::unknownSpaceMask), and occupied cells no known
+  // object explains (within the fitting margin).
   const auto& grid = map.grid();
-  const std::vector<uint8_t> inside = map.objectMask(map.objectSurfaceMargin());
+  unknown_ = map.unknownSpaceMask();
   const std::vector<uint8_t> belongs = map.objectMask(options_.object_cell_margin);
   auto tree = std::make_shared<octomap::OcTree>(grid.resolution);
   for (uint32_t cell = 0; cell < grid.size(); ++cell) {
-    const CellState s = map.state(cell);
-    const bool obstacle = (s == CellState::kUnobserved && options_.unobserved_is_obstacle && !inside[cell]) ||
-                          (s == CellState::kOccupied && !belongs[cell]);
+    const bool obstacle = (unknown_[cell] && options_.unobserved_is_obstacle) ||
+                          (map.state(cell) == CellState::kOccupied && !belongs[cell]);
     if (!obstacle) continue;
     const Eigen::Vector3d p = grid.centre(cell);
     tree->updateNode(octomap::point3d(p.x(), p.y(), p.z()), true, true);

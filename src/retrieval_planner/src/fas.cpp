@@ -10,14 +10,15 @@ using retrieval_core::WorldModel;
 std::vector<VoxelSet> clusterUnobserved(const WorldModel& map, double max_height, size_t min_cells) {
   const auto& g = map.grid();
   const int kmax = std::min(g.nz, static_cast<int>(std::ceil(max_height / g.resolution)));
-  // Cells inside a known object are never observable: start them as seen so no cluster holds them.
-  std::vector<uint8_t> seen = map.objectMask(map.objectSurfaceMargin());
+  // Only unknown space (WorldModel::unknownSpaceMask) is clustered: the rest starts as seen.
+  std::vector<uint8_t> seen = map.unknownSpaceMask();
+  for (uint8_t& v : seen) v = !v;
   std::vector<VoxelSet> out;
   for (int k = 0; k < kmax; ++k)
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
         const uint32_t start = g.linear(i, j, k);
-        if (seen[start] || map.state(start) != CellState::kUnobserved) continue;
+        if (seen[start]) continue;
         std::vector<uint32_t> cells{start}, stack{start};
         seen[start] = 1;
         while (!stack.empty()) {
@@ -28,7 +29,7 @@ std::vector<VoxelSet> clusterUnobserved(const WorldModel& map, double max_height
             const Eigen::Vector3i n(c.x() + d[0], c.y() + d[1], c.z() + d[2]);
             if (!g.inside(n) || n.z() >= kmax) continue;
             const uint32_t idx = g.linear(n);
-            if (seen[idx] || map.state(idx) != CellState::kUnobserved) continue;
+            if (seen[idx]) continue;
             seen[idx] = 1;
             cells.push_back(idx);
             stack.push_back(idx);

@@ -101,15 +101,20 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   if (!complete) return std::nullopt;
   // The sweep marks cells whose centres lie within half a cell of the moving shapes, and an object
   // meets a volume through its cells' centres, so an object the path grazes by a few millimetres
-  // can slip between the two. An object the robot comes within object_clearance of on the exact
-  // path joins the volume with its cells.
+  // can slip between the two (the simulator takes 1 mm). The volume is one cell wider sideways, so
+  // that objects placed outside it (a per-column test) keep a cell away from the exact path; an
+  // object standing where the robot still comes within object_clearance joins it with its cells.
+  m.swept = grownByOneCell(m.swept, map.grid());
   for (size_t i = 0; i < map.objects.size(); ++i) {
     if (static_cast<int>(i) == object_index) continue;
     const retrieval_core::SceneObject& other = map.objects[i].model;
     const VoxelSet cells = map.objectCells(other);
     if (!cells.intersects(m.swept) && !pathClearOf(planner, m.reach, other)) m.swept = m.swept.unionWith(cells);
   }
-  m.unobserved = map.unexplainedUnobserved(m.swept);
+  std::vector<uint32_t> unknown;
+  for (uint32_t cell : m.swept.cells())
+    if (planner.world().unknownSpace(cell)) unknown.push_back(cell);
+  m.unobserved = VoxelSet(std::move(unknown));
   return m;
 }
 
@@ -157,10 +162,6 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     return r;
   }
   r.target = std::move(*t);
-  // V_target one cell wider sideways: objects are placed outside it by a test of their cells' centres
-  // against its cells, which lets a placement graze the exact path by a few mm (the simulator
-  // takes 1 mm); the extra layer keeps them a cell away. (`unobserved` stays the path's own.)
-  r.target.swept = grownByOneCell(r.target.swept, map.grid());
   r.blocking = objectsIn(map, r.target.swept, target);
 
   // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)

@@ -33,17 +33,13 @@ SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retri
   world_->setAllEnabled(false);
   planner_ = std::make_unique<MotionPlanner>(*world_);
 
-  // Static obstacles for placements: unobserved cells no object crosses and occupied cells no
-  // object explains (as the collision world).
+  // Static obstacles for placements: unknown space and occupied cells no object explains (as the
+  // collision world).
   const auto& grid = map.grid();
-  const std::vector<uint8_t> inside = map.objectMask(map.objectSurfaceMargin());
   const std::vector<uint8_t> belongs = map.objectMask(wopt.object_cell_margin);
   std::vector<uint32_t> obstacles;
-  for (uint32_t cell = 0; cell < grid.size(); ++cell) {
-    const CellState st = map.state(cell);
-    if ((st == CellState::kUnobserved && !inside[cell]) || (st == CellState::kOccupied && !belongs[cell]))
-      obstacles.push_back(cell);
-  }
+  for (uint32_t cell = 0; cell < grid.size(); ++cell)
+    if (world_->unknownSpace(cell) || (map.state(cell) == CellState::kOccupied && !belongs[cell])) obstacles.push_back(cell);
   static_cols_ = ColumnMap(VoxelSet(std::move(obstacles)), grid);
   if (reach_.ok) target_cols_ = ColumnMap(reach_.target.swept, grid);
 

@@ -13,6 +13,7 @@
 // BENCH_VERBOSE=1 in the environment adds each failure's message to the per-scene lines.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -101,13 +102,19 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
   cost->ias_views = static_cast<int>(ias.views.size());
   cost->target_found = ias.reason == StopReason::kTargetDetected;
   if (!cost->target_found) return backend.map();
-  // SAS: the unobserved cells of V_target and of every blocker's pick volume.
-  const ReachabilityResult reach = planReachability(robot, backend.map(), grasps, ReachabilityOptions{}, Budget(budget));
-  if (!reach.ok) return backend.map();
-  VoxelSet region = reach.target.unobserved;
-  for (const auto& pick : reach.picks)
-    if (pick) region = region.unionWith(pick->unobserved);
-  if (!region.empty()) cost->sas_views = static_cast<int>(regionSensing(selector, backend, region, params).views.size());
+  // SAS: the unknown cells of V_target and of every blocker's pick volume, again (f_orp on the new
+  // map) while that region shrinks, at most three rounds.
+  size_t last_region = SIZE_MAX;
+  for (int round = 0; round < 3; ++round) {
+    const ReachabilityResult reach = planReachability(robot, backend.map(), grasps, ReachabilityOptions{}, Budget(budget));
+    if (!reach.ok) break;
+    VoxelSet region = reach.target.unobserved;
+    for (const auto& pick : reach.picks)
+      if (pick) region = region.unionWith(pick->unobserved);
+    if (region.empty() || region.size() >= last_region) break;
+    last_region = region.size();
+    cost->sas_views += static_cast<int>(regionSensing(selector, backend, region, params).views.size());
+  }
   return backend.map();
 }
 #endif

@@ -73,12 +73,15 @@ class WorldModel {
   VoxelSet objectCells(const SceneObject& object, double margin = 0.0) const;
   // Per cell, 1 when its centre lies inside some listed object's primitive grown by `margin`.
   std::vector<uint8_t> objectMask(double margin) const;
-  // Half a cell: a cell whose centre is this close to an object's primitive is crossed by it. Such
-  // a cell is the object's whatever its state: the inside of an object is never observed, so an
-  // unobserved cell there is not unknown space a planner must avoid or a camera could uncover.
-  double objectSurfaceMargin() const { return 0.5 * grid_.resolution; }
-  // The unobserved cells of `among` that no listed object crosses (objectMask(objectSurfaceMargin())).
-  VoxelSet unexplainedUnobserved(const VoxelSet& among) const;
+  // Per cell, 1 when it is unknown space: what planners treat as an obstacle and sensing tries to
+  // uncover. That is an unobserved cell that
+  //  - no listed object crosses (centre within half a cell of its primitive): the inside of an
+  //    object is never observed, such a cell is the object's whatever its state;
+  //  - lies in a 6-connected pocket of such cells of at least kMinHiddenObjectVolume: a smaller
+  //    pocket among observed cells cannot hide an object (the smallest YCB-like class we know is
+  //    about 170 cm^3), e.g. the few cells in the shadow of a box's top edge no view reaches.
+  static constexpr double kMinHiddenObjectVolume = 1e-4;  // m^3 (100 cm^3)
+  std::vector<uint8_t> unknownSpaceMask() const;
 
   std::vector<ObjectEstimate> objects;
 

@@ -52,6 +52,10 @@ class CollisionWorld {
   // Moves object `index` (the search moves objects; the map's static part stays).
   void setObjectPose(size_t index, const retrieval_core::Pose2D& pose);
 
+  // The map's unknown space (WorldModel::unknownSpaceMask), per cell; an obstacle when
+  // unobserved_is_obstacle.
+  bool unknownSpace(uint32_t cell) const { return cell < unknown_.size() && unknown_[cell]; }
+
   // Robot (and held object) at q: inside the joint limits and free of walls, static obstacles and
   // enabled objects.
   bool valid(const JointVector& q, const HeldObject* held = nullptr) const;
@@ -83,6 +87,7 @@ class CollisionWorld {
   retrieval_core::Cabinet cabinet_;
   Eigen::Isometry3d cabinet_pose_;
   CollisionWorldOptions options_;
+  std::vector<uint8_t> unknown_;
   std::vector<Obstacle> walls_;  // walls and the static octree: always enabled
   std::vector<Obstacle> objects_;
   std::vector<SceneObject> object_models_;

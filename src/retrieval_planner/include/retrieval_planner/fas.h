@@ -21,8 +21,8 @@ struct UnobservedCluster {
   size_t opened_places = 0;      // lattice places it opens (summed over objects)
 };
 
-// Region growing (6-connected) over the map's unobserved cells below the tallest object, leaving
-// out those inside a known object (WorldModel::objectMask).
+// Region growing (6-connected) over the map's unknown space (WorldModel::unknownSpaceMask: no
+// cell inside a known object, no pocket too small to hide one) below the tallest object.
 std::vector<VoxelSet> clusterUnobserved(const retrieval_core::WorldModel& map, double max_height, size_t min_cells);
 
 // Clusters ranked best first for pi_rs, for the node state `state` of a failed search.

@@ -21,7 +21,7 @@ struct GraspMotion {
   HeldObject held;                       // the object as carried with this grasp
   JointPath reach;                       // pre-grasp ... grasp; the retreat is its reverse, carrying `held`
   VoxelSet swept;                        // robot along the reach + robot and object along the retreat
-  VoxelSet unobserved;                   // cells of `swept` still unobserved in the map (none inside a known object)
+  VoxelSet unobserved;                   // cells of `swept` that are unknown space (WorldModel::unknownSpaceMask)
   bool straight = true;                  // false when RRTConnect planned the reach
 };
 
