@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace retrieval_planner {
 
@@ -59,14 +60,20 @@ void OrMcts::expand(const SearchProblem& problem, int node, bool inside, const B
     }
     return;
   }
-  // The inside-V_target rule: places inside V_target that make a blocked object of O pickable.
   tree_[node].inside_tried = true;
+  for (const Move& m : insideMoves(problem, s, cands, keep_clear, last, budget)) addChild(problem, node, m);
+}
+
+std::vector<Move> OrMcts::insideMoves(const SearchProblem& problem, const SearchState& s, const std::vector<int>& cands,
+                                      const std::vector<int>& keep_clear, int last, const Budget& budget) const {
+  // The inside-V_target rule: places inside V_target that make a blocked object of O pickable.
+  std::vector<Move> out;
   std::vector<int> blocked;
   for (int o : problem.inTarget(s)) {
     bool has = false;
     if (!problem.pickBlockers(s, o, &has).empty() && has) blocked.push_back(o);
   }
-  if (blocked.empty()) return;
+  if (blocked.empty()) return out;
   for (int c : cands) {
     if (c == last) continue;
     size_t kept = 0;
@@ -80,13 +87,15 @@ void OrMcts::expand(const SearchProblem& problem, int node, bool inside, const B
       bool opens = false;
       for (int o : blocked) opens = opens || (o != c && problem.accessible(next, o));
       if (!opens) continue;
-      addChild(problem, node, m);
+      out.push_back(m);
       ++kept;
     }
   }
+  return out;
 }
 
-double OrMcts::rollout(const SearchProblem& problem, int node, const Budget& budget) {
+OrMcts::Rollout OrMcts::rollout(const SearchProblem& problem, int node, const Budget& budget) {
+  Rollout r;
   SearchState s = tree_[node].state;
   double d = tree_[node].d;
   int in = tree_[node].in_target;
@@ -94,24 +103,30 @@ double OrMcts::rollout(const SearchProblem& problem, int node, const Budget& bud
   for (int depth = 0; depth < options_.rollout_depth && in > goal_ && !budget.stopRequested(); ++depth) {
     std::vector<int> keep_clear;
     std::vector<int> cands = problem.candidates(s, &keep_clear);
-    bool moved = false;
-    while (!cands.empty() && !moved) {
-      const int pick = rng_.uniformInt(0, static_cast<int>(cands.size()) - 1);
-      const int c = cands[pick];
-      cands.erase(cands.begin() + pick);
+    std::optional<Move> move;
+    for (std::vector<int> left = cands; !left.empty() && !move;) {
+      const int pick = rng_.uniformInt(0, static_cast<int>(left.size()) - 1);
+      const int c = left[pick];
+      left.erase(left.begin() + pick);
       if (c == last) continue;
       const auto slots = problem.closestPlacements(s, c, 1, Region::kOutsideTarget, keep_clear, budget);
-      if (slots.empty()) continue;
-      const Move m = problem.move(s, c, slots.front());
-      s = problem.apply(s, m);
-      d += m.distance;
-      last = c;
-      moved = true;
+      if (!slots.empty()) move = problem.move(s, c, slots.front());
     }
-    if (!moved) break;
+    // Stuck outside V_target: the policy may use the inside rule as the expansion does.
+    if (!move && options_.inside_target_rule) {
+      const std::vector<Move> inside = insideMoves(problem, s, cands, keep_clear, last, budget);
+      if (!inside.empty()) move = inside[rng_.uniformInt(0, static_cast<int>(inside.size()) - 1)];
+    }
+    if (!move) break;
+    s = problem.apply(s, *move);
+    d += move->distance;
+    last = move->object;
+    r.moves.push_back(*move);
     in = static_cast<int>(problem.inTarget(s).size());
   }
-  return reward(d, in, in <= goal_);
+  r.goal = in <= goal_;
+  r.value = reward(d, in, r.goal);
+  return r;
 }
 
 void OrMcts::backpropagate(int node, double value) {
@@ -202,7 +217,14 @@ FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& ro
         break;
       }
     if (child < 0) child = tree_[node].children.front();
-    backpropagate(child, rollout(problem, child, budget));
+    const Rollout r = rollout(problem, child, budget);
+    if (r.goal) {
+      // The rollout's moves are feasible ones: they join the tree and the search ends at their end.
+      int end = child;
+      for (const Move& m : r.moves) end = addChild(problem, end, m);
+      return finish(end);
+    }
+    backpropagate(child, r.value);
   }
 }
 

@@ -3,7 +3,9 @@
 // closest feasible placements outside V_target of every accessible object the dependency makes a
 // candidate, the inside-V_target rule when a node cannot grow (placements inside V_target that make
 // a blocked object of O pickable), a greedy rollout valued by relocation distance and by how few
-// objects remain in V_target, backpropagation; stops at the first node whose V_target is empty.
+// objects remain in V_target (stuck outside V_target it may use the inside rule too),
+// backpropagation; stops at the first node, or the end of the first rollout, whose V_target is
+// empty (a successful rollout's moves join the tree as a chain of nodes).
 // With inside_target_rule off it is the SS-MCTS baseline; with random placements and a goal of
 // "one object fewer" it is one level of TSAD.
 #pragma once
@@ -59,7 +61,15 @@ class OrMcts : public RetrievalPlanner {
   void expand(const SearchProblem& problem, int node, bool inside, const Budget& budget);
   std::vector<int> placements(const SearchProblem& problem, const SearchState& s, int obj,
                               SearchProblem::Region region, const std::vector<int>& keep_clear, const Budget& budget);
-  double rollout(const SearchProblem& problem, int node, const Budget& budget);
+  // The inside-V_target moves from state s (up to placements_per_object per candidate).
+  std::vector<Move> insideMoves(const SearchProblem& problem, const SearchState& s, const std::vector<int>& cands,
+                                const std::vector<int>& keep_clear, int last, const Budget& budget) const;
+  struct Rollout {
+    double value = 0.0;
+    bool goal = false;        // it reached a goal: `moves` complete the plan from the node
+    std::vector<Move> moves;
+  };
+  Rollout rollout(const SearchProblem& problem, int node, const Budget& budget);
   double reward(double d, int in_target, bool goal_reached) const;
   void backpropagate(int node, double value);
   int addChild(const SearchProblem& problem, int parent, const Move& m);
