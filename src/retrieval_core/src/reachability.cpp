@@ -126,15 +126,14 @@ bool graspReachable(const UR5eModel& model, const Cabinet& cabinet, const SceneO
       Eigen::Isometry3d p = grasp;
       p.translation() = pre.translation() + d * (static_cast<double>(i) / n);
       const auto sols = graspIK(model, cabinet, p, q);
-      ok = !sols.empty() && (sols.front() - q).cwiseAbs().maxCoeff() <= params.max_joint_step;
+      const double jump = sols.empty() ? 0.0 : (sols.front() - q).cwiseAbs().maxCoeff();
+      ok = !sols.empty() && jump <= params.max_joint_step;
       if (!ok) break;
-      const double jump = (sols.front() - q).cwiseAbs().maxCoeff();
       const int m = std::max(1, static_cast<int>(std::ceil(jump / std::max(params.check_step, 1e-4))));
       for (int k = 1; k <= m && ok; ++k) ok = clear(q + (sols.front() - q) * (static_cast<double>(k) / m));
       if (ok) q = sols.front();
     }
-    if (!ok) continue;
-    if (!endClear(q)) continue;
+    if (!ok || !endClear(q)) continue;
     if (out) {
       out->grasp.grasp_in_cabinet = grasp;
       out->pregrasp_in_cabinet = pre;
