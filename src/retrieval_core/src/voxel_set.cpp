@@ -6,7 +6,8 @@
 namespace retrieval_core {
 
 VoxelSet::VoxelSet(std::vector<uint32_t> cells) : cells_(std::move(cells)) {
-  std::sort(cells_.begin(), cells_.end());
+  // Most producers (sweeps, grid scans) hand over sorted lists: check before sorting.
+  if (!std::is_sorted(cells_.begin(), cells_.end())) std::sort(cells_.begin(), cells_.end());
   cells_.erase(std::unique(cells_.begin(), cells_.end()), cells_.end());
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace retrieval_planner {
 
@@ -148,6 +149,30 @@ class RowIntervals {
   double t0_, t1_;
 };
 
+// The marked cells in index order, by a scan of the marks over the cells' range (eight at a time
+// where none is marked): cheaper than sorting the tens of thousands of cells of a sweep.
+VoxelSet sortedByScan(const std::vector<uint8_t>& marks, const std::vector<uint32_t>& cells) {
+  if (cells.empty()) return VoxelSet();
+  const auto range = std::minmax_element(cells.begin(), cells.end());
+  std::vector<uint32_t> sorted;
+  sorted.reserve(cells.size());
+  uint32_t c = *range.first;
+  const uint32_t end = *range.second + 1;
+  while (c < end) {
+    if (c + 8 <= end) {
+      uint64_t word;
+      std::memcpy(&word, &marks[c], sizeof word);
+      if (word == 0) {
+        c += 8;
+        continue;
+      }
+    }
+    if (marks[c]) sorted.push_back(c);
+    ++c;
+  }
+  return VoxelSet(std::move(sorted));
+}
+
 }  // namespace
 
 std::vector<Eigen::Vector3d> SweptVolumeBuilder::keyPoints(const JointVector& q, const HeldObject* held) const {
@@ -266,7 +291,7 @@ VoxelSet SweptVolumeBuilder::sweep(const JointPath& path, const HeldObject* held
     sweepSegment(path[i - 1], path[i], kprev, k, held, 0, marks, cells);
     kprev = std::move(k);
   }
-  return VoxelSet(std::move(cells));
+  return sortedByScan(marks, cells);
 }
 
 VoxelSet SweptVolumeBuilder::at(const JointVector& q, const HeldObject* held) const {
