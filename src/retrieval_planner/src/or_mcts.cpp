@@ -165,6 +165,20 @@ FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& ro
     return FailureReason::kNone;
   };
   if (tree_[0].in_target <= goal_) return finish(0);
+  // Simulate from the root before expanding it: where the greedy policy clears V_target alone, the
+  // search ends without paying for the placements of every candidate.
+  auto simulate = [&](int node) {
+    Rollout r = rollout(problem, node, budget);
+    if (!r.goal) {
+      backpropagate(node, r.value);
+      return -1;
+    }
+    // The rollout's moves are feasible ones: they join the tree and the search ends at their end.
+    int end = node;
+    for (const Move& m : r.moves) end = addChild(problem, end, m);
+    return end;
+  };
+  if (const int end = simulate(0); end >= 0) return finish(end);
   while (true) {
     if (budget.cancelled()) return FailureReason::kCancelled;
     if (budget.expired() || tree_.size() >= options_.max_nodes) return FailureReason::kTimeOut;
@@ -217,14 +231,7 @@ FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& ro
         break;
       }
     if (child < 0) child = tree_[node].children.front();
-    const Rollout r = rollout(problem, child, budget);
-    if (r.goal) {
-      // The rollout's moves are feasible ones: they join the tree and the search ends at their end.
-      int end = child;
-      for (const Move& m : r.moves) end = addChild(problem, end, m);
-      return finish(end);
-    }
-    backpropagate(child, r.value);
+    if (const int end = simulate(child); end >= 0) return finish(end);
   }
 }
 

@@ -45,16 +45,24 @@ bool pathClearOf(const MotionPlanner& planner, const JointPath& path, const retr
 // `volume` with every cell beside one of its cells in the same layer (8-neighbourhood) added: the
 // placement test is per floor column.
 VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGrid& grid) {
-  std::vector<uint32_t> out;
-  out.reserve(volume.size() * 4);
+  if (volume.empty()) return volume;
+  // Marks over the index range the grown set can reach, then a scan: in index order, no sort.
+  const uint32_t row = static_cast<uint32_t>(grid.nx);
+  const uint32_t lo = volume.cells().front() >= row + 1 ? volume.cells().front() - row - 1 : 0;
+  const uint32_t hi = std::min<uint32_t>(volume.cells().back() + row + 1, static_cast<uint32_t>(grid.size()) - 1);
+  std::vector<uint8_t> marks(hi - lo + 1, 0);
   for (uint32_t cell : volume.cells()) {
     const Eigen::Vector3i c = grid.cell(cell);
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {
         const Eigen::Vector3i n = c + Eigen::Vector3i(di, dj, 0);
-        if (grid.inside(n)) out.push_back(grid.linear(n));
+        if (grid.inside(n)) marks[grid.linear(n) - lo] = 1;
       }
   }
+  std::vector<uint32_t> out;
+  out.reserve(volume.size() * 2);
+  for (uint32_t i = 0; i < marks.size(); ++i)
+    if (marks[i]) out.push_back(lo + i);
   return VoxelSet(std::move(out));
 }
 
