@@ -29,13 +29,12 @@ int OrMcts::addChild(const SearchProblem& problem, int parent, const Move& m) {
 }
 
 std::vector<int> OrMcts::placements(const SearchProblem& problem, const SearchState& s, int obj, Region region,
-                                    const std::vector<int>& keep_clear, const Budget& budget) {
-  if (!options_.random_placements)
-    return problem.closestPlacements(s, obj, options_.placements_per_object, region, keep_clear, budget);
+                                    const std::vector<int>& keep_clear, size_t count, const Budget& budget) {
+  if (!options_.random_placements) return problem.closestPlacements(s, obj, count, region, keep_clear, budget);
   // TSAD's random policy: feasible places drawn uniformly from the whole lattice.
   std::vector<int> slots = problem.slotsByDistance(obj, s[obj]);
   std::vector<int> out;
-  for (size_t i = 0; i < slots.size() && out.size() < options_.placements_per_object; ++i) {
+  for (size_t i = 0; i < slots.size() && out.size() < count; ++i) {
     if (budget.stopRequested()) break;
     std::swap(slots[i], slots[rng_.uniformInt(static_cast<int>(i), static_cast<int>(slots.size()) - 1)]);
     if (problem.placementFeasible(s, obj, slots[i], region, keep_clear)) out.push_back(slots[i]);
@@ -53,7 +52,7 @@ void OrMcts::expand(const SearchProblem& problem, int node, bool inside, const B
     tree_[node].expanded = true;
     for (int c : cands) {
       if (c == last) continue;  // moving it again now could have been one move
-      for (int slot : placements(problem, s, c, Region::kOutsideTarget, keep_clear, budget)) {
+      for (int slot : placements(problem, s, c, Region::kOutsideTarget, keep_clear, options_.placements_per_object, budget)) {
         addChild(problem, node, problem.move(s, c, slot));
         if (budget.stopRequested()) return;
       }
@@ -109,7 +108,7 @@ OrMcts::Rollout OrMcts::rollout(const SearchProblem& problem, int node, const Bu
       const int c = left[pick];
       left.erase(left.begin() + pick);
       if (c == last) continue;
-      const auto slots = problem.closestPlacements(s, c, 1, Region::kOutsideTarget, keep_clear, budget);
+      const auto slots = placements(problem, s, c, Region::kOutsideTarget, keep_clear, 1, budget);  // the policy's own
       if (!slots.empty()) move = problem.move(s, c, slots.front());
     }
     // Stuck outside V_target: the policy may use the inside rule as the expansion does.

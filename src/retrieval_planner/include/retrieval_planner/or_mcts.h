@@ -2,10 +2,11 @@
 // Selection by UCB (Q/N + c*sqrt(ln N_parent / N), unvisited children first), expansion by the
 // closest feasible placements outside V_target of every accessible object the dependency makes a
 // candidate, the inside-V_target rule when a node cannot grow (placements inside V_target that make
-// a blocked object of O pickable), a greedy rollout valued by relocation distance and by how few
-// objects remain in V_target (stuck outside V_target it may use the inside rule too),
-// backpropagation; stops at the first node, or the end of the first rollout, whose V_target is
-// empty (a successful rollout's moves join the tree as a chain of nodes).
+// a blocked object of O pickable), a rollout (one place per move, by the same placement policy)
+// valued by relocation distance and by how few objects remain in V_target (stuck outside V_target
+// it may use the inside rule too), backpropagation; stops at the first node, or the end of the
+// first rollout, whose V_target is empty (a successful rollout's moves join the tree as a chain of
+// nodes). The root is simulated before it is expanded.
 // With inside_target_rule off it is the SS-MCTS baseline; with random placements and a goal of
 // "one object fewer" it is one level of TSAD.
 #pragma once
@@ -59,8 +60,10 @@ class OrMcts : public RetrievalPlanner {
 
  private:
   void expand(const SearchProblem& problem, int node, bool inside, const Budget& budget);
+  // Up to `count` feasible places for obj: the closest, or random ones (TSAD).
   std::vector<int> placements(const SearchProblem& problem, const SearchState& s, int obj,
-                              SearchProblem::Region region, const std::vector<int>& keep_clear, const Budget& budget);
+                              SearchProblem::Region region, const std::vector<int>& keep_clear, size_t count,
+                              const Budget& budget);
   // The inside-V_target moves from state s (up to placements_per_object per candidate).
   std::vector<Move> insideMoves(const SearchProblem& problem, const SearchState& s, const std::vector<int>& cands,
                                 const std::vector<int>& keep_clear, int last, const Budget& budget) const;
