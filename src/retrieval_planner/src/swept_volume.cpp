@@ -149,60 +149,136 @@ class RowIntervals {
   double t0_, t1_;
 };
 
-// The marked cells in index order, by a scan of the marks over the cells' range (eight at a time
-// where none is marked): cheaper than sorting the tens of thousands of cells of a sweep.
-VoxelSet sortedByScan(const std::vector<uint8_t>& marks, const std::vector<uint32_t>& cells) {
-  if (cells.empty()) return VoxelSet();
-  const auto range = std::minmax_element(cells.begin(), cells.end());
-  std::vector<uint32_t> sorted;
-  sorted.reserve(cells.size());
-  uint32_t c = *range.first;
-  const uint32_t end = *range.second + 1;
-  while (c < end) {
-    if (c + 8 <= end) {
-      uint64_t word;
-      std::memcpy(&word, &marks[c], sizeof word);
-      if (word == 0) {
-        c += 8;
+// static_cast<int>(std::ceil(v)) and static_cast<int>(std::floor(v)), the same for every v: where
+// |v| is small, a truncation and one compare replace the SSE2 emulation of ceil and floor.
+inline int ceilToInt(double v) {
+  if (!(std::abs(v) < 1e9)) return static_cast<int>(std::ceil(v));
+  const int n = static_cast<int>(v);
+  return n < v ? n + 1 : n;
+}
+inline int floorToInt(double v) {
+  if (!(std::abs(v) < 1e9)) return static_cast<int>(std::floor(v));
+  const int n = static_cast<int>(v);
+  return n > v ? n - 1 : n;
+}
+
+// Rounding in the row tests can accept a row only within ~1e-15 m of the exact shape; the bounds
+// that decide which layers and rows are visited (by the part of a shape's axis near the grid, by
+// the slice of a layer) are widened by far more than that, so they never drop a row the row test
+// would mark.
+constexpr double kSlack = 1e-6;
+
+// Narrows [u0, u1] to the part of the segment p0-p1 (at p0 + u (p1 - p0)) whose coordinate `axis`
+// lies within r + kSlack of [lo, hi]; false when no part does. Capsule and cylinder rows lie within
+// their radius of their axis segment (the cylinder's extended by its clamp of t).
+bool clipSegment(const Eigen::Vector3d& p0, const Eigen::Vector3d& p1, int axis, double lo, double hi, double r,
+                 double* u0, double* u1) {
+  r += kSlack;
+  const double d = p1[axis] - p0[axis];
+  if (std::abs(d) < 1e-12) return p0[axis] >= lo - r && p0[axis] <= hi + r && *u0 <= *u1;
+  const double e0 = (lo - r - p0[axis]) / d, e1 = (hi + r - p0[axis]) / d;
+  *u0 = std::max(*u0, std::min(e0, e1));
+  *u1 = std::min(*u1, std::max(e0, e1));
+  return *u0 <= *u1;
+}
+
+// The y-range of the layer z of a box (corners in the cabinet frame, bit a of the index = sign
+// along box axis a), widened by kSlack: the slice of a convex polytope is the hull of the points
+// where its edges cross the layer.
+bool boxSliceY(const Eigen::Vector3d (&corner)[8], double z, double* y0, double* y1) {
+  double lo = 1e18, hi = -1e18;
+  for (int c = 0; c < 8; ++c)
+    for (int bit = 1; bit < 8; bit <<= 1) {
+      if (c & bit) continue;
+      const Eigen::Vector3d &p = corner[c], &q = corner[c | bit];
+      if (z < std::min(p.z(), q.z()) - kSlack || z > std::max(p.z(), q.z()) + kSlack) continue;
+      const double dz = q.z() - p.z();
+      if (std::abs(dz) < 1e-12) {
+        lo = std::min({lo, p.y(), q.y()});
+        hi = std::max({hi, p.y(), q.y()});
         continue;
       }
+      const double u = std::clamp((z - p.z()) / dz, 0.0, 1.0), y = p.y() + u * (q.y() - p.y());
+      lo = std::min(lo, y);
+      hi = std::max(hi, y);
     }
-    if (marks[c]) sorted.push_back(c);
-    ++c;
-  }
-  return VoxelSet(std::move(sorted));
+  if (lo > hi) return false;
+  *y0 = lo - kSlack;
+  *y1 = hi + kSlack;
+  return true;
 }
 
 }  // namespace
 
-std::vector<Eigen::Vector3d> SweptVolumeBuilder::keyPoints(const JointVector& q, const HeldObject* held) const {
-  std::vector<Eigen::Vector3d> pts;
-  for (const CabShape& s : cabinetShapes(robot_, base_to_cabinet_, q, held)) {
+// Computed once per configuration: the subdivision needs its key points, the marking its shapes.
+struct SweptVolumeBuilder::Sample {
+  std::vector<CabShape> shapes;
+  std::vector<Eigen::Vector3d> keys;
+};
+
+// Whole row intervals are marked (a byte per cell) and only the span they cover is remembered:
+// the cells come out in index order by a scan of that span.
+struct SweptVolumeBuilder::Marks {
+  explicit Marks(size_t cells) : flags(cells, 0) {}
+  void markRun(uint32_t first, uint32_t count) {
+    std::memset(&flags[first], 1, count);
+    lo = std::min(lo, first);
+    hi = std::max(hi, first + count - 1);
+  }
+  // The marked cells in index order, skipping eight at a time where none is marked.
+  VoxelSet cells() const {
+    if (lo > hi) return VoxelSet();
+    std::vector<uint32_t> sorted;
+    uint32_t c = lo;
+    const uint32_t end = hi + 1;
+    while (c < end) {
+      if (c + 8 <= end) {
+        uint64_t word;
+        std::memcpy(&word, &flags[c], sizeof word);
+        if (word == 0) {
+          c += 8;
+          continue;
+        }
+      }
+      if (flags[c]) sorted.push_back(c);
+      ++c;
+    }
+    return VoxelSet(std::move(sorted));
+  }
+
+  std::vector<uint8_t> flags;
+  uint32_t lo = UINT32_MAX, hi = 0;
+};
+
+SweptVolumeBuilder::Sample SweptVolumeBuilder::sample(const JointVector& q, const HeldObject* held) const {
+  Sample out;
+  out.shapes = cabinetShapes(robot_, base_to_cabinet_, q, held);
+  // Key points of every shape, for the sampling density.
+  for (const CabShape& s : out.shapes) {
     if (s.kind != CabShape::kBox) {
-      pts.push_back(s.a);
-      pts.push_back(s.b);
+      out.keys.push_back(s.a);
+      out.keys.push_back(s.b);
       // The rim moves with rotation too; a point off the axis by the radius, fixed in the shape's
       // own frame, tracks it. (It must move continuously with the shape: a direction derived from
       // the axis alone, like unitOrthogonal(), flips between samples and forces the subdivision
       // to its depth limit.)
       const Eigen::Vector3d side = s.rim * s.radius;
-      pts.push_back(s.a + side);
-      pts.push_back(s.b + side);
+      out.keys.push_back(s.a + side);
+      out.keys.push_back(s.b + side);
     } else {
       for (int c = 0; c < 8; ++c)
-        pts.push_back(s.pose * Eigen::Vector3d((c & 1 ? 1 : -1) * s.half.x(), (c & 2 ? 1 : -1) * s.half.y(),
-                                               (c & 4 ? 1 : -1) * s.half.z()));
+        out.keys.push_back(s.pose * Eigen::Vector3d((c & 1 ? 1 : -1) * s.half.x(), (c & 2 ? 1 : -1) * s.half.y(),
+                                                    (c & 4 ? 1 : -1) * s.half.z()));
     }
   }
-  return pts;
+  return out;
 }
 
-void SweptVolumeBuilder::mark(const JointVector& q, const HeldObject* held, std::vector<uint8_t>& marks,
-                              std::vector<uint32_t>& cells) const {
+void SweptVolumeBuilder::mark(const Sample& sample, Marks& marks) const {
   const double res = grid_.resolution, grow = 0.5 * res;
   const Eigen::Vector3d gmin = grid_.origin;
   const Eigen::Vector3d gmax = grid_.origin + res * Eigen::Vector3d(grid_.nx, grid_.ny, grid_.nz);
-  for (const CabShape& s : cabinetShapes(robot_, base_to_cabinet_, q, held)) {
+  for (const CabShape& s : sample.shapes) {
     Eigen::Vector3d lo, hi;
     if (s.kind != CabShape::kBox) {
       lo = s.a.cwiseMin(s.b).array() - (s.radius + grow);
@@ -217,14 +293,44 @@ void SweptVolumeBuilder::mark(const JointVector& q, const HeldObject* held, std:
     const Eigen::Vector3i c1 = grid_.cellOf(hi.cwiseMin(gmax)).cwiseMin(Eigen::Vector3i(grid_.nx - 1, grid_.ny - 1, grid_.nz - 1));
     const double len = std::max((s.b - s.a).norm(), 1e-9);
     const bool caps = s.kind == CabShape::kCapsule;
-    const RowIntervals rows(s.a, s.b, s.radius + grow, caps, caps ? 0.0 : -grow / len, caps ? 1.0 : 1.0 + grow / len);
+    const double t0 = caps ? 0.0 : -grow / len, t1 = caps ? 1.0 : 1.0 + grow / len;
+    const RowIntervals rows(s.a, s.b, s.radius + grow, caps, t0, t1);
     // A box meets a row in the intersection of three slabs, each linear in x (box frame: l0 + x dl).
     const Eigen::Matrix3d rt = s.kind == CabShape::kBox ? Eigen::Matrix3d(s.pose.linear().transpose()) : Eigen::Matrix3d::Identity();
     const Eigen::Vector3d half = s.half + Eigen::Vector3d::Constant(grow), dl = rt.col(0);
+    // Each layer visits only the rows its slice of the shape spans: for capsules and cylinders the
+    // rows within the radius of the part of the axis segment (the cylinder's extended by its clamp
+    // of t) that comes near both the grid and the layer; for boxes the rows the grown box's edges
+    // span in the layer.
+    const Eigen::Vector3d p0 = s.a + t0 * (s.b - s.a), p1 = s.a + t1 * (s.b - s.a);
+    double u0 = 0.0, u1 = 1.0;
+    if (s.kind != CabShape::kBox &&
+        !(clipSegment(p0, p1, 0, gmin.x(), gmax.x(), s.radius + grow, &u0, &u1) &&
+          clipSegment(p0, p1, 1, gmin.y(), gmax.y(), s.radius + grow, &u0, &u1) &&
+          clipSegment(p0, p1, 2, gmin.z(), gmax.z(), s.radius + grow, &u0, &u1)))
+      continue;
+    Eigen::Vector3d corner[8];
+    if (s.kind == CabShape::kBox)
+      for (int c = 0; c < 8; ++c)
+        corner[c] = s.pose * Eigen::Vector3d((c & 1 ? 1 : -1) * half.x(), (c & 2 ? 1 : -1) * half.y(),
+                                             (c & 4 ? 1 : -1) * half.z());
     const double x_origin = grid_.origin.x();
-    for (int k = c0.z(); k <= c1.z(); ++k)
-      for (int j = c0.y(); j <= c1.y(); ++j) {
-        const double yj = grid_.origin.y() + (j + 0.5) * res, zk = grid_.origin.z() + (k + 0.5) * res;
+    for (int k = c0.z(); k <= c1.z(); ++k) {
+      const double zk = grid_.origin.z() + (k + 0.5) * res;
+      double ylo, yhi;
+      if (s.kind != CabShape::kBox) {
+        double v0 = u0, v1 = u1;
+        if (!clipSegment(p0, p1, 2, zk, zk, s.radius + grow, &v0, &v1)) continue;
+        const double ya = p0.y() + v0 * (p1.y() - p0.y()), yb = p0.y() + v1 * (p1.y() - p0.y());
+        ylo = std::min(ya, yb) - (s.radius + grow + kSlack);
+        yhi = std::max(ya, yb) + (s.radius + grow + kSlack);
+      } else if (!boxSliceY(corner, zk, &ylo, &yhi)) {
+        continue;
+      }
+      const int j0 = std::max(c0.y(), static_cast<int>(std::ceil((ylo - grid_.origin.y()) / res - 0.5)));
+      const int j1 = std::min(c1.y(), static_cast<int>(std::floor((yhi - grid_.origin.y()) / res - 0.5)));
+      for (int j = j0; j <= j1; ++j) {
+        const double yj = grid_.origin.y() + (j + 0.5) * res;
         double x1, x2;
         if (s.kind != CabShape::kBox) {
           // Capsules and cylinders meet a row of cells in one interval: mark it directly.
@@ -247,51 +353,45 @@ void SweptVolumeBuilder::mark(const JointVector& q, const HeldObject* held, std:
         }
         // (Divisions, not a reciprocal: cell centres often lie exactly on a face of a grid-aligned
         // shape, and the rounding must stay that of the brute-force definition.)
-        const int i0 = std::max(c0.x(), static_cast<int>(std::ceil((x1 - x_origin) / res - 0.5)));
-        const int i1 = std::min(c1.x(), static_cast<int>(std::floor((x2 - x_origin) / res - 0.5)));
-        for (int i = i0; i <= i1; ++i) {
-          const uint32_t idx = grid_.linear(i, j, k);
-          if (marks[idx]) continue;
-          marks[idx] = 1;
-          cells.push_back(idx);
-        }
+        const int i0 = std::max(c0.x(), ceilToInt((x1 - x_origin) / res - 0.5));
+        const int i1 = std::min(c1.x(), floorToInt((x2 - x_origin) / res - 0.5));
+        if (i0 <= i1) marks.markRun(grid_.linear(i0, j, k), static_cast<uint32_t>(i1 - i0 + 1));
       }
+    }
   }
 }
 
-void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b, const std::vector<Eigen::Vector3d>& ka,
-                                      const std::vector<Eigen::Vector3d>& kb, const HeldObject* held, int depth,
-                                      std::vector<uint8_t>& marks, std::vector<uint32_t>& cells) const {
+void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b, const Sample& sa, const Sample& sb,
+                                      const HeldObject* held, int depth, Marks& marks) const {
   double move = 0.0;
-  for (size_t i = 0; i < ka.size() && i < kb.size(); ++i) move = std::max(move, (ka[i] - kb[i]).norm());
+  for (size_t i = 0; i < sa.keys.size() && i < sb.keys.size(); ++i) move = std::max(move, (sa.keys[i] - sb.keys[i]).norm());
   if (move <= 0.5 * grid_.resolution || depth > 14) {
-    mark(b, held, marks, cells);
+    mark(sb, marks);
     return;
   }
   const JointVector m = 0.5 * (a + b);
-  const auto km = keyPoints(m, held);
-  sweepSegment(a, m, ka, km, held, depth + 1, marks, cells);
-  sweepSegment(m, b, km, kb, held, depth + 1, marks, cells);
+  const Sample sm = sample(m, held);
+  sweepSegment(a, m, sa, sm, held, depth + 1, marks);
+  sweepSegment(m, b, sm, sb, held, depth + 1, marks);
 }
 
 VoxelSet SweptVolumeBuilder::sweep(const JointPath& path, const HeldObject* held, const Budget* budget,
                                    bool* complete) const {
-  std::vector<uint8_t> marks(grid_.size(), 0);
-  std::vector<uint32_t> cells;
   if (complete) *complete = true;
   if (path.empty()) return VoxelSet();
-  mark(path.front(), held, marks, cells);
-  auto kprev = keyPoints(path.front(), held);
+  Marks marks(grid_.size());
+  Sample prev = sample(path.front(), held);
+  mark(prev, marks);
   for (size_t i = 1; i < path.size(); ++i) {
     if (budget != nullptr && budget->stopRequested()) {
       if (complete) *complete = false;
       break;
     }
-    auto k = keyPoints(path[i], held);
-    sweepSegment(path[i - 1], path[i], kprev, k, held, 0, marks, cells);
-    kprev = std::move(k);
+    Sample next = sample(path[i], held);
+    sweepSegment(path[i - 1], path[i], prev, next, held, 0, marks);
+    prev = std::move(next);
   }
-  return sortedByScan(marks, cells);
+  return marks.cells();
 }
 
 VoxelSet SweptVolumeBuilder::at(const JointVector& q, const HeldObject* held) const {

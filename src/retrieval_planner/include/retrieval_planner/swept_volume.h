@@ -34,13 +34,12 @@ class SweptVolumeBuilder {
   VoxelSet at(const JointVector& q, const HeldObject* held = nullptr) const;
 
  private:
-  // Key points of every shape, in the cabinet frame (for the sampling density).
-  std::vector<Eigen::Vector3d> keyPoints(const JointVector& q, const HeldObject* held) const;
-  void mark(const JointVector& q, const HeldObject* held, std::vector<uint8_t>& marks,
-            std::vector<uint32_t>& cells) const;
-  void sweepSegment(const JointVector& a, const JointVector& b, const std::vector<Eigen::Vector3d>& ka,
-                    const std::vector<Eigen::Vector3d>& kb, const HeldObject* held, int depth,
-                    std::vector<uint8_t>& marks, std::vector<uint32_t>& cells) const;
+  struct Sample;  // one configuration's shapes in the cabinet frame and their key points
+  struct Marks;   // the cells marked so far, as flags plus the range they span
+  Sample sample(const JointVector& q, const HeldObject* held) const;
+  void mark(const Sample& sample, Marks& marks) const;
+  void sweepSegment(const JointVector& a, const JointVector& b, const Sample& sa, const Sample& sb,
+                    const HeldObject* held, int depth, Marks& marks) const;
 
   const retrieval_core::UR5eModel& robot_;
   Eigen::Isometry3d base_to_cabinet_;
