@@ -75,25 +75,30 @@ std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const Joi
     g[i] = goal[i];
   }
   ss.setStartAndGoalStates(s, g);
-  const double limit = std::min(options_.max_time, budget.remaining());
-  const Clock::time_point until =
-      Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(limit, 0.0)));
-  ob::PlannerTerminationCondition ptc([&] { return budget.stopRequested() || Clock::now() >= until; });
-  if (ss.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) return std::nullopt;
-  og::PathGeometric& path = ss.getSolutionPath();
   og::PathSimplifier simplifier(si);
-  const double st = std::min(options_.simplify_time, std::max(budget.remaining(), 0.0));
-  simplifier.simplify(path, st);
-  JointPath out;
-  for (size_t k = 0; k < path.getStateCount(); ++k) {
-    const auto* st8 = path.getState(k)->as<ob::RealVectorStateSpace::StateType>();
-    JointVector q;
-    for (int i = 0; i < retrieval_core::kNumJoints; ++i) q[i] = st8->values[i];
-    out.push_back(q);
+  // RRTConnect is randomised: a run that found nothing in its time, or whose simplified path fails
+  // the check below, is no proof, so up to `attempts` runs are made.
+  for (int attempt = 0; attempt < std::max(1, options_.attempts) && !budget.stopRequested(); ++attempt) {
+    if (attempt > 0) ss.clear();
+    const double limit = std::min(options_.max_time, budget.remaining());
+    const Clock::time_point until =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(limit, 0.0)));
+    ob::PlannerTerminationCondition ptc([&] { return budget.stopRequested() || Clock::now() >= until; });
+    if (ss.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) continue;
+    og::PathGeometric& path = ss.getSolutionPath();
+    const double st = std::min(options_.simplify_time, std::max(budget.remaining(), 0.0));
+    simplifier.simplify(path, st);
+    JointPath out;
+    for (size_t k = 0; k < path.getStateCount(); ++k) {
+      const auto* st8 = path.getState(k)->as<ob::RealVectorStateSpace::StateType>();
+      JointVector q;
+      for (int i = 0; i < retrieval_core::kNumJoints; ++i) q[i] = st8->values[i];
+      out.push_back(q);
+    }
+    // The simplifier checks motions at the space's resolution; make sure of the result at ours.
+    if (world_.pathValid(out, held, options_.check_step)) return out;
   }
-  // The simplifier checks motions at the space's resolution; make sure of the result at ours.
-  if (!world_.pathValid(out, held, options_.check_step)) return std::nullopt;
-  return out;
+  return std::nullopt;
 }
 
 std::optional<JointPath> MotionPlanner::connect(const JointVector& start, const JointVector& goal,

@@ -49,10 +49,17 @@ void OrMcts::expand(const SearchProblem& problem, int node, bool inside, const B
   const std::vector<int> cands = problem.candidates(s, &keep_clear);
   const int last = tree_[node].parent >= 0 ? tree_[node].move.object : -1;
   if (!inside) {
+    // The closest placements_per_object places per candidate, and as many more per widening.
+    const bool widening = tree_[node].expanded;
+    if (widening) ++tree_[node].widenings;
     tree_[node].expanded = true;
+    const size_t count = options_.placements_per_object * static_cast<size_t>(1 + tree_[node].widenings);
+    std::vector<std::pair<int, int>> offered;  // (object, slot) of the children so far
+    for (int ch : tree_[node].children) offered.emplace_back(tree_[ch].move.object, tree_[ch].move.to.slot);
     for (int c : cands) {
       if (c == last) continue;  // moving it again now could have been one move
-      for (int slot : placements(problem, s, c, Region::kOutsideTarget, keep_clear, options_.placements_per_object, budget)) {
+      for (int slot : placements(problem, s, c, Region::kOutsideTarget, keep_clear, count, budget)) {
+        if (widening && std::find(offered.begin(), offered.end(), std::make_pair(c, slot)) != offered.end()) continue;
         addChild(problem, node, problem.move(s, c, slot));
         if (budget.stopRequested()) return;
       }
@@ -205,18 +212,22 @@ FailureReason OrMcts::search(const SearchProblem& problem, const SearchState& ro
     }
     // Expansion (normal first; the inside rule once the node has nothing else left).
     const size_t before = tree_.size();
+    const auto alive = [&] {
+      for (int c : tree_[node].children)
+        if (!tree_[c].dead) return true;
+      return false;
+    };
     if (!tree_[node].expanded) expand(problem, node, false, budget);
-    bool live_child = false;
-    for (int c : tree_[node].children) live_child = live_child || !tree_[c].dead;
-    if (!live_child && options_.inside_target_rule && !tree_[node].inside_tried) expand(problem, node, true, budget);
+    if (!alive() && options_.inside_target_rule && !tree_[node].inside_tried) expand(problem, node, true, budget);
+    // Still nothing alive: farther places outside V_target (progressive widening), a few times.
+    while (!alive() && tree_[node].widenings < options_.max_widenings && !budget.stopRequested())
+      expand(problem, node, false, budget);
     // A goal among the new children ends the search: the one with the least relocation.
     int reached = -1;
     for (size_t c = before; c < tree_.size(); ++c)
       if (tree_[c].in_target <= goal_ && (reached < 0 || tree_[c].d < tree_[reached].d)) reached = static_cast<int>(c);
     if (reached >= 0) return finish(reached);
-    live_child = false;
-    for (int c : tree_[node].children) live_child = live_child || !tree_[c].dead;
-    if (!live_child) {
+    if (!alive()) {
       if (budget.stopRequested()) continue;  // expansion was cut short: report the stop
       tree_[node].dead = true;
       backpropagate(node, 0.0);

@@ -70,7 +70,10 @@ void finishPlan(const SearchProblem& problem, const std::vector<Move>& moves, co
   const auto& map = problem.map();
   CollisionWorldOptions wopt;
   CollisionWorld world(problem.motionPlanner().world().robot(), map, wopt);
-  MotionPlanner planner(world, problem.motionPlanner().options());
+  // A failed transit would throw the whole plan away: RRTConnect gets three runs for each.
+  MotionPlannerOptions transit = problem.motionPlanner().options();
+  transit.attempts = 3;
+  MotionPlanner planner(world, transit);
   JointVector q = world.robot().homeConfiguration();
   SearchState s = problem.initial();
   auto fail = [&](const std::string& why) {

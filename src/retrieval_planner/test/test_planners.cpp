@@ -1,7 +1,9 @@
-// Known answers of OR-MCTS and the baselines on hand-built scenes, replayed in the simulator.
+// Known answers of OR-MCTS and the baselines on hand-built scenes (and one generated one), replayed
+// in the simulator.
 #include <gtest/gtest.h>
 
 #include "hand_scenes.h"
+#include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/fas.h"
 
@@ -167,4 +169,24 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
   auto after = makeBundle(opened);
   const PlanResult solved = run("or_mcts", *after);
   EXPECT_TRUE(solved.success) << solved.message;
+}
+
+// Generated small scene 17: every place the two closest placements per object lead to is a dead
+// end, so without progressive widening the tree dies (no free space); with it, farther places
+// outside V_target are offered and the plan exists (and replays).
+TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
+  const Scene s = retrieval_core::generateScene(17, retrieval_core::SceneSize::kSmall);
+  auto b = makeBundle(s);
+  ASSERT_TRUE(b->reach.ok) << b->reach.message;
+  MctsOptions narrow;
+  narrow.max_widenings = 0;
+  OrMcts without(narrow);
+  const PlanResult r0 = without.plan(*b->problem, Budget(20.0), 1);
+  EXPECT_FALSE(r0.success);
+  EXPECT_EQ(r0.reason, FailureReason::kNoFreeSpace) << r0.message;
+  OrMcts with;
+  const PlanResult r1 = with.plan(*b->problem, Budget(20.0), 1);
+  ASSERT_TRUE(r1.success) << r1.message;
+  EXPECT_GE(r1.objects_moved, 1u);
+  EXPECT_EQ(replayInSimulator(s, r1, *b->problem), "");
 }

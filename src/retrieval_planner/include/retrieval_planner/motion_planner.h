@@ -13,7 +13,8 @@
 namespace retrieval_planner {
 
 struct MotionPlannerOptions {
-  double max_time = 2.0;           // per call, seconds (also bounded by the budget)
+  double max_time = 2.0;           // per RRTConnect run, seconds (also bounded by the budget)
+  int attempts = 1;                // RRTConnect runs per call until one gives a valid path
   double check_step = 0.02;        // rad between validity checks along a motion
   double simplify_time = 0.2;      // seconds of path simplification
   double cartesian_step = 0.01;    // m between IK samples along a straight insertion

@@ -6,7 +6,8 @@
 // valued by relocation distance and by how few objects remain in V_target (stuck outside V_target
 // it may use the inside rule too), backpropagation; stops at the first node, or the end of the
 // first rollout, whose V_target is empty (a successful rollout's moves join the tree as a chain of
-// nodes). The root is simulated before it is expanded.
+// nodes). The root is simulated before it is expanded; a node whose children all died offers
+// farther places a few times (progressive widening) before it dies itself.
 // With inside_target_rule off it is the SS-MCTS baseline; with random placements and a goal of
 // "one object fewer" it is one level of TSAD.
 #pragma once
@@ -20,6 +21,9 @@ struct MctsOptions {
   bool inside_target_rule = true;
   bool random_placements = false;   // TSAD: uniformly random feasible places instead of the closest
   size_t placements_per_object = 2;
+  // A node whose children all died offers placements_per_object farther places per candidate
+  // again, up to this many times, before it is dead itself (the closest few are not always enough).
+  int max_widenings = 3;
   double ucb_c = 0.4;               // rewards lie in [0, 1]
   int rollout_depth = 6;
   double distance_scale = 1.0;      // m: reward halves at this much relocation
@@ -38,6 +42,7 @@ struct MctsNode {
   int in_target = 0;         // objects left in V_target
   bool expanded = false;
   bool inside_tried = false;
+  int widenings = 0;         // extra batches of farther places offered
   bool dead = false;         // no child can lead anywhere
 };
 
