@@ -266,7 +266,7 @@ PlanResult Oracle::plan(const SearchProblem& problem, const Budget& budget, uint
       result.reason = search.capped ? FailureReason::kTimeOut
                       : budget.stopRequested() ? stopReason(budget)
                                                : FailureReason::kNoFreeSpace;
-      result.message = "no plan within the depth limit; objects_moved is a lower bound";
+      result.message = "no plan from its action set within the depth limit; objects_moved is a lower bound";
     }
   }
   result.planning_time = budget.elapsed();

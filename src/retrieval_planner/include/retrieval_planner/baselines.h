@@ -52,7 +52,9 @@ class Wtl : public RetrievalPlanner {
 class Oracle : public RetrievalPlanner {
  public:
   struct Options {
-    size_t places_per_object = 3;   // closest feasible places per object, outside and inside V_target each
+    // Closest feasible places per object, outside and inside V_target each: as many as OR-MCTS
+    // offers with every widening, so that its action set stays a superset of OR-MCTS's.
+    size_t places_per_object = MctsOptions().placements_per_object * (1 + MctsOptions().max_widenings);
     int extra_depth = 2;            // search up to |O| + extra_depth moves
     size_t node_cap = 200000;
     bool with_paths = true;
