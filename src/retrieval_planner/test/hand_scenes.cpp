@@ -62,6 +62,29 @@ std::unique_ptr<Bundle> makeBundle(const Scene& scene, double resolution) {
   return makeBundle(WorldModel::fromScene(scene, resolution));
 }
 
+std::vector<uint8_t> grownMask(const WorldModel& map, const std::vector<const VoxelSet*>& sets, int grow) {
+  const auto& g = map.grid();
+  std::vector<uint8_t> m(g.size(), 0);
+  for (const VoxelSet* s : sets)
+    for (uint32_t c : s->cells()) {
+      const Eigen::Vector3i ijk = g.cell(c);
+      for (int dk = -1; dk <= 1; ++dk)
+        for (int dj = -grow; dj <= grow; ++dj)
+          for (int di = -grow; di <= grow; ++di) {
+            const Eigen::Vector3i n = ijk + Eigen::Vector3i(di, dj, dk);
+            if (g.inside(n)) m[g.linear(n)] = 1;
+          }
+    }
+  return m;
+}
+
+WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep, CellState fill) {
+  WorldModel out = map;
+  for (uint32_t c = 0; c < out.grid().size(); ++c)
+    if (!keep[c] && out.state(c) == CellState::kFree) out.setState(c, fill);
+  return out;
+}
+
 }  // namespace retrieval_planner_test
 
 #include "ur5e_bullet_sim/sim_world.h"

@@ -30,6 +30,12 @@ std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const SearchOptions& o
 std::unique_ptr<Bundle> makeBundle(const WorldModel& map, const GraspGenerator& generator, const SearchOptions& options = {});
 std::unique_ptr<Bundle> makeBundle(const Scene& scene, double resolution = 0.01);
 
+// Per cell, 1 for the cells of `sets` grown by `grow` cells in x and y (and 1 in z).
+std::vector<uint8_t> grownMask(const WorldModel& map, const std::vector<const VoxelSet*>& sets, int grow);
+// Keeps the cells of `keep` (and the objects) as they are and turns every other free cell into
+// `fill`: hand-made scenes whose only free space is where a test wants it.
+WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep, CellState fill);
+
 }  // namespace retrieval_planner_test
 
 namespace retrieval_planner_test {

@@ -7,35 +7,6 @@
 
 using namespace retrieval_planner_test;
 
-namespace {
-
-// Every free cell outside `keep` becomes known-occupied clutter.
-WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep) {
-  WorldModel out = map;
-  for (uint32_t c = 0; c < out.grid().size(); ++c)
-    if (!keep[c] && out.state(c) == CellState::kFree) out.setState(c, CellState::kOccupied);
-  return out;
-}
-
-// The cells of `sets`, grown by `grow` cells in x and y (and 1 in z).
-std::vector<uint8_t> mask(const WorldModel& map, const std::vector<const VoxelSet*>& sets, int grow) {
-  const auto& g = map.grid();
-  std::vector<uint8_t> m(g.size(), 0);
-  for (const VoxelSet* s : sets)
-    for (uint32_t c : s->cells()) {
-      const Eigen::Vector3i ijk = g.cell(c);
-      for (int dk = -1; dk <= 1; ++dk)
-        for (int dj = -grow; dj <= grow; ++dj)
-          for (int di = -grow; di <= grow; ++di) {
-            const Eigen::Vector3i n = ijk + Eigen::Vector3i(di, dj, dk);
-            if (g.inside(n)) m[g.linear(n)] = 1;
-          }
-    }
-  return m;
-}
-
-}  // namespace
-
 // B (object 1) stands in V_target; its pick is blocked by A (object 2), which stands in B's pick
 // corridor but outside V_target. The only free space is V_target and the pick corridors (grown a
 // little; known clutter everywhere else), so at the root A is the only candidate and every place
@@ -52,11 +23,11 @@ TEST(InsideTarget, OnlyPlacingInsideVTargetSolvesIt) {
   ASSERT_EQ(full->problem->candidates(full->problem->initial()), std::vector<int>{2}) << "A blocks B's pick";
   const GraspMotion* pick_a = full->problem->pickMotion(2, ObjectSlot{});
   ASSERT_NE(pick_a, nullptr);
-  std::vector<uint8_t> keep = mask(full->map, {&pick_a->swept}, 1);
-  const std::vector<uint8_t> around_b = mask(full->map, {&full->reach.picks[0]->swept}, 6);
-  const std::vector<uint8_t> around_t = mask(full->map, {&full->reach.target.swept}, 3);
+  std::vector<uint8_t> keep = grownMask(full->map, {&pick_a->swept}, 1);
+  const std::vector<uint8_t> around_b = grownMask(full->map, {&full->reach.picks[0]->swept}, 6);
+  const std::vector<uint8_t> around_t = grownMask(full->map, {&full->reach.target.swept}, 3);
   for (size_t i = 0; i < keep.size(); ++i) keep[i] |= around_b[i] | around_t[i];
-  auto b = makeBundle(restrictFree(full->map, keep));
+  auto b = makeBundle(restrictFree(full->map, keep, CellState::kOccupied));
   const SearchProblem& P = *b->problem;
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   ASSERT_EQ(b->reach.blocking, std::vector<int>{1});

@@ -94,35 +94,6 @@ TEST(Planners, ChainMovesTheBlockersBlockerFirst) {
   }
 }
 
-namespace {
-
-// Keeps the cells of `keep` (and the objects) as they are and turns every other free cell into
-// `fill`.
-WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep, CellState fill) {
-  WorldModel out = map;
-  for (uint32_t c = 0; c < out.grid().size(); ++c)
-    if (!keep[c] && out.state(c) == CellState::kFree) out.setState(c, fill);
-  return out;
-}
-
-std::vector<uint8_t> mask(const WorldModel& map, const std::vector<VoxelSet>& sets, int grow) {
-  const auto& g = map.grid();
-  std::vector<uint8_t> m(g.size(), 0);
-  for (const auto& s : sets)
-    for (uint32_t c : s.cells()) {
-      const Eigen::Vector3i ijk = g.cell(c);
-      for (int dk = -grow; dk <= grow; ++dk)
-        for (int dj = -grow; dj <= grow; ++dj)
-          for (int di = -grow; di <= grow; ++di) {
-            const Eigen::Vector3i n = ijk + Eigen::Vector3i(di, dj, dk);
-            if (g.inside(n)) m[g.linear(n)] = 1;
-          }
-    }
-  return m;
-}
-
-}  // namespace
-
 // The only free space is the swept volumes (known clutter elsewhere), plus two unobserved pockets:
 // a small one no object fits in and a large one by the opening. The search fails for lack of free
 // space and FAS ranks the large pocket first.
@@ -132,7 +103,7 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
   s.objects.push_back(cylinder("a", 0.15, 0.0));
   auto full = makeBundle(s);
   ASSERT_TRUE(full->reach.ok && full->reach.picks[0].has_value());
-  auto keep = mask(full->map, {full->reach.target.swept, full->reach.picks[0]->swept}, 1);
+  auto keep = grownMask(full->map, {&full->reach.target.swept, &full->reach.picks[0]->swept}, 1);
   WorldModel map = restrictFree(full->map, keep, CellState::kOccupied);
   const auto& g = map.grid();
   auto pocket = [&](const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
