@@ -7,11 +7,12 @@ usage() {
 Usage: launch_scripts/test.sh [--no-install] [--package NAME] [--help]
 
 Runs setup.sh (install when missing + Release build), then `catkin_make run_tests` (all gtests and
-rostests), then counts the JUnit results of every test. Tests start their own ROS master on
+rostests of the packages), then the system rostests of test/ (the whole robot side brought up
+together), then counts the JUnit results of every test. Tests start their own ROS master on
 localhost:11322 (never a user's roscore on 11311). Exits non-zero on any failure or error.
 
   --no-install    skip the Debian package check
-  --package NAME  run only the tests of one package (run_tests_NAME)
+  --package NAME  run only the tests of one package (run_tests_NAME; retrieval_system_tests: test/)
 EOF
 }
 
@@ -42,16 +43,28 @@ set -u
 results="$root/catkin_ws/build/test_results"
 rm -rf "$results"
 
+log="$root/catkin_ws/build/run_tests.log"
 # Build the test binaries in parallel, then run them one at a time (rostests share a master port).
-{ catkin_make tests -j"$(nproc)" && catkin_make "$target" -j1; } > "$root/catkin_ws/build/run_tests.log" 2>&1
-make_status=$?
-grep -E '^\[ *(RUN|  OK|  FAILED|  PASSED) *\]|\[ROSTEST\]|FAILURE|ERROR:' "$root/catkin_ws/build/run_tests.log" | tail -n 200
+: > "$log"
+make_status=0
+if [ "$target" != run_tests_retrieval_system_tests ]; then
+  { catkin_make tests -j"$(nproc)" && catkin_make "$target" -j1; } >> "$log" 2>&1
+  make_status=$?
+fi
+# test/ is a package by its package.xml only (nothing to build): rospack finds it on the path.
+if [ "$target" = run_tests ] || [ "$target" = run_tests_retrieval_system_tests ]; then
+  for launch in "$root"/test/*.test; do
+    ROS_PACKAGE_PATH="$root/test:$ROS_PACKAGE_PATH" rostest --results-base-dir "$results" \
+      retrieval_system_tests "$(basename "$launch")" >> "$log" 2>&1 || make_status=$?
+  done
+fi
+grep -E '^\[ *(RUN|  OK|  FAILED|  PASSED) *\]|\[ROSTEST\]|FAILURE|ERROR:|\]\[(passed|FAILURE|ERROR)\]' "$log" | tail -n 200
 
 /usr/bin/python3 "$root/launch_scripts/count_test_results.py" "$results"
 count_status=$?
 if [ "$make_status" != 0 ] && [ "$count_status" = 0 ]; then
-  echo "test.sh: catkin_make $target failed (see catkin_ws/build/run_tests.log)" >&2
-  tail -n 40 "$root/catkin_ws/build/run_tests.log" >&2
+  echo "test.sh: $target failed (see catkin_ws/build/run_tests.log)" >&2
+  tail -n 40 "$log" >&2
   passed=$(/usr/bin/python3 "$root/launch_scripts/count_test_results.py" "$results" --passed-only)
   echo "${passed} passed, 1 failed"
   exit 1
