@@ -28,7 +28,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 # ROS-free core: no ros/ include in these files.
 add_library(ur5e_bullet_sim_core
   src/sim_world.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
-  src/image_comparison.cpp)
+  src/image_comparison.cpp src/mesh_ray_reference.cpp)
 target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE})
 target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads)
 

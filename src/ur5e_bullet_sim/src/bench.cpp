@@ -11,6 +11,7 @@
 #include "ur5e_bullet_sim/example_scenes.h"
 #include "ur5e_bullet_sim/floating_arm.h"
 #include "ur5e_bullet_sim/image_comparison.h"
+#include "ur5e_bullet_sim/mesh_ray_reference.h"
 #include "ur5e_bullet_sim/sim_world.h"
 #include "retrieval_core/scene_generator.h"
 
@@ -44,14 +45,17 @@ int main() {
   world.setJoints(FloatingArm::toJoints(FloatingArm::lookAt(eye, target)));
   const auto k = retrieval_core::CameraIntrinsics::wristCamera(0.25);
 
-  DepthImage stock, fast1, fast2;
+  DepthImage stock, mesh, fast1, fast2;
   const double t_stock = medianSeconds(3, [&] { stock = world.renderWithRayTest(k); });
+  const MeshRayReference mesh_world(world.primitives());
+  const Eigen::Isometry3d camera = world.arm().cameraPose(world.joints());
+  const double t_mesh = medianSeconds(3, [&] { mesh = mesh_world.render(camera, k); });
   const double t_fast1 = medianSeconds(21, [&] { fast1 = world.render(k, 1); });
   const double t_fast2 = medianSeconds(21, [&] { fast2 = world.render(k, 2); });
   const double t_cloud = medianSeconds(21, [&] { world.capture(k, 2); });
 
-  const ImageComparison cmp =
-      compareWithStock(stock, fast2, world.primitives(), world.arm().cameraPose(world.joints()), k);
+  const ImageComparison cmp = compareWithStock(stock, fast2, world.primitives(), camera, k);
+  const ImageComparison exact = compareWithStock(mesh, fast2, world.primitives(), camera, k);
   long thread_diff = 0, hits = 0;
   for (size_t i = 0; i < fast2.depth.size(); ++i) {
     hits += fast2.depth[i] > 0;
@@ -64,6 +68,8 @@ int main() {
   std::printf("%-40s %12s %12s %10s\n", "method", "time [ms]", "Mrays/s", "speedup");
   std::printf("%-40s %12.2f %12.3f %10.1f\n", "btCollisionWorld::rayTest loop (stock)", 1e3 * t_stock,
               rays / t_stock / 1e6, 1.0);
+  std::printf("%-40s %12.2f %12.3f %10.1f\n", "rayTest loop on triangle meshes (stock)", 1e3 * t_mesh,
+              rays / t_mesh / 1e6, t_stock / t_mesh);
   std::printf("%-40s %12.2f %12.3f %10.1f\n", "analytic primitives, 1 thread", 1e3 * t_fast1, rays / t_fast1 / 1e6,
               t_stock / t_fast1);
   std::printf("%-40s %12.2f %12.3f %10.1f\n", "analytic primitives, 2 threads", 1e3 * t_fast2, rays / t_fast2 / 1e6,
@@ -77,12 +83,20 @@ int main() {
       "the %zu disagreements against the true geometry: stock missed a surface %zu, stock hit where its\n"
       "  ray enters no solid %zu, ties where two surfaces meet %zu, unexplained (fast camera wrong) %zu\n",
       cmp.label_mismatch + cmp.depth_off, cmp.stock_missed, cmp.stock_off_surface, cmp.seam_ties, cmp.unexplained);
+  std::printf(
+      "agreement with the rayTest loop on triangle meshes (exact ray-triangle tests): %zu pixels differ in\n"
+      "  label or hit/miss, %zu off by more than 1 mm, max depth difference %.2e m (mesh missed a surface %zu,\n"
+      "  mesh hit where its ray enters no solid %zu, ties %zu, unexplained %zu)\n",
+      exact.label_mismatch, exact.depth_off, exact.max_depth_diff, exact.stock_missed, exact.stock_off_surface,
+      exact.seam_ties, exact.unexplained);
   std::printf("fast camera: every hit within %.2e m of a surface with its label; 1 vs 2 threads: %ld pixels differ\n",
               cmp.fast_surface_err, thread_diff);
   std::printf(
       "RESULT speedup=%.2f capture_s=%.5f max_depth_diff_m=%.6f label_mismatch=%zu depth_off_1mm=%zu "
-      "unexplained_mismatch=%zu fast_surface_err_m=%.2e stock_s=%.5f\n",
+      "unexplained_mismatch=%zu fast_surface_err_m=%.2e stock_s=%.5f mesh_stock_s=%.5f mesh_speedup=%.2f "
+      "mesh_label_mismatch=%zu mesh_depth_off_1mm=%zu mesh_max_depth_diff_m=%.2e\n",
       t_stock / t_fast2, t_cloud, cmp.max_depth_diff, cmp.label_mismatch, cmp.depth_off, cmp.unexplained,
-      cmp.fast_surface_err, t_stock);
+      cmp.fast_surface_err, t_stock, t_mesh, t_mesh / t_fast2, exact.label_mismatch, exact.depth_off,
+      exact.max_depth_diff);
   return 0;
 }

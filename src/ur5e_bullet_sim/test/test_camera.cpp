@@ -5,6 +5,7 @@
 
 #include "sim_test_helpers.h"
 #include "ur5e_bullet_sim/image_comparison.h"
+#include "ur5e_bullet_sim/mesh_ray_reference.h"
 #include "ur5e_bullet_sim/ray_caster.h"
 
 using namespace ur5e_bullet_sim;
@@ -95,6 +96,34 @@ TEST(Camera, AgreesWithTheBulletRayTestLoop) {
   EXPECT_EQ(c.unexplained, 0u);
   EXPECT_LE(c.label_mismatch + c.depth_off, c.pixels / 1000);
   EXPECT_LT(c.fast_surface_err, 1e-6);
+}
+
+// Against rayTest on the same solids as triangle meshes, where Bullet's ray-triangle test is exact:
+// the same depth everywhere, and a label differs only where the mesh's ray grazes a silhouette edge
+// within Bullet's triangle edge tolerance (1e-4 of the triangle's size, under 0.05 mm here).
+TEST(Camera, AgreesWithTheRayTestLoopOnTriangleMeshes) {
+  const auto s = clutteredLargeScene();
+  auto world = makeWorld(s);
+  world->setJoints(lookFrom(inCabinet(s, -0.10, 0.0, 0.44), inCabinet(s, 0.40, 0.0, 0.10)));
+  const auto k = CameraIntrinsics::wristCamera(0.25);
+  const Eigen::Isometry3d camera = world->arm().cameraPose(world->joints());
+  const DepthImage mesh = MeshRayReference(world->primitives()).render(camera, k);
+  const DepthImage fast = world->render(k, 2);
+  const ImageComparison c = compareWithStock(mesh, fast, world->primitives(), camera, k);
+  EXPECT_EQ(c.depth_off, 0u);  // the tolerance: 1 mm
+  EXPECT_LT(c.max_depth_diff, 1e-4);  // grazing hits within the edge tolerance reach a few 0.01 mm
+  EXPECT_EQ(c.unexplained, 0u);
+  EXPECT_LE(c.label_mismatch, c.pixels / 5000);
+  size_t grazes = 0;
+  for (size_t i = 0; i < mesh.depth.size(); ++i) {
+    if (mesh.label[i] == fast.label[i] && (mesh.depth[i] > 0) == (fast.depth[i] > 0)) continue;
+    ASSERT_GT(mesh.depth[i], 0.0f) << "pixel " << i << ": the mesh loop missed a surface";
+    const int u = static_cast<int>(i) % k.width, v = static_cast<int>(i) / k.width;
+    const Eigen::Vector3d hit = camera * (double(mesh.depth[i]) * k.ray(u, v));
+    EXPECT_LT(surfaceDistance(world->primitives(), mesh.label[i], hit), 5e-5) << "pixel " << i;
+    ++grazes;
+  }
+  EXPECT_EQ(grazes, c.label_mismatch);
 }
 
 TEST(Camera, ComparisonCatchesAWrongImage) {
