@@ -65,6 +65,7 @@ void finishPlan(const SearchProblem& problem, const std::vector<Move>& moves, co
   for (const Move& m : moves) result->distance += m.distance;
   result->success = true;
   result->reason = FailureReason::kNone;
+  if (problem.target() >= 0) result->target_label = problem.map().objects[problem.target()].label;
   if (!with_paths) return;
 
   const auto& map = problem.map();

@@ -87,47 +87,47 @@ WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep,
 
 }  // namespace retrieval_planner_test
 
+#include <cmath>
+
+#include "retrieval_planner/plan_execution.h"
+#include "sim_arm.h"
 #include "ur5e_bullet_sim/sim_world.h"
 #include "ur5e_bullet_sim/ur5e_arm.h"
 
 namespace retrieval_planner_test {
 
 std::string replayInSimulator(const Scene& truth, const PlanResult& plan, const SearchProblem& problem) {
-  if (!plan.success) return "plan did not succeed";
   ur5e_bullet_sim::SimWorld sim(truth, std::make_shared<ur5e_bullet_sim::UR5eArm>());
-  auto run = [&](const JointPath& path, const std::string& what) -> std::string {
-    if (path.empty()) return what + ": empty path";
-    if ((path.front() - sim.joints()).cwiseAbs().maxCoeff() > 1e-6) return what + ": does not start where the arm is";
-    const auto report = sim.checkPath(path);
-    if (!report.ok) return what + ": " + report.message;
-    sim.setJoints(path.back());
-    return "";
-  };
-  for (size_t i = 0; i < plan.steps.size(); ++i) {
-    const PlanStep& st = plan.steps[i];
-    const std::string tag = "step " + std::to_string(i) + " (object " + std::to_string(st.object) + ")";
-    std::string e = run(st.pick_path, tag + " pick");
-    if (!e.empty()) return e;
-    const auto g = sim.grasp(static_cast<uint32_t>(st.label));
-    if (!g.ok) return tag + " grasp: " + g.message;
-    if (!(e = run(st.place_path, tag + " place")).empty()) return e;
-    const auto r = sim.release();
-    if (!r.ok) return tag + " release: " + r.message;
-    if (std::hypot(r.pose.x - st.place.x, r.pose.y - st.place.y) > 0.01) return tag + ": released away from the planned place";
-    if (!(e = run(st.retreat_path, tag + " retreat")).empty()) return e;
-  }
+  SimArm arm(sim);
+  // executePlan runs and checks the actions; the progress callback adds the replay's own checks and
+  // stops the run (through the cancel token) at the first that fails.
+  std::string failed;
+  CancelToken stop;
+  ExecutionOptions options;
+  options.cancel = &stop;
   const int target = truth.targetIndex();
-  std::string e = run(plan.target_reach, "target reach");
-  if (!e.empty()) return e;
-  // V_target must be empty before the target leaves.
-  const Scene now = sim.scene();
-  const WorldModel after = WorldModel::fromScene(now, problem.map().grid().resolution);
-  for (size_t i = 0; i < now.objects.size(); ++i)
-    if (static_cast<int>(i) != target && after.objectCells(now.objects[i]).intersects(problem.reachability().target.swept))
-      return "object " + now.objects[i].name + " still in V_target";
-  const auto g = sim.grasp(static_cast<uint32_t>(Scene::labelOf(target)));
-  if (!g.ok) return "target grasp: " + g.message;
-  return run(plan.target_retrieve, "target retrieve");
+  auto check = [&](const ExecutionProgress& p) {
+    if (p.stage == ExecutionStage::kRelease && p.done) {
+      const PlanStep& st = plan.steps[p.step];
+      const Pose2D& at = arm.releases().back().pose;
+      if (std::hypot(at.x - st.place.x, at.y - st.place.y) > 0.01)
+        failed = "step " + std::to_string(p.step) + " (object " + std::to_string(st.object) +
+                 "): released away from the planned place";
+    }
+    if (p.stage == ExecutionStage::kTargetGrasp && !p.done) {  // V_target must be empty before the target leaves
+      const Scene now = sim.scene();
+      const WorldModel after = WorldModel::fromScene(now, problem.map().grid().resolution);
+      for (size_t i = 0; i < now.objects.size() && failed.empty(); ++i)
+        if (static_cast<int>(i) != target &&
+            after.objectCells(now.objects[i]).intersects(problem.reachability().target.swept))
+          failed = "object " + now.objects[i].name + " still in V_target";
+    }
+    if (!failed.empty()) stop.cancel();
+  };
+  const ExecutionResult r = executePlan(plan, arm, options, nullptr, check);
+  if (!failed.empty()) return failed;
+  if (!r.success) return r.message;
+  return plan.target_label == Scene::labelOf(target) ? "" : "the plan retrieved label " + std::to_string(plan.target_label);
 }
 
 }  // namespace retrieval_planner_test

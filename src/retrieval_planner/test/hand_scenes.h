@@ -40,10 +40,10 @@ WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep,
 
 namespace retrieval_planner_test {
 
-// Replays a successful plan on the true scene in the simulator core: every path collision-free,
-// every grasp and release accepted, each object released within 1 cm of its planned place, the
-// target grasped and carried out, and afterwards no other object in V_target. "" when all holds,
-// else what failed.
+// Replays a successful plan on the true scene in the simulator core (executePlan on a SimArm):
+// every path collision-free and a valid trajectory, every grasp and release accepted, each object
+// released within 1 cm of its planned place, no other object in V_target when the target is
+// grasped, the target carried out. "" when all holds, else what failed.
 std::string replayInSimulator(const Scene& truth, const PlanResult& plan, const SearchProblem& problem);
 
 }  // namespace retrieval_planner_test

@@ -32,6 +32,7 @@ struct PlanResult {
   std::string message;
   std::vector<Move> moves;          // the abstract plan
   std::vector<PlanStep> steps;      // with joint paths (filled on success)
+  int target_label = 0;             // the target's perception label (what the last grasp takes)
   JointPath target_reach;           // to the target grasp
   JointPath target_retrieve;        // carrying the target out
   size_t objects_moved = 0;
