@@ -8,7 +8,8 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
-find_package(catkin REQUIRED COMPONENTS retrieval_core)
+# viewpoint_selection: the pipeline (Algorithm 1) runs its sensing loops (IAS, DIAS, pi_rs).
+find_package(catkin REQUIRED COMPONENTS retrieval_core viewpoint_selection)
 find_package(Eigen3 REQUIRED)
 find_package(ompl REQUIRED)
 find_package(fcl REQUIRED)
@@ -17,7 +18,7 @@ find_package(octomap REQUIRED)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES retrieval_planner_core
-  CATKIN_DEPENDS retrieval_core
+  CATKIN_DEPENDS retrieval_core viewpoint_selection
   DEPENDS EIGEN3
 )
 
@@ -44,6 +45,12 @@ if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
     target_include_directories(retrieval_planner_bench PRIVATE ${viewpoint_selection_INCLUDE_DIRS})
     target_link_libraries(retrieval_planner_bench ${viewpoint_selection_LIBRARIES})
   endif()
+  # Paper Tables I and II: the whole pipeline with the simulator + fusion sensing backend.
+  add_executable(retrieval_pipeline_bench tools/retrieval_pipeline_bench.cpp)
+  target_include_directories(retrieval_pipeline_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
+  target_link_libraries(retrieval_pipeline_bench retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES}
+                        ${octomap_fusion_LIBRARIES})
+  install(TARGETS retrieval_pipeline_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -61,4 +68,8 @@ if(CATKIN_ENABLE_TESTING)
     target_include_directories(${test_name} PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
     target_link_libraries(${test_name} gtest_main retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES})
   endforeach()
+  # The pipeline test senses through viewpoint_selection's simulator + fusion backend.
+  find_package(octomap_fusion REQUIRED)
+  target_include_directories(test_pipeline PRIVATE ${octomap_fusion_INCLUDE_DIRS})
+  target_link_libraries(test_pipeline ${octomap_fusion_LIBRARIES})
 endif()

@@ -13,8 +13,8 @@
   <depend>libfcl-dev</depend>
   <depend>ompl</depend>
   <depend>octomap</depend>
+  <depend>viewpoint_selection</depend>
   <test_depend>ur5e_bullet_sim</test_depend>
   <build_depend>ur5e_bullet_sim</build_depend>
   <build_depend>octomap_fusion</build_depend>
-  <build_depend>viewpoint_selection</build_depend>
 </package>

@@ -24,6 +24,7 @@
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/baselines.h"
+#include "retrieval_planner/pipeline.h"
 #ifdef RETRIEVAL_BENCH_FRONT
 #include "octomap_fusion/fusion.h"
 #include "ur5e_bullet_sim/sim_world.h"
@@ -103,18 +104,9 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
   cost->target_found = ias.reason == StopReason::kTargetDetected;
   if (!cost->target_found) return backend.map();
   // SAS: the unknown cells of V_target and of every blocker's pick volume, again (f_orp on the new
-  // map) while that region shrinks, at most three rounds.
-  size_t last_region = SIZE_MAX;
-  for (int round = 0; round < 3; ++round) {
-    const ReachabilityResult reach = planReachability(robot, backend.map(), grasps, ReachabilityOptions{}, Budget(budget));
-    if (!reach.ok) break;
-    VoxelSet region = reach.target.unobserved;
-    for (const auto& pick : reach.picks)
-      if (pick) region = region.unionWith(pick->unobserved);
-    if (region.empty() || region.size() >= last_region) break;
-    last_region = region.size();
-    cost->sas_views += static_cast<int>(regionSensing(selector, backend, region, params).views.size());
-  }
+  // map) while that region shrinks, at most three rounds (the pipeline's own SAS).
+  sweptVolumeSensing(robot, grasps, selector, backend, params, ReachabilityOptions{}, 3, budget, Budget(),
+                     &cost->sas_views);
   return backend.map();
 }
 #endif

@@ -1,0 +1,136 @@
+// RetrievalPipeline: the paper's Algorithm 1 (OR-MCTS via MAS), written once against the sensing
+// port (viewpoint_selection::SensingBackend: move + capture + fuse, the fused map) and the
+// viewpoint selector. ROS-free: the benchmark and tests bind the backend to the simulator and
+// fusion cores in-process, the action server to the driver and fusion nodes.
+//
+//   1. IAS (coverage views until the target is detected), or DIAS (views to 95 % coverage);
+//   2. f_orp on the map;
+//   3. SAS (mas, ias_sas): pi_rs on the unknown cells of V_target and of the blockers' pick
+//      volumes, f_orp again, while that region shrinks (at most max_sas_rounds);
+//   4. the planner, with a per-call budget;
+//   5. on failure, FAS (mas, ias_fas): the failed tree's most promising node (the root state for
+//      planners without a tree), its unobserved clusters ranked (rankClusters), pi_rs on the best
+//      one a view can still uncover; then 2.-4. again. The run fails when no cluster can be
+//      uncovered any more (the scene is observed as far as it can be), at the time limit, or on
+//      cancel.
+// The planner only ever sees the backend's map (a snapshot per attempt), never ground truth.
+// Deterministic for a fixed seed, except that OMPL's RRTConnect (f_orp's and finishPlan's
+// fallback) draws from OMPL's process-global RNG.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "retrieval_planner/cancel.h"
+#include "retrieval_planner/fas.h"
+#include "retrieval_planner/planner.h"
+#include "viewpoint_selection/sensing.h"
+
+namespace retrieval_planner {
+
+// The paper's Table I variants.
+enum class SensingVariant { kMas, kIasFas, kIasSas, kDias, kIas };
+const char* variantName(SensingVariant variant);        // "mas", "ias_fas", "ias_sas", "dias", "ias"
+bool parseVariant(const std::string& name, SensingVariant* variant);
+const std::vector<std::string>& variantNames();
+bool usesSas(SensingVariant variant);
+bool usesFas(SensingVariant variant);
+// The planners the pipeline runs (paper Table II): or_mcts, ss_mcts, tsad, wtl.
+const std::vector<std::string>& pipelinePlannerNames();
+
+struct PipelineOptions {
+  SensingVariant variant = SensingVariant::kMas;
+  std::string planner = "or_mcts";
+  double call_budget = 30.0;    // s per planner call and per f_orp (the paper's 30 s)
+  double time_limit = 300.0;    // s, wall clock of the whole run (captures included)
+  int max_sas_rounds = 3;
+  uint64_t seed = 1;            // planner seeds: seed, seed + 1, ... per attempt
+  viewpoint_selection::SensingParams sensing;  // IAS / DIAS / pi_rs
+  ReachabilityOptions reachability;
+  SearchOptions search;
+  FasOptions fas;
+
+  std::string validate() const;  // "" when usable, else what is wrong
+};
+
+enum class PipelineFailure {
+  kNone,
+  kInvalidInput,     // bad options
+  kTargetNotFound,   // IAS / DIAS ended without detecting the target
+  kNoTargetPath,     // f_orp found no path to the target
+  kPlanningFailed,   // the planner failed and the variant has no FAS
+  kSceneExhausted,   // FAS found nothing more it could uncover
+  kTimeLimit,
+  kCancelled,
+};
+const char* pipelineFailureName(PipelineFailure reason);
+
+enum class Stage { kIas, kDias, kReachability, kSas, kPlanning, kFas, kDone };
+const char* stageName(Stage stage);
+
+// What the progress callback receives (the action server's feedback).
+struct PipelineProgress {
+  Stage stage = Stage::kIas;
+  int views = 0;          // captures so far, all stages
+  double coverage = 0.0;  // cabinet coverage of the map now
+  int attempts = 0;       // planner calls so far
+  double elapsed = 0.0;   // s of wall clock since the run began
+};
+using ProgressCallback = std::function<void(const PipelineProgress&)>;
+
+struct TakenView {
+  Stage stage = Stage::kIas;  // kIas, kDias, kSas or kFas
+  viewpoint_selection::Viewpoint view;
+};
+
+struct PipelineResult {
+  bool success = false;
+  PipelineFailure reason = PipelineFailure::kNone;
+  std::string message;
+  PlanResult plan;                       // the last planner call's result (joint paths on success)
+  ReachabilityResult reachability;       // f_orp of the last attempt (V_target, O, picks)
+  retrieval_core::WorldModel map;        // the map the last planner call saw
+  std::vector<TakenView> views;          // every capture, in order
+  int ias_views = 0, sas_views = 0, fas_views = 0;  // IAS counts DIAS's views too
+  int totalViews() const { return ias_views + sas_views + fas_views; }
+  int attempts = 0;                      // planner calls made
+  std::vector<double> call_times;        // s, wall clock of each planner call
+  // s of everything the robot computes (viewpoint selection, f_orp, SAS, planner calls, FAS
+  // ranking), i.e. the run's wall clock less the time spent inside moveAndCapture.
+  double planning_time = 0.0;
+  double wall_time = 0.0;                // s, captures included
+  double coverage = 0.0;                 // cabinet coverage at the end
+  size_t objects_moved = 0;              // of the plan (0 on failure)
+  double distance = 0.0;                 // m, the plan's relocation distance
+};
+
+// SAS (Algorithm 1 line 4) on its own: f_orp, then pi_rs on the unknown cells of V_target and of
+// every blocker's pick volume, f_orp again, while that region shrinks (at most `max_rounds`
+// sensing rounds). Each f_orp gets `call_budget` seconds, cut to what is left of `run` (whose
+// token also cancels). Returns f_orp on the final map; `views` (optional) counts the captures.
+ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
+                                      viewpoint_selection::ViewpointSelector& selector,
+                                      viewpoint_selection::SensingBackend& backend,
+                                      const viewpoint_selection::SensingParams& sensing,
+                                      const ReachabilityOptions& reachability, int max_rounds, double call_budget,
+                                      const Budget& run, int* views);
+
+class RetrievalPipeline {
+ public:
+  // The robot model and the grasp generator must outlive the pipeline.
+  RetrievalPipeline(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps);
+
+  // One retrieval: Algorithm 1 from whatever the backend's map holds now (normally empty). Never
+  // throws on bad options: the result says kInvalidInput and why. `cancel` may be set from any
+  // thread; `progress` is called from the calling thread at every stage and after every capture.
+  PipelineResult run(const PipelineOptions& options, viewpoint_selection::SensingBackend& backend,
+                     viewpoint_selection::ViewpointSelector& selector, const CancelToken* cancel = nullptr,
+                     const ProgressCallback& progress = {}) const;
+
+ private:
+  const retrieval_core::UR5eModel& robot_;
+  const GraspGenerator& grasps_;
+};
+
+}  // namespace retrieval_planner

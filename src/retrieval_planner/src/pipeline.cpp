@@ -1,0 +1,328 @@
+#include "retrieval_planner/pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "retrieval_planner/baselines.h"
+
+namespace retrieval_planner {
+
+using retrieval_core::CellState;
+using retrieval_core::VoxelSet;
+using retrieval_core::WorldModel;
+using viewpoint_selection::SensingBackend;
+using viewpoint_selection::SensingResult;
+using viewpoint_selection::ViewpointSelector;
+
+namespace {
+
+const SensingVariant kVariants[] = {SensingVariant::kMas, SensingVariant::kIasFas, SensingVariant::kIasSas,
+                                    SensingVariant::kDias, SensingVariant::kIas};
+
+double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+// The backend as the pipeline uses it: refuses captures once the run must stop (so that the
+// sensing loops end promptly on cancel and at the time limit), records every capture under the
+// current stage, keeps the time spent capturing (not robot computation), and reports progress.
+class MeteredBackend : public SensingBackend {
+ public:
+  MeteredBackend(SensingBackend& inner, const Budget& run, const ProgressCallback& progress, const int& attempts,
+                 std::vector<TakenView>* views)
+      : inner_(inner), run_(run), progress_(progress), attempts_(attempts), views_(views) {}
+
+  bool moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) override {
+    if (run_.stopRequested()) {
+      *error = run_.cancelled() ? "cancelled" : "time limit reached";
+      return false;
+    }
+    const Clock::time_point t = Clock::now();
+    const bool ok = inner_.moveAndCapture(v, error);
+    capture_seconds_ += seconds(t);
+    if (ok) {
+      views_->push_back({stage_, v});
+      report();
+    }
+    return ok;
+  }
+  const WorldModel& map() const override { return inner_.map(); }
+  retrieval_core::JointVector currentJoints() const override { return inner_.currentJoints(); }
+  bool targetDetected() const override { return inner_.targetDetected(); }
+
+  void enter(Stage stage) {
+    stage_ = stage;
+    report();
+  }
+  // Wall clock spent outside the robot's own computation.
+  double idleSeconds() const { return capture_seconds_ + callback_seconds_; }
+
+ private:
+  void report() {
+    if (!progress_) return;
+    const Clock::time_point t = Clock::now();
+    PipelineProgress p;
+    p.stage = stage_;
+    p.views = static_cast<int>(views_->size());
+    p.coverage = inner_.map().coverage();
+    p.attempts = attempts_;
+    p.elapsed = run_.elapsed();
+    progress_(p);
+    callback_seconds_ += seconds(t);
+  }
+
+  SensingBackend& inner_;
+  const Budget& run_;
+  const ProgressCallback& progress_;
+  const int& attempts_;
+  std::vector<TakenView>* views_;
+  Stage stage_ = Stage::kIas;
+  double capture_seconds_ = 0.0, callback_seconds_ = 0.0;
+};
+
+Budget callBudget(double call_budget, const Budget& run) {
+  return Budget(std::max(0.0, std::min(call_budget, run.remaining())), run.token());
+}
+
+// The unknown cells the plan cannot do without: V_target's and the blockers' pick volumes'. While
+// any is unobserved no placement matters (the planner's precheck refuses), so FAS looks there first.
+VoxelSet requiredUnknown(const ReachabilityResult& reach) {
+  VoxelSet cells = reach.target.unobserved;
+  for (const auto& pick : reach.picks)
+    if (pick) cells = cells.unionWith(pick->unobserved);
+  return cells;
+}
+
+}  // namespace
+
+const char* variantName(SensingVariant variant) {
+  switch (variant) {
+    case SensingVariant::kMas: return "mas";
+    case SensingVariant::kIasFas: return "ias_fas";
+    case SensingVariant::kIasSas: return "ias_sas";
+    case SensingVariant::kDias: return "dias";
+    case SensingVariant::kIas: return "ias";
+  }
+  return "unknown";
+}
+
+bool parseVariant(const std::string& name, SensingVariant* variant) {
+  for (SensingVariant v : kVariants)
+    if (name == variantName(v)) {
+      *variant = v;
+      return true;
+    }
+  return false;
+}
+
+const std::vector<std::string>& variantNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (SensingVariant v : kVariants) n.push_back(variantName(v));
+    return n;
+  }();
+  return names;
+}
+
+bool usesSas(SensingVariant v) { return v == SensingVariant::kMas || v == SensingVariant::kIasSas; }
+bool usesFas(SensingVariant v) { return v == SensingVariant::kMas || v == SensingVariant::kIasFas; }
+
+const std::vector<std::string>& pipelinePlannerNames() {
+  static const std::vector<std::string> names{"or_mcts", "ss_mcts", "tsad", "wtl"};
+  return names;
+}
+
+const char* pipelineFailureName(PipelineFailure reason) {
+  switch (reason) {
+    case PipelineFailure::kNone: return "none";
+    case PipelineFailure::kInvalidInput: return "invalid_input";
+    case PipelineFailure::kTargetNotFound: return "target_not_found";
+    case PipelineFailure::kNoTargetPath: return "no_target_path";
+    case PipelineFailure::kPlanningFailed: return "planning_failed";
+    case PipelineFailure::kSceneExhausted: return "scene_exhausted";
+    case PipelineFailure::kTimeLimit: return "time_limit";
+    case PipelineFailure::kCancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+const char* stageName(Stage stage) {
+  switch (stage) {
+    case Stage::kIas: return "ias";
+    case Stage::kDias: return "dias";
+    case Stage::kReachability: return "reachability";
+    case Stage::kSas: return "sas";
+    case Stage::kPlanning: return "planning";
+    case Stage::kFas: return "fas";
+    case Stage::kDone: return "done";
+  }
+  return "unknown";
+}
+
+std::string PipelineOptions::validate() const {
+  if (std::find(std::begin(kVariants), std::end(kVariants), variant) == std::end(kVariants))
+    return "unknown sensing variant (one of " + joined(variantNames()) + ")";
+  const auto& planners = pipelinePlannerNames();
+  if (std::find(planners.begin(), planners.end(), planner) == planners.end())
+    return "unknown planner '" + planner + "' (one of " + joined(planners) + ")";
+  if (!(call_budget > 0.0) || !std::isfinite(call_budget)) return "call_budget must be a positive number of seconds";
+  if (!(time_limit >= 0.0)) return "time_limit must be a number of seconds >= 0";
+  if (max_sas_rounds < 0) return "max_sas_rounds must be >= 0";
+  if (sensing.max_views < 1) return "sensing.max_views must be >= 1";
+  if (!(sensing.coverage_goal > 0.0 && sensing.coverage_goal <= 1.0)) return "sensing.coverage_goal must be in (0, 1]";
+  return "";
+}
+
+ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
+                                      ViewpointSelector& selector, SensingBackend& backend,
+                                      const viewpoint_selection::SensingParams& sensing,
+                                      const ReachabilityOptions& reachability, int max_rounds, double call_budget,
+                                      const Budget& run, int* views) {
+  auto forp = [&] { return planReachability(robot, backend.map(), grasps, reachability, callBudget(call_budget, run)); };
+  ReachabilityResult reach = forp();
+  size_t last_region = SIZE_MAX;
+  for (int round = 0; round < max_rounds && reach.ok && !run.stopRequested(); ++round) {
+    const VoxelSet region = requiredUnknown(reach);
+    if (region.empty() || region.size() >= last_region) break;
+    last_region = region.size();
+    const SensingResult sensed = viewpoint_selection::regionSensing(selector, backend, region, sensing);
+    if (views != nullptr) *views += static_cast<int>(sensed.views.size());
+    if (sensed.views.empty()) break;  // the map is unchanged: f_orp would say the same
+    reach = forp();
+  }
+  return reach;
+}
+
+RetrievalPipeline::RetrievalPipeline(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps)
+    : robot_(robot), grasps_(grasps) {}
+
+PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBackend& backend,
+                                      ViewpointSelector& selector, const CancelToken* cancel,
+                                      const ProgressCallback& progress) const {
+  const Clock::time_point start = Clock::now();
+  PipelineResult res;
+  if (const std::string error = options.validate(); !error.empty()) {
+    res.reason = PipelineFailure::kInvalidInput;
+    res.message = error;
+    res.map = backend.map();
+    res.coverage = backend.map().coverage();
+    return res;
+  }
+  const Budget total(options.time_limit, cancel);
+  MeteredBackend metered(backend, total, progress, res.attempts, &res.views);
+
+  auto finish = [&](PipelineFailure reason, const std::string& message) -> PipelineResult {
+    res.success = reason == PipelineFailure::kNone;
+    res.reason = reason;
+    res.message = message;
+    for (const TakenView& v : res.views) {
+      if (v.stage == Stage::kSas) ++res.sas_views;
+      else if (v.stage == Stage::kFas) ++res.fas_views;
+      else ++res.ias_views;
+    }
+    res.coverage = backend.map().coverage();
+    if (res.success) {
+      res.objects_moved = res.plan.objects_moved;
+      res.distance = res.plan.distance;
+    }
+    metered.enter(Stage::kDone);
+    res.wall_time = seconds(start);
+    res.planning_time = std::max(0.0, res.wall_time - metered.idleSeconds());
+    return std::move(res);
+  };
+  auto stopped = [&](const std::string& where) {
+    return finish(total.cancelled() ? PipelineFailure::kCancelled : PipelineFailure::kTimeLimit,
+                  std::string(total.cancelled() ? "cancelled" : "time limit reached") + " during " + where);
+  };
+  if (total.stopRequested()) {
+    res.map = backend.map();
+    return stopped("start");
+  }
+
+  // 1. IAS (or DIAS): until the target is detected (DIAS: to the coverage goal).
+  const bool dense = options.variant == SensingVariant::kDias;
+  metered.enter(dense ? Stage::kDias : Stage::kIas);
+  const SensingResult initial = dense ? viewpoint_selection::runDIAS(selector, metered, options.sensing)
+                                      : viewpoint_selection::runIAS(selector, metered, options.sensing);
+  if (total.stopRequested()) {
+    res.map = backend.map();
+    return stopped(stageName(dense ? Stage::kDias : Stage::kIas));
+  }
+  if (!backend.targetDetected()) {
+    res.map = backend.map();
+    return finish(PipelineFailure::kTargetNotFound,
+                  std::string(dense ? "DIAS" : "IAS") + " ended without detecting the target (" +
+                      viewpoint_selection::stopReasonName(initial.reason) + ": " + initial.message + ")");
+  }
+
+  std::vector<VoxelSet> futile;  // FAS clusters whose sensing uncovered nothing (map unchanged there)
+  for (int attempt = 0;; ++attempt) {
+    // 2.-3. f_orp, with SAS around it for the variants that have it.
+    if (usesSas(options.variant)) {
+      metered.enter(Stage::kSas);
+      res.reachability = sweptVolumeSensing(robot_, grasps_, selector, metered, options.sensing, options.reachability,
+                                            options.max_sas_rounds, options.call_budget, total, nullptr);
+    } else {
+      metered.enter(Stage::kReachability);
+      res.reachability = planReachability(robot_, backend.map(), grasps_, options.reachability,
+                                          callBudget(options.call_budget, total));
+    }
+    res.map = backend.map();  // the snapshot the planner searches (the backend's map may change later)
+    if (total.stopRequested()) return stopped(stageName(usesSas(options.variant) ? Stage::kSas : Stage::kReachability));
+    if (!res.reachability.ok) return finish(PipelineFailure::kNoTargetPath, "f_orp: " + res.reachability.message);
+
+    // 4. The planner.
+    metered.enter(Stage::kPlanning);
+    const Clock::time_point call_start = Clock::now();
+    const SearchProblem problem(robot_, res.map, res.reachability, grasps_, options.search);
+    const std::unique_ptr<RetrievalPlanner> planner = makePlanner(options.planner);
+    res.plan = planner->plan(problem, callBudget(options.call_budget, total), options.seed + static_cast<uint64_t>(attempt));
+    res.call_times.push_back(seconds(call_start));
+    ++res.attempts;
+    if (res.plan.success)
+      return finish(PipelineFailure::kNone, "plan found at attempt " + std::to_string(res.attempts) + ": " +
+                                                std::to_string(res.plan.objects_moved) + " objects moved");
+    if (total.stopRequested()) return stopped("planning");
+    const std::string failed = std::string(failureName(res.plan.reason)) + ": " + res.plan.message;
+    if (!usesFas(options.variant)) return finish(PipelineFailure::kPlanningFailed, "planner failed (" + failed + ")");
+
+    // 5. FAS: rank the unobserved clusters for the failed tree's most promising node.
+    metered.enter(Stage::kFas);
+    SearchState state = problem.initial();
+    if (const auto* mcts = dynamic_cast<const OrMcts*>(planner.get()); mcts != nullptr && !mcts->tree().empty())
+      state = mcts->tree()[mcts->mostPromising()].state;
+    std::vector<UnobservedCluster> clusters =
+        rankClusters(robot_, problem, state, grasps_, options.fas, callBudget(options.call_budget, total));
+    if (total.stopRequested()) return stopped("FAS ranking");
+    // Clusters meeting the unknown cells of V_target or of a needed pick come first: while those
+    // are unobserved no opened place can help (the paper's FAS weighs the complete robot motion).
+    const VoxelSet required = requiredUnknown(res.reachability);
+    std::stable_partition(clusters.begin(), clusters.end(),
+                          [&](const UnobservedCluster& c) { return c.cells.intersects(required); });
+    bool uncovered = false;
+    for (const UnobservedCluster& cluster : clusters) {
+      if (total.stopRequested()) return stopped("FAS sensing");
+      if (std::find(futile.begin(), futile.end(), cluster.cells) != futile.end()) continue;
+      const size_t before = backend.map().cellsInState(CellState::kUnobserved, cluster.cells).size();
+      viewpoint_selection::regionSensing(selector, metered, cluster.cells, options.sensing);
+      if (backend.map().cellsInState(CellState::kUnobserved, cluster.cells).size() < before) {
+        uncovered = true;
+        break;
+      }
+      futile.push_back(cluster.cells);
+    }
+    if (total.stopRequested()) return stopped("FAS sensing");
+    if (!uncovered)
+      return finish(PipelineFailure::kSceneExhausted,
+                    "planner failed (" + failed + ") and FAS can uncover nothing more (" +
+                        std::to_string(clusters.size()) + " unobserved clusters, after " +
+                        std::to_string(res.attempts) + " attempts)");
+  }
+}
+
+}  // namespace retrieval_planner

@@ -1,0 +1,171 @@
+// RetrievalPipeline (Algorithm 1) on generated scenes, sensing through the simulator camera and the
+// fusion core (viewpoint_selection's SimFusionSensing). Only the test knows the true scene.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <string>
+
+#include "retrieval_core/scene_generator.h"
+#include "retrieval_planner/pipeline.h"
+#include "../../viewpoint_selection/test/sim_fusion_sensing.h"
+#include "hand_scenes.h"
+
+namespace {
+
+using namespace retrieval_planner;
+using retrieval_core::Scene;
+using retrieval_core::SceneSize;
+using retrieval_planner_test::grasps;
+using retrieval_planner_test::robot;
+using viewpoint_selection::SimFusionSensing;
+using viewpoint_selection::ViewpointSelector;
+
+// Seeds found by running retrieval_pipeline_bench: small scene 1 is solved at the first attempt; on
+// large scene 4 MAS's first OR-MCTS call fails (no free space) and FAS's views make a later one succeed.
+constexpr uint64_t kEasySeed = 1;
+constexpr uint64_t kFasSeed = 4;
+
+struct SensedScene {
+  explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall)
+      : scene(retrieval_core::generateScene(seed, size)),
+        backend(scene, robot()),
+        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {}
+  static viewpoint_selection::SelectorParams params(uint64_t seed) {
+    viewpoint_selection::SelectorParams p;
+    p.seed = seed;
+    return p;
+  }
+  PipelineResult go(const PipelineOptions& o, const CancelToken* cancel = nullptr, const ProgressCallback& cb = {}) {
+    return RetrievalPipeline(robot(), grasps()).run(o, backend, selector, cancel, cb);
+  }
+  Scene scene;
+  SimFusionSensing backend;
+  ViewpointSelector selector;
+};
+
+PipelineOptions options(SensingVariant variant, const std::string& planner = "or_mcts", uint64_t seed = 1) {
+  PipelineOptions o;
+  o.variant = variant;
+  o.planner = planner;
+  o.call_budget = 10.0;
+  o.time_limit = 60.0;
+  o.seed = seed;
+  return o;
+}
+
+// The plan's moves, applied on the map it was planned on, leave V_target empty of other objects.
+void expectClears(const PipelineResult& r) {
+  const SearchProblem problem(robot(), r.map, r.reachability, grasps());
+  SearchState s = problem.initial();
+  for (const Move& m : r.plan.moves) s = problem.apply(s, m);
+  EXPECT_TRUE(problem.inTarget(s).empty()) << problem.inTarget(s).size() << " objects left in V_target";
+  EXPECT_EQ(r.plan.moves.size(), r.objects_moved);
+  EXPECT_EQ(r.plan.steps.size(), r.plan.moves.size());
+  EXPECT_FALSE(r.plan.target_reach.empty());
+  EXPECT_FALSE(r.plan.target_retrieve.empty());
+}
+
+TEST(Pipeline, MasSucceedsWithAPlanThatClearsTheTargetPath) {
+  SensedScene run(kEasySeed);
+  std::vector<PipelineProgress> seen;
+  const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", kEasySeed), nullptr,
+                                  [&](const PipelineProgress& p) { seen.push_back(p); });
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_EQ(r.reason, PipelineFailure::kNone);
+  EXPECT_GE(r.ias_views, 1);
+  EXPECT_EQ(r.totalViews(), static_cast<int>(r.views.size()));
+  EXPECT_GE(r.attempts, 1);
+  EXPECT_EQ(r.call_times.size(), static_cast<size_t>(r.attempts));
+  EXPECT_GT(r.planning_time, 0.0);
+  EXPECT_LE(r.planning_time, r.wall_time);
+  EXPECT_GT(r.coverage, 0.0);
+  expectClears(r);
+  // Progress: starts in IAS, ends done, views never decrease, the last report has everything.
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_EQ(seen.front().stage, Stage::kIas);
+  EXPECT_EQ(seen.back().stage, Stage::kDone);
+  for (size_t i = 1; i < seen.size(); ++i) EXPECT_GE(seen[i].views, seen[i - 1].views);
+  EXPECT_EQ(seen.back().views, r.totalViews());
+  EXPECT_EQ(seen.back().attempts, r.attempts);
+}
+
+TEST(Pipeline, FasReplansAfterAFailedAttempt) {
+  SensedScene with(kFasSeed, SceneSize::kLarge);
+  const PipelineResult r = with.go(options(SensingVariant::kMas, "or_mcts", kFasSeed));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_GT(r.attempts, 1);
+  EXPECT_GE(r.fas_views, 1);
+  expectClears(r);
+  // Without FAS the same scene fails after its one attempt.
+  SensedScene without(kFasSeed, SceneSize::kLarge);
+  const PipelineResult n = without.go(options(SensingVariant::kIasSas, "or_mcts", kFasSeed));
+  EXPECT_FALSE(n.success);
+  EXPECT_EQ(n.reason, PipelineFailure::kPlanningFailed) << n.message;
+  EXPECT_EQ(n.attempts, 1);
+  EXPECT_EQ(n.fas_views, 0);
+}
+
+TEST(Pipeline, IasOnlyPlansOnceWithoutSasViews) {
+  SensedScene run(kEasySeed);
+  const PipelineResult r = run.go(options(SensingVariant::kIas, "or_mcts", kEasySeed));
+  EXPECT_EQ(r.attempts, 1) << r.message;
+  EXPECT_EQ(r.sas_views, 0);
+  EXPECT_EQ(r.fas_views, 0);
+  EXPECT_GE(r.ias_views, 1);
+  if (!r.success) {
+    EXPECT_EQ(r.reason, PipelineFailure::kPlanningFailed) << r.message;
+  }
+}
+
+TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {
+  PipelineOptions o = options(SensingVariant::kMas);
+  o.time_limit = 0.0;
+  SensedScene a(kEasySeed);
+  const PipelineResult r = a.go(o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PipelineFailure::kTimeLimit) << r.message;
+  EXPECT_EQ(r.totalViews(), 0);
+  EXPECT_EQ(r.attempts, 0);
+
+  // Cancelled at the first capture: no further capture, no planner call.
+  SensedScene b(kEasySeed);
+  CancelToken token;
+  const PipelineResult c = b.go(options(SensingVariant::kMas), &token, [&](const PipelineProgress& p) {
+    if (p.views >= 1) token.cancel();
+  });
+  EXPECT_FALSE(c.success);
+  EXPECT_EQ(c.reason, PipelineFailure::kCancelled) << c.message;
+  EXPECT_EQ(c.totalViews(), 1);
+  EXPECT_EQ(c.attempts, 0);
+}
+
+TEST(Pipeline, BadOptionsAreRefusedWithAReason) {
+  SensedScene run(kEasySeed);
+  PipelineOptions o = options(SensingVariant::kMas, "no_such_planner");
+  PipelineResult r = run.go(o);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, PipelineFailure::kInvalidInput);
+  EXPECT_NE(r.message.find("no_such_planner"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("or_mcts"), std::string::npos) << r.message;
+  EXPECT_EQ(r.totalViews(), 0);
+  o = options(SensingVariant::kMas);
+  o.call_budget = -1.0;
+  EXPECT_EQ(run.go(o).reason, PipelineFailure::kInvalidInput);
+  o = options(static_cast<SensingVariant>(42));
+  EXPECT_EQ(run.go(o).reason, PipelineFailure::kInvalidInput);
+
+  SensingVariant v = SensingVariant::kIas;
+  EXPECT_FALSE(parseVariant("mas+fas", &v));
+  EXPECT_EQ(v, SensingVariant::kIas);
+  for (const std::string& name : variantNames()) {
+    ASSERT_TRUE(parseVariant(name, &v)) << name;
+    EXPECT_EQ(name, variantName(v));
+  }
+  EXPECT_EQ(variantNames().size(), 5u);
+  EXPECT_TRUE(usesSas(SensingVariant::kMas) && usesFas(SensingVariant::kMas));
+  EXPECT_TRUE(!usesSas(SensingVariant::kIasFas) && usesFas(SensingVariant::kIasFas));
+  EXPECT_TRUE(usesSas(SensingVariant::kIasSas) && !usesFas(SensingVariant::kIasSas));
+  EXPECT_TRUE(!usesSas(SensingVariant::kDias) && !usesFas(SensingVariant::kDias));
+}
+
+}  // namespace
