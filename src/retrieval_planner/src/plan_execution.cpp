@@ -42,8 +42,8 @@ std::string pathName(const PlanPath& p) { return stepTag(p.step) + stageName(p.s
 
 TimedTrajectory timeParameterize(const JointPath& path, const JointVector& max_velocity, double speed_scale) {
   TimedTrajectory out;
-  if (path.empty() || !finite(path) || !(speed_scale > 0.0 && speed_scale <= 1.0) || !(max_velocity.array() > 0.0).all() ||
-      !max_velocity.allFinite())
+  if (path.empty() || !finite(path) || !(speed_scale > 0.0 && speed_scale <= 1.0) ||
+      !(max_velocity.array() > 0.0).all() || !max_velocity.allFinite())
     return out;
   const JointVector speed = speed_scale * max_velocity;
   out.times.push_back(0.0);
@@ -70,24 +70,37 @@ const JointVector& ur5eMaxVelocity() {
 
 const char* stageName(ExecutionStage stage) {
   switch (stage) {
-    case ExecutionStage::kNone: return "none";
-    case ExecutionStage::kValidate: return "validate";
-    case ExecutionStage::kTransit: return "transit";
-    case ExecutionStage::kPick: return "pick";
-    case ExecutionStage::kGrasp: return "grasp";
-    case ExecutionStage::kPlace: return "place";
-    case ExecutionStage::kRelease: return "release";
-    case ExecutionStage::kRetreat: return "retreat";
-    case ExecutionStage::kTargetReach: return "target reach";
-    case ExecutionStage::kTargetGrasp: return "target grasp";
-    case ExecutionStage::kTargetRetrieve: return "target retrieve";
+    case ExecutionStage::kNone:
+      return "none";
+    case ExecutionStage::kValidate:
+      return "validate";
+    case ExecutionStage::kTransit:
+      return "transit";
+    case ExecutionStage::kPick:
+      return "pick";
+    case ExecutionStage::kGrasp:
+      return "grasp";
+    case ExecutionStage::kPlace:
+      return "place";
+    case ExecutionStage::kRelease:
+      return "release";
+    case ExecutionStage::kRetreat:
+      return "retreat";
+    case ExecutionStage::kTargetReach:
+      return "target reach";
+    case ExecutionStage::kTargetGrasp:
+      return "target grasp";
+    case ExecutionStage::kTargetRetrieve:
+      return "target retrieve";
   }
   return "unknown";
 }
 
 std::string validatePlan(const PlanResult& plan, const ExecutionOptions& options) {
-  if (!plan.success) return "the plan did not succeed (" + std::string(failureName(plan.reason)) + ": " + plan.message + ")";
-  if (plan.target_label <= 0) return "the plan names no target (target_label " + std::to_string(plan.target_label) + ")";
+  if (!plan.success)
+    return "the plan did not succeed (" + std::string(failureName(plan.reason)) + ": " + plan.message + ")";
+  if (plan.target_label <= 0)
+    return "the plan names no target (target_label " + std::to_string(plan.target_label) + ")";
   for (size_t i = 0; i < plan.steps.size(); ++i)
     if (plan.steps[i].label <= 0)
       return stepTag(static_cast<int>(i)) + "grasps label " + std::to_string(plan.steps[i].label) + " (labels are > 0)";
@@ -135,8 +148,9 @@ ExecutionResult executePlan(const PlanResult& plan, ArmBackend& arm, const Execu
     report(stage, step, false);
     std::string error;
     if (!arm.executePath(path, &error)) {
-      fail(stage, step, stepTag(step) + stageName(stage) + " path (" + std::to_string(path.size()) +
-                            " waypoints) refused: " + error);
+      fail(
+          stage, step,
+          stepTag(step) + stageName(stage) + " path (" + std::to_string(path.size()) + " waypoints) refused: " + error);
       return false;
     }
     ++result.actions_done;
@@ -168,13 +182,15 @@ ExecutionResult executePlan(const PlanResult& plan, ArmBackend& arm, const Execu
   const double off = (first.front() - start).cwiseAbs().maxCoeff();
   if (off > options.start_tolerance) {
     if (transit == nullptr)
-      return fail(ExecutionStage::kTransit, -1,
-                  "the arm stands " + std::to_string(off) + " rad from the plan's start and no transit planner was given");
+      return fail(
+          ExecutionStage::kTransit, -1,
+          "the arm stands " + std::to_string(off) + " rad from the plan's start and no transit planner was given");
     if (cancelled(ExecutionStage::kTransit, -1)) return result;
     const auto path = transit->connect(start, first.front(), nullptr, Budget(options.transit_time, options.cancel));
     if (!path)
       return fail(ExecutionStage::kTransit, -1,
-                  "no transit from the arm's joints to the plan's start found in " + std::to_string(options.transit_time) + " s");
+                  "no transit from the arm's joints to the plan's start found in " +
+                      std::to_string(options.transit_time) + " s");
     if (!move(ExecutionStage::kTransit, -1, *path)) return result;
   }
 

@@ -127,7 +127,9 @@ std::string replayInSimulator(const Scene& truth, const PlanResult& plan, const 
   const ExecutionResult r = executePlan(plan, arm, options, nullptr, check);
   if (!failed.empty()) return failed;
   if (!r.success) return r.message;
-  return plan.target_label == Scene::labelOf(target) ? "" : "the plan retrieved label " + std::to_string(plan.target_label);
+  if (plan.target_label != Scene::labelOf(target))
+    return "the plan retrieved label " + std::to_string(plan.target_label);
+  return "";
 }
 
 }  // namespace retrieval_planner_test

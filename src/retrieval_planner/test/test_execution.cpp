@@ -126,10 +126,10 @@ TEST(ExecutePlan, RunsEveryActionInOrderAndAccounts) {
   FakeArm arm;
   std::vector<ExecutionProgress> events;
   ExecutionOptions options;
-  const ExecutionResult r = executePlan(syntheticPlan(), arm, options, nullptr,
-                                        [&](const ExecutionProgress& p) { events.push_back(p); });
+  const ExecutionResult r =
+      executePlan(syntheticPlan(), arm, options, nullptr, [&](const ExecutionProgress& p) { events.push_back(p); });
   ASSERT_TRUE(r.success) << r.message;
-  const std::vector<std::string> expected = {"path", "grasp 2", "path", "release", "path",  "path",   "grasp 3",
+  const std::vector<std::string> expected = {"path", "grasp 2", "path", "release", "path",    "path", "grasp 3",
                                              "path", "release", "path", "path",    "grasp 1", "path"};
   EXPECT_EQ(arm.calls, expected);
   EXPECT_EQ(r.steps_done, 2u);
@@ -390,7 +390,8 @@ TEST(ExecuteInSimulator, APathThroughAnUnknownObjectIsRefusedAndNothingMoves) {
   EXPECT_EQ(arm.pathsExecuted(), 3u);
   // A alone was moved, to its planned place.
   EXPECT_LT(std::hypot(sim.scene().objects[1].pose.x - plan.steps[0].place.x,
-                       sim.scene().objects[1].pose.y - plan.steps[0].place.y), 0.01);
+                       sim.scene().objects[1].pose.y - plan.steps[0].place.y),
+            0.01);
 
   // The same path executed directly on SimArm is refused too; a path that does not start at the
   // arm is refused by the trajectory check.

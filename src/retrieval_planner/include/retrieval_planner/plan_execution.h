@@ -75,8 +75,8 @@ struct ExecutionOptions {
   double start_tolerance = 0.01;
   // Consecutive paths of a plan must join within this (rad, any joint).
   double join_tolerance = 1e-6;
-  double transit_time = 5.0;             // seconds of motion planning for the transit
-  const CancelToken* cancel = nullptr;   // polled before every action
+  double transit_time = 5.0;            // seconds of motion planning for the transit
+  const CancelToken* cancel = nullptr;  // polled before every action
 };
 
 // Reported before an action starts (done == false) and after it succeeded (done == true).
@@ -89,14 +89,14 @@ struct ExecutionProgress {
 using ProgressCallback = std::function<void(const ExecutionProgress&)>;
 
 struct ExecutionResult {
-  bool success = false;       // every action ran: the target is held, out of the cabinet
+  bool success = false;  // every action ran: the target is held, out of the cabinet
   bool cancelled = false;
-  size_t steps_done = 0;      // relocation steps finished (retreat included)
-  size_t actions_done = 0;    // paths executed + grasps + releases
+  size_t steps_done = 0;    // relocation steps finished (retreat included)
+  size_t actions_done = 0;  // paths executed + grasps + releases
   ExecutionStage failed_stage = ExecutionStage::kNone;
-  int failed_step = -1;       // as ExecutionProgress::step
-  std::string message;        // why it stopped ("" on success)
-  double path_length = 0.0;   // joint-space length of the executed paths (rad)
+  int failed_step = -1;         // as ExecutionProgress::step
+  std::string message;          // why it stopped ("" on success)
+  double path_length = 0.0;     // joint-space length of the executed paths (rad)
   double execution_time = 0.0;  // estimate for the executed actions (s): timeParameterize + gripper_time
 };
 
