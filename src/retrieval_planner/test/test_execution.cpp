@@ -350,6 +350,22 @@ TEST(ExecuteInSimulator, FromAnotherConfigurationThroughATransit) {
   EXPECT_EQ(r.actions_done, 4u);
   EXPECT_EQ(arm.pathsExecuted(), 3u);
   EXPECT_EQ(checkOutcome(s, plan, sim), "");
+
+  // No transit from outside the joint limits, none from joints the arm cannot report.
+  ExecutionOptions quick;
+  quick.transit_time = 0.2;
+  FakeArm beyond;
+  beyond.q = JointVector::Constant(7.0);
+  const ExecutionResult r1 = executePlan(plan, beyond, quick, &transit);
+  EXPECT_EQ(r1.failed_stage, ExecutionStage::kTransit);
+  EXPECT_TRUE(contains(r1.message, "no transit from the arm's joints")) << r1.message;
+  EXPECT_TRUE(beyond.calls.empty());
+  FakeArm unknown;
+  unknown.q[2] = std::nan("");
+  const ExecutionResult r2 = executePlan(plan, unknown, quick, &transit);
+  EXPECT_EQ(r2.failed_stage, ExecutionStage::kTransit);
+  EXPECT_TRUE(contains(r2.message, "non-finite joints")) << r2.message;
+  EXPECT_TRUE(unknown.calls.empty());
 }
 
 // An object the map does not know stands in the target's path: the path is refused before it
