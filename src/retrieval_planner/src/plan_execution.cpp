@@ -120,7 +120,7 @@ std::string validatePlan(const PlanResult& plan, const ExecutionOptions& options
 }
 
 ExecutionResult executePlan(const PlanResult& plan, ArmBackend& arm, const ExecutionOptions& options,
-                            const MotionPlanner* transit, const ProgressCallback& progress) {
+                            const MotionPlanner* transit, const ExecutionProgressCallback& progress) {
   ExecutionResult result;
   auto fail = [&](ExecutionStage stage, int step, const std::string& why) {
     result.failed_stage = stage;

@@ -86,7 +86,7 @@ struct ExecutionProgress {
   size_t steps = 0;  // PlanResult::steps.size()
   bool done = false;
 };
-using ProgressCallback = std::function<void(const ExecutionProgress&)>;
+using ExecutionProgressCallback = std::function<void(const ExecutionProgress&)>;
 
 struct ExecutionResult {
   bool success = false;  // every action ran: the target is held, out of the cabinet
@@ -111,6 +111,6 @@ std::string validatePlan(const PlanResult& plan, const ExecutionOptions& options
 // place_path, release, retreat_path; then target_reach, grasp(target), target_retrieve. The plan
 // is validated before anything moves; execution stops at the first refusal or cancel.
 ExecutionResult executePlan(const PlanResult& plan, ArmBackend& arm, const ExecutionOptions& options = {},
-                            const MotionPlanner* transit = nullptr, const ProgressCallback& progress = {});
+                            const MotionPlanner* transit = nullptr, const ExecutionProgressCallback& progress = {});
 
 }  // namespace retrieval_planner
