@@ -53,6 +53,22 @@ if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
   install(TARGETS retrieval_pipeline_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
+# The ROS shell (src/ros/, not globbed into the core): the /retrieve_object action server. Only
+# this target links ROS.
+set(ROS_SHELL_DEPENDS roscpp actionlib retrieval_msgs std_srvs sensor_msgs trajectory_msgs visualization_msgs)
+foreach(dep ${ROS_SHELL_DEPENDS})
+  find_package(${dep} REQUIRED)
+  list(APPEND ROS_SHELL_INCLUDE_DIRS ${${dep}_INCLUDE_DIRS})
+  list(APPEND ROS_SHELL_LIBRARIES ${${dep}_LIBRARIES})
+endforeach()
+file(GLOB ROS_SHELL_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+add_executable(retrieval_server ${ROS_SHELL_SOURCES})
+target_include_directories(retrieval_server PRIVATE ${ROS_SHELL_INCLUDE_DIRS})
+target_link_libraries(retrieval_server retrieval_planner_core ${catkin_LIBRARIES} ${ROS_SHELL_LIBRARIES})
+add_dependencies(retrieval_server ${retrieval_msgs_EXPORTED_TARGETS})
+install(TARGETS retrieval_server RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
 install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
@@ -72,4 +88,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(octomap_fusion REQUIRED)
   target_include_directories(test_pipeline PRIVATE ${octomap_fusion_INCLUDE_DIRS})
   target_link_libraries(test_pipeline ${octomap_fusion_LIBRARIES})
+  # The action server on the running system (retrieve.launch): goals, bad goals, execution.
+  find_package(rostest REQUIRED)
+  add_rostest(test/rostest/retrieval_server.test DEPENDENCIES retrieval_server)
 endif()

@@ -14,6 +14,15 @@
   <depend>ompl</depend>
   <depend>octomap</depend>
   <depend>viewpoint_selection</depend>
+  <!-- the ROS shell (retrieval_server) only; the core stays ROS-free -->
+  <depend>roscpp</depend>
+  <depend>actionlib</depend>
+  <depend>retrieval_msgs</depend>
+  <depend>std_srvs</depend>
+  <depend>sensor_msgs</depend>
+  <depend>trajectory_msgs</depend>
+  <depend>visualization_msgs</depend>
+  <test_depend>rostest</test_depend>
   <test_depend>ur5e_bullet_sim</test_depend>
   <build_depend>ur5e_bullet_sim</build_depend>
   <build_depend>octomap_fusion</build_depend>

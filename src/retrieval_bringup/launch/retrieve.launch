@@ -1,6 +1,8 @@
 <!-- The whole robot side of a retrieval: simulator (driver + robot_state_publisher), map fusion and
-     viewpoint selection (a nodelet in its own manager). Used by launch_scripts/retrieve.sh.
-     roslaunch retrieval_bringup retrieve.launch [scene_file:=...] [size:=small|large seed:=N] [rviz:=true] -->
+     viewpoint selection (a nodelet in its own manager), and (planner:=true) the /retrieve_object action
+     server. Used by launch_scripts/retrieve.sh.
+     roslaunch retrieval_bringup retrieve.launch [scene_file:=...] [size:=small|large seed:=N] [rviz:=true] [planner:=false]
+     then: rosrun retrieval_bringup retrieve_client.py TARGET (see the script for options) -->
 <launch>
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>
@@ -8,6 +10,7 @@
   <arg name="time_scale" default="1.0"/>
   <arg name="rviz" default="false"/>
   <arg name="target" default=""/>
+  <arg name="planner" default="true"/>
 
   <include file="$(dirname)/sim.launch">
     <arg name="scene_file" value="$(arg scene_file)"/>
@@ -20,4 +23,8 @@
     <arg name="target" value="$(arg target)"/>
   </include>
   <include file="$(find viewpoint_selection)/launch/viewpoint_selection.launch"/>
+  <node if="$(arg planner)" pkg="retrieval_planner" type="retrieval_server" name="retrieval_server" output="screen">
+    <rosparam command="load" file="$(find retrieval_planner)/config/retrieval_server.yaml"/>
+    <rosparam command="load" ns="viewpoints" file="$(find viewpoint_selection)/config/viewpoint_selection.yaml"/>
+  </node>
 </launch>

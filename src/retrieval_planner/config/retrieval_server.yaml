@@ -1,0 +1,20 @@
+# Defaults of the /retrieve_object action server (retrieval_server, private parameters). A goal's
+# non-zero call_budget / time_limit / seed override these. Nonsense values refuse to start.
+call_budget: 30.0       # s per planner call and per f_orp (the paper's 30 s)
+time_limit: 300.0       # s of a whole run (sensing + planning, captures included)
+seed: 1                 # planner and viewpoint seed
+ompl_seed: 1            # OMPL's global RNG, set once at start (0 = OMPL's own random seed)
+max_sas_rounds: 3       # SAS rounds while the unknown region of the swept volumes shrinks
+max_views: 10           # view cap of each IAS / DIAS / pi_rs call
+speed_scale: 0.5        # of the UR5e velocity limits, for every trajectory sent to the driver
+view_plan_time: 5.0     # s of motion planning per route to a view
+transit_time: 5.0       # s of motion planning for the transit to a plan's start
+start_from_home: true   # each goal first moves the arm to the start configuration (runs independent of the last)
+system_timeout: 30.0    # s a goal waits for the driver and fusion to be up
+fusion_timeout: 10.0    # s to wait for fusion's verdict on a capture (and for its new map)
+capture_attempts: 3     # captures tried until fusion inserts one
+resolution: 0.01        # m, grid the /octomap_binary tree is sampled into
+sim_ns: /sim            # driver services: capture, grasp, release
+fusion_ns: /octomap_fusion
+arm_action: /arm/follow_joint_trajectory
+# viewpoints/*: the viewpoint_selection nodelet's parameters (its config file, loaded by the launch file)

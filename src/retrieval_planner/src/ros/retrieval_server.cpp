@@ -1,0 +1,261 @@
+#include "retrieval_server.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "retrieval_core/camera_model.h"
+#include "plan_runner.h"
+#include "retrieval_markers.h"
+
+namespace retrieval_planner {
+
+namespace {
+
+template <class T>
+T positive(ros::NodeHandle& pnh, const std::string& name, T fallback) {
+  T value = fallback;
+  pnh.param(name, value, fallback);
+  if (!(value > 0)) throw std::invalid_argument("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
+  return value;
+}
+
+geometry_msgs::Pose2D toPose2D(const Pose2D& p) {
+  geometry_msgs::Pose2D m;
+  m.x = p.x;
+  m.y = p.y;
+  m.theta = p.yaw;
+  return m;
+}
+
+}  // namespace
+
+RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
+  defaults_.call_budget = positive(pnh_, "call_budget", 30.0);
+  defaults_.time_limit = positive(pnh_, "time_limit", 300.0);
+  int seed = 1, sas_rounds = defaults_.max_sas_rounds, max_views = defaults_.sensing.max_views;
+  pnh_.param("seed", seed, seed);
+  pnh_.param("max_sas_rounds", sas_rounds, sas_rounds);
+  pnh_.param("max_views", max_views, max_views);
+  if (seed < 1) throw std::invalid_argument("~seed must be >= 1 (got " + std::to_string(seed) + ")");
+  if (sas_rounds < 0) throw std::invalid_argument("~max_sas_rounds must be >= 0");
+  if (max_views < 1) throw std::invalid_argument("~max_views must be >= 1");
+  defaults_.seed = static_cast<uint64_t>(seed);
+  defaults_.max_sas_rounds = sas_rounds;
+  defaults_.sensing.max_views = max_views;
+
+  link_params_.speed_scale = positive(pnh_, "speed_scale", link_params_.speed_scale);
+  if (link_params_.speed_scale > 1.0) throw std::invalid_argument("~speed_scale must be in (0, 1]");
+  link_params_.resolution = positive(pnh_, "resolution", link_params_.resolution);
+  link_params_.fusion_timeout = positive(pnh_, "fusion_timeout", link_params_.fusion_timeout);
+  link_params_.capture_attempts = positive(pnh_, "capture_attempts", link_params_.capture_attempts);
+  pnh_.param("sim_ns", link_params_.sim_ns, link_params_.sim_ns);
+  pnh_.param("fusion_ns", link_params_.fusion_ns, link_params_.fusion_ns);
+  pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
+  sensing_options_.plan_time = positive(pnh_, "view_plan_time", sensing_options_.plan_time);
+  transit_time_ = positive(pnh_, "transit_time", transit_time_);
+  system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
+  pnh_.param("start_from_home", start_from_home_, start_from_home_);
+
+  // The viewpoint selector with the viewpoint_selection nodelet's parameters (its config file is
+  // loaded into ~viewpoints by the launch file).
+  auto& sp = selector_params_;
+  sp.sampler.candidates = positive(pnh_, "viewpoints/candidates", sp.sampler.candidates);
+  sp.sampler.max_attempts = positive(pnh_, "viewpoints/max_attempts", sp.sampler.max_attempts);
+  sp.sampler.threads = positive(pnh_, "viewpoints/threads", sp.sampler.threads);
+  pnh_.param("viewpoints/collision_margin", sp.sampler.collision_margin, sp.sampler.collision_margin);
+  sp.ray_cols = positive(pnh_, "viewpoints/ray_cols", sp.ray_cols);
+  sp.ray_rows = positive(pnh_, "viewpoints/ray_rows", sp.ray_rows);
+  int min_cluster = static_cast<int>(sp.min_frontier_cluster);
+  pnh_.param("viewpoints/min_frontier_cluster", min_cluster, min_cluster);
+  if (min_cluster < 1) throw std::invalid_argument("~viewpoints/min_frontier_cluster must be >= 1");
+  sp.min_frontier_cluster = static_cast<size_t>(min_cluster);
+  if (const std::string e = sp.validate(); !e.empty()) throw std::invalid_argument("~viewpoints: " + e);
+  camera_scale_ = positive(pnh_, "viewpoints/camera_resolution_scale", camera_scale_);
+  if (const std::string e = defaults_.validate(); !e.empty()) throw std::invalid_argument(e);
+
+  link_ = std::make_unique<SystemLink>(nh_, link_params_);
+  marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("retrieval/markers", 1, true);
+  server_ = std::make_unique<Server>(nh_, "retrieve_object", [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) { execute(goal); }, false);
+  server_->registerPreemptCallback([this] { preempt(); });
+  server_->start();
+  ROS_INFO("retrieval_server: /retrieve_object ready (call budget %.0f s, time limit %.0f s, speed scale %.2f)",
+           defaults_.call_budget, defaults_.time_limit, link_params_.speed_scale);
+}
+
+void RetrievalServer::preempt() { cancel_.cancel(); }
+
+std::string RetrievalServer::checkGoal(const retrieval_msgs::RetrieveObjectGoal& goal, PipelineOptions* options) const {
+  *options = defaults_;
+  if (goal.target.empty()) return "no target given (an object name or class from /label_table)";
+  if (!goal.variant.empty() && !parseVariant(goal.variant, &options->variant)) {
+    std::string names;
+    for (const auto& n : variantNames()) names += (names.empty() ? "" : ", ") + n;
+    return "unknown sensing variant '" + goal.variant + "' (one of " + names + ")";
+  }
+  if (!goal.planner.empty()) options->planner = goal.planner;
+  if (!std::isfinite(goal.call_budget) || goal.call_budget < 0.0) return "call_budget must be >= 0 s (0 = default)";
+  if (!std::isfinite(goal.time_limit) || goal.time_limit < 0.0) return "time_limit must be >= 0 s (0 = default)";
+  if (goal.call_budget > 0.0) options->call_budget = goal.call_budget;
+  if (goal.time_limit > 0.0) options->time_limit = goal.time_limit;
+  if (goal.seed > 0) options->seed = goal.seed;
+  return options->validate();  // names the planner when it is unknown
+}
+
+std::string RetrievalServer::checkTarget(const std::string& target) const {
+  const auto table = link_->labelTable();
+  if (!table) return "no /label_table from the driver";
+  std::string known, of_class;
+  int instances = 0;
+  for (const auto& row : table->labels) {
+    if (row.name == target) return "";
+    if (row.object_class == target) {
+      ++instances;
+      of_class += (of_class.empty() ? "" : ", ") + row.name;
+    }
+    known += (known.empty() ? "" : ", ") + row.name;
+  }
+  if (instances == 1) return "";
+  // Fusion flags every instance of a class; the pipeline needs exactly one target.
+  if (instances > 1)
+    return "target class '" + target + "' names " + std::to_string(instances) + " objects (" + of_class +
+           "): give one object name";
+  return "unknown target '" + target + "': no object name or class in /label_table (objects: " + known + ")";
+}
+
+void RetrievalServer::fillPlanResult(const PipelineResult& r, retrieval_msgs::RetrieveObjectResult* result) const {
+  result->planning_time = r.planning_time;
+  result->wall_time = r.wall_time;
+  result->views = static_cast<uint32_t>(r.totalViews());
+  result->ias_views = static_cast<uint32_t>(r.ias_views);
+  result->sas_views = static_cast<uint32_t>(r.sas_views);
+  result->fas_views = static_cast<uint32_t>(r.fas_views);
+  result->attempts = static_cast<uint32_t>(r.attempts);
+  result->call_times = r.call_times;
+  result->objects_moved = static_cast<uint32_t>(r.objects_moved);
+  result->relocation_distance = r.distance;
+  result->coverage = r.coverage;
+  if (!r.success) return;
+  const PlanResult& plan = r.plan;
+  result->target_label = static_cast<uint32_t>(plan.target_label);
+  auto add = [&](const std::string& name, const JointPath& path) {
+    result->trajectory_names.push_back(name);
+    result->trajectories.push_back(link_->toTrajectory(path));
+  };
+  for (size_t i = 0; i < plan.steps.size(); ++i) {
+    const PlanStep& s = plan.steps[i];
+    retrieval_msgs::RelocationMove m;
+    m.label = static_cast<uint32_t>(s.label);
+    if (s.object >= 0 && s.object < static_cast<int>(r.map.objects.size())) {
+      m.name = r.map.objects[s.object].model.name;
+      m.object_class = r.map.objects[s.object].model.cls;
+    }
+    m.pick = toPose2D(s.pick);
+    m.place = toPose2D(s.place);
+    m.distance = s.distance;
+    result->moves.push_back(m);
+    const std::string tag = "step " + std::to_string(i) + " ";
+    add(tag + "pick", s.pick_path);
+    add(tag + "place", s.place_path);
+    add(tag + "retreat", s.retreat_path);
+  }
+  add("target reach", plan.target_reach);
+  add("target retrieve", plan.target_retrieve);
+}
+
+void RetrievalServer::finish(retrieval_msgs::RetrieveObjectResult& result, bool success, const std::string& reason,
+                             const std::string& message) {
+  result.success = success;
+  result.failure_reason = success ? "" : reason;
+  result.message = message;
+  if (success) {
+    ROS_INFO("retrieval_server: succeeded: %s", message.c_str());
+    server_->setSucceeded(result, message);
+  } else if (reason == "cancelled" && server_->isPreemptRequested()) {
+    ROS_INFO("retrieval_server: preempted: %s", message.c_str());
+    server_->setPreempted(result, message);
+  } else {
+    ROS_WARN("retrieval_server: aborted (%s): %s", reason.c_str(), message.c_str());
+    server_->setAborted(result, message);
+  }
+}
+
+void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) {
+  cancel_.reset();
+  if (server_->isPreemptRequested()) cancel_.cancel();
+  const Budget since_accept;
+  retrieval_msgs::RetrieveObjectResult result;
+  ROS_INFO("retrieval_server: goal: target '%s', variant '%s', planner '%s', execute %s", goal->target.c_str(),
+           goal->variant.c_str(), goal->planner.c_str(), goal->execute ? "true" : "false");
+
+  PipelineOptions options;
+  if (const std::string bad = checkGoal(*goal, &options); !bad.empty()) return finish(result, false, "invalid_goal", bad);
+  std::string error;
+  if (!link_->waitForSystem(system_timeout_, &error)) return finish(result, false, "system", error);
+  if (const std::string bad = checkTarget(goal->target); !bad.empty()) return finish(result, false, "invalid_goal", bad);
+
+  // Every run starts from the start configuration: the views chosen (IK seeded at the arm's joints)
+  // and so the run do not depend on where the last goal left the arm. The route is planned on the
+  // map as it is (before any ~reset: on an empty map everything in the cabinet is an obstacle).
+  RosSensingBackend backend(*link_, robot_, sensing_options_, &cancel_);
+  if (!backend.refresh(&error)) return finish(result, false, "system", error);
+  if (start_from_home_ && !backend.moveTo(robot_.homeConfiguration(), &error))
+    return finish(result, false, "system", "moving to the start configuration failed: " + error);
+  if (goal->reset_map) {
+    const uint64_t generation = link_->mapGeneration();
+    if (!link_->fusionReset(&error)) return finish(result, false, "system", error);
+    if (!link_->waitForMapAfter(generation, link_params_.fusion_timeout))
+      return finish(result, false, "system", "octomap_fusion published no map after ~reset");
+  }
+  // Fusion flags the target on /detected_objects; wait for the map it republishes.
+  const uint64_t generation = link_->mapGeneration();
+  if (!link_->fusionSetTarget(goal->target, &error)) return finish(result, false, "system", error);
+  if (!link_->waitForMapAfter(generation, link_params_.fusion_timeout))
+    return finish(result, false, "system", "octomap_fusion published no map after ~set_target");
+  if (!backend.refresh(&error)) return finish(result, false, "system", error);
+  viewpoint_selection::SelectorParams sp = selector_params_;
+  sp.seed = options.seed;
+  viewpoint_selection::ViewpointSelector selector(robot_, retrieval_core::CameraIntrinsics::wristCamera(camera_scale_), sp);
+
+  retrieval_msgs::RetrieveObjectFeedback feedback;
+  const auto progress = [&](const PipelineProgress& p) {
+    feedback.stage = stageName(p.stage);
+    feedback.views = static_cast<uint32_t>(p.views);
+    feedback.coverage = p.coverage;
+    feedback.attempts = static_cast<uint32_t>(p.attempts);
+    feedback.elapsed = since_accept.elapsed();
+    server_->publishFeedback(feedback);
+  };
+  const PipelineResult r = RetrievalPipeline(robot_, grasps_).run(options, backend, selector, &cancel_, progress);
+  fillPlanResult(r, &result);
+  std::string cabinet_frame = "cabinet";
+  retrieval_core::Cabinet cabinet;
+  link_->cabinet(&cabinet, &cabinet_frame);
+  marker_pub_.publish(buildRetrievalMarkers(r, cabinet_frame, ros::Time::now()));
+  const std::string summary = std::to_string(r.totalViews()) + " views (" + std::to_string(r.ias_views) + " IAS, " +
+                              std::to_string(r.sas_views) + " SAS, " + std::to_string(r.fas_views) + " FAS), " +
+                              std::to_string(r.attempts) + " planner calls, " + std::to_string(r.objects_moved) +
+                              " objects to move";
+  if (!r.success) return finish(result, false, pipelineFailureName(r.reason), r.message + " [" + summary + "]");
+  if (!goal->execute) return finish(result, true, "", "planned: " + summary);
+
+  result.executed = true;
+  PlanRunOptions run_options;
+  run_options.transit_time = transit_time_;
+  run_options.cancel = &cancel_;
+  const PlanRunOutcome ex = runPlan(r.plan, r.map, robot_, *link_, run_options, [&](const std::string& stage) {
+    feedback.stage = "execute: " + stage;
+    feedback.elapsed = since_accept.elapsed();
+    server_->publishFeedback(feedback);
+  });
+  result.execution_success = ex.success;
+  result.execution_message = ex.message;
+  result.execution_steps_done = static_cast<uint32_t>(ex.steps_done);
+  result.execution_time = ex.execution_time;
+  result.executed_trajectories = ex.executed;
+  if (ex.cancelled) return finish(result, false, "cancelled", "execution cancelled: " + ex.message);
+  if (!ex.success) return finish(result, false, "execution_failed", "planned (" + summary + "), execution failed: " + ex.message);
+  return finish(result, true, "", "retrieved: " + summary + ", executed in " + std::to_string(ex.steps_done) +
+                                      " relocations; the gripper holds label " + std::to_string(r.plan.target_label));
+}
+
+}  // namespace retrieval_planner

@@ -1,0 +1,61 @@
+// The actionlib server /retrieve_object: per goal, Algorithm 1 (RetrievalPipeline) on the running
+// system through RosSensingBackend, then (execute) the plan through RosArmBackend; feedback from
+// the pipeline's and the execution's progress, preemption through a CancelToken, markers of the
+// run on /retrieval/markers. The action callback blocks: run the node with an AsyncSpinner of at
+// least two threads so that the subscriptions keep flowing during a goal.
+#pragma once
+
+#include <actionlib/server/simple_action_server.h>
+#include <ros/ros.h>
+
+#include <memory>
+#include <string>
+
+#include "retrieval_core/ur5e_model.h"
+#include "retrieval_msgs/RetrieveObjectAction.h"
+#include "retrieval_planner/cancel.h"
+#include "retrieval_planner/grasp_generator.h"
+#include "retrieval_planner/pipeline.h"
+#include "ros_sensing_backend.h"
+#include "system_link.h"
+#include "viewpoint_selection/viewpoint_selector.h"
+
+namespace retrieval_planner {
+
+class RetrievalServer {
+ public:
+  // Reads and validates the parameters (throws std::invalid_argument naming the bad one), then
+  // starts the action server; never blocks.
+  RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh);
+
+ private:
+  using Server = actionlib::SimpleActionServer<retrieval_msgs::RetrieveObjectAction>;
+
+  void execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& goal);
+  void preempt();
+  // "" when the goal can run; fills `options` from the goal and the defaults.
+  std::string checkGoal(const retrieval_msgs::RetrieveObjectGoal& goal, PipelineOptions* options) const;
+  // "" when `target` is a name or class of the label table, else why not.
+  std::string checkTarget(const std::string& target) const;
+  void fillPlanResult(const PipelineResult& r, retrieval_msgs::RetrieveObjectResult* result) const;
+  void finish(retrieval_msgs::RetrieveObjectResult& result, bool success, const std::string& reason,
+              const std::string& message);
+
+  ros::NodeHandle nh_, pnh_;
+  retrieval_core::UR5eModel robot_;
+  SideGraspGenerator grasps_;
+  SystemLinkParams link_params_;
+  std::unique_ptr<SystemLink> link_;
+  RosSensingOptions sensing_options_;
+  PipelineOptions defaults_;
+  viewpoint_selection::SelectorParams selector_params_;
+  double camera_scale_ = 0.25;
+  double system_timeout_ = 30.0;
+  double transit_time_ = 5.0;
+  bool start_from_home_ = true;
+  CancelToken cancel_;
+  ros::Publisher marker_pub_;
+  std::unique_ptr<Server> server_;
+};
+
+}  // namespace retrieval_planner

@@ -1,0 +1,424 @@
+#include "system_link.h"
+
+#include <std_srvs/Trigger.h>
+
+#include <cmath>
+
+#include "retrieval_core/ur5e_model.h"
+#include "retrieval_msgs/Capture.h"
+#include "retrieval_msgs/Grasp.h"
+#include "retrieval_msgs/ObjectPicked.h"
+#include "retrieval_msgs/ObjectPlaced.h"
+#include "retrieval_msgs/Release.h"
+#include "retrieval_msgs/SetFusionTarget.h"
+#include "retrieval_msgs/cabinet_conversion.h"
+#include "retrieval_planner/plan_execution.h"
+#include "viewpoint_selection/octree_conversion.h"
+
+namespace retrieval_planner {
+
+namespace {
+
+const char* kRefusals[] = {"refused_no_cabinet",     "refused_empty", "refused_size_mismatch",
+                           "refused_missing_fields", "refused_label_type", "refused_unknown_frame",
+                           "refused_stale",          "refused_no_valid_points"};
+
+std::string refusalReason(const retrieval_msgs::FusionStats& before, const retrieval_msgs::FusionStats& now) {
+  const uint64_t b[] = {before.refused_no_cabinet,     before.refused_empty,      before.refused_size_mismatch,
+                        before.refused_missing_fields, before.refused_label_type, before.refused_unknown_frame,
+                        before.refused_stale,          before.refused_no_valid_points};
+  const uint64_t n[] = {now.refused_no_cabinet,     now.refused_empty,      now.refused_size_mismatch,
+                        now.refused_missing_fields, now.refused_label_type, now.refused_unknown_frame,
+                        now.refused_stale,          now.refused_no_valid_points};
+  std::string out;
+  for (size_t i = 0; i < sizeof(b) / sizeof(b[0]); ++i)
+    if (n[i] > b[i]) out += (out.empty() ? "" : ", ") + std::string(kRefusals[i]);
+  return out.empty() ? "refused (unknown reason)" : out;
+}
+
+template <class Srv>
+bool callService(const std::string& name, Srv& srv, std::string* error) {
+  if (!ros::service::call(name, srv)) {
+    *error = "service " + name + " unavailable";
+    return false;
+  }
+  if (!srv.response.success) {
+    *error = name + ": " + srv.response.message;
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+SystemLink::SystemLink(ros::NodeHandle nh, const SystemLinkParams& params) : nh_(nh), params_(params) {
+  joint_sub_ = nh_.subscribe("/joint_states", 10, &SystemLink::onJoints, this);
+  octomap_sub_ = nh_.subscribe("/octomap_binary", 2, &SystemLink::onOctomap, this);
+  objects_sub_ = nh_.subscribe("/detected_objects", 2, &SystemLink::onObjects, this);
+  stats_sub_ = nh_.subscribe(params_.fusion_ns + "/stats", 5, &SystemLink::onStats, this);
+  cabinet_sub_ = nh_.subscribe("/cabinet", 1, &SystemLink::onCabinet, this);
+  labels_sub_ = nh_.subscribe("/label_table", 1, &SystemLink::onLabels, this);
+  arm_ = std::make_unique<ArmClient>(nh_, params_.arm_action, false);
+}
+
+void SystemLink::onJoints(const sensor_msgs::JointState::ConstPtr& msg) {
+  if (msg->name.size() != msg->position.size()) return;
+  const auto& names = retrieval_core::UR5eModel::jointNames();
+  JointVector q;
+  for (int j = 0; j < retrieval_core::kNumJoints; ++j) {
+    size_t i = 0;
+    while (i < msg->name.size() && msg->name[i] != names[j]) ++i;
+    if (i == msg->name.size() || !std::isfinite(msg->position[i])) return;  // not the arm's full state
+    q[j] = msg->position[i];
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    joints_ = q;
+    have_joints_ = true;
+  }
+  cv_.notify_all();
+}
+
+void SystemLink::onOctomap(const retrieval_msgs::Octomap::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    octomap_ = msg;
+    ++octomaps_;
+  }
+  cv_.notify_all();
+}
+
+void SystemLink::onObjects(const retrieval_msgs::DetectedObjectArray::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    objects_ = msg;
+    ++object_msgs_;
+  }
+  cv_.notify_all();
+}
+
+void SystemLink::onStats(const retrieval_msgs::FusionStats::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stats_ = msg;
+  }
+  cv_.notify_all();
+}
+
+void SystemLink::onCabinet(const retrieval_msgs::Cabinet::ConstPtr& msg) {
+  if (!(msg->depth > 0 && msg->width > 0 && msg->height > 0 && msg->wall_thickness >= 0)) {
+    ROS_ERROR("retrieval_server: /cabinet refused: sizes must be > 0");
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    cabinet_ = msg;
+  }
+  cv_.notify_all();
+}
+
+void SystemLink::onLabels(const retrieval_msgs::LabelTable::ConstPtr& msg) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    labels_ = msg;
+  }
+  cv_.notify_all();
+}
+
+bool SystemLink::waitUntil(const std::function<bool()>& done, double timeout) {
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(timeout));
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (!done()) {
+    if (!ros::ok()) return false;
+    // Short waits: ros::ok() turning false does not notify.
+    if (cv_.wait_until(lock, std::min(deadline, std::chrono::steady_clock::now() + std::chrono::milliseconds(100))) ==
+            std::cv_status::timeout &&
+        std::chrono::steady_clock::now() >= deadline)
+      return done();
+  }
+  return true;
+}
+
+bool SystemLink::pairReady() const {
+  return octomap_ && objects_ && octomap_->header.stamp == objects_->header.stamp;
+}
+
+bool SystemLink::waitForSystem(double timeout, std::string* error) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
+  const auto left = [&] { return std::max(0.0, (end - ros::WallTime::now()).toSec()); };
+  if (!waitUntil([&] { return cabinet_ && labels_; }, left())) {
+    *error = "no /cabinet or /label_table from the driver";
+    return false;
+  }
+  if (!waitUntil([&] { return have_joints_; }, left())) {
+    *error = "no /joint_states with the arm's joints";
+    return false;
+  }
+  if (!waitUntil([&] { return pairReady() && stats_; }, left())) {
+    *error = "no map from octomap_fusion (/octomap_binary, /detected_objects, " + params_.fusion_ns + "/stats)";
+    return false;
+  }
+  if (!arm_->waitForServer(ros::Duration(std::max(0.01, left())))) {
+    *error = "trajectory action " + params_.arm_action + " not available";
+    return false;
+  }
+  for (const std::string& s : {params_.sim_ns + "/capture", params_.sim_ns + "/grasp", params_.sim_ns + "/release",
+                               params_.fusion_ns + "/set_target", params_.fusion_ns + "/object_picked",
+                               params_.fusion_ns + "/object_placed", params_.fusion_ns + "/reset"})
+    if (!ros::service::waitForService(s, ros::Duration(std::max(0.01, left())))) {
+      *error = "service " + s + " not available";
+      return false;
+    }
+  return true;
+}
+
+bool SystemLink::joints(JointVector* q) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  *q = joints_;
+  return have_joints_;
+}
+
+bool SystemLink::cabinet(retrieval_core::Cabinet* cabinet, std::string* frame) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!cabinet_) return false;
+  *cabinet = retrieval_msgs::fromCabinetMsg(*cabinet_);
+  *frame = cabinet_->header.frame_id.empty() ? "cabinet" : cabinet_->header.frame_id;
+  return true;
+}
+
+retrieval_msgs::LabelTable::ConstPtr SystemLink::labelTable() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return labels_;
+}
+
+retrieval_msgs::DetectedObjectArray::ConstPtr SystemLink::objects() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return objects_;
+}
+
+uint64_t SystemLink::mapGeneration() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return octomaps_;
+}
+
+bool SystemLink::waitForMapAfter(uint64_t after, double timeout) {
+  return waitUntil([&] { return octomaps_ > after && pairReady(); }, timeout);
+}
+
+bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error) const {
+  retrieval_msgs::Octomap::ConstPtr octo;
+  retrieval_msgs::DetectedObjectArray::ConstPtr objs;
+  retrieval_msgs::Cabinet::ConstPtr cab;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!pairReady() || !cabinet_) {
+      *error = "no consistent map from octomap_fusion yet (or no /cabinet)";
+      return false;
+    }
+    octo = octomap_;
+    objs = objects_;
+    cab = cabinet_;
+  }
+  const retrieval_core::Cabinet cabinet = retrieval_msgs::fromCabinetMsg(*cab);
+  const std::string cabinet_frame = cab->header.frame_id.empty() ? "cabinet" : cab->header.frame_id;
+  Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
+  const std::string& frame = octo->header.frame_id;
+  if (frame == "world" || frame == "base_link") {
+    tree_in_cabinet = cabinet.pose().inverse();
+  } else if (!frame.empty() && frame != cabinet_frame) {
+    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame + "' nor 'world'";
+    return false;
+  }
+  if (objs->header.frame_id != frame) {
+    *error = "/detected_objects frame '" + objs->header.frame_id + "' differs from the map's '" + frame + "'";
+    return false;
+  }
+  if (!octo->binary || (octo->id != "OcTree" && !octo->id.empty())) {
+    *error = "octomap must be a binary OcTree (got id '" + octo->id + "')";
+    return false;
+  }
+  if (octo->data.empty()) {
+    // An empty tree (nothing observed, e.g. after ~reset) is an empty stream; readBinaryData would
+    // read garbage nodes from it.
+    *map = retrieval_core::WorldModel(cabinet, params_.resolution);
+  } else {
+    const std::string bytes(octo->data.begin(), octo->data.end());
+    const auto tree = viewpoint_selection::readBinaryTree(bytes, octo->resolution, error);
+    if (!tree) return false;
+    *map = viewpoint_selection::worldModelFromOcTree(*tree, cabinet, tree_in_cabinet, params_.resolution);
+  }
+  map->objects.clear();
+  const Eigen::Isometry3d objects_in_cabinet = tree_in_cabinet;
+  for (const auto& o : objs->objects) {
+    retrieval_core::ObjectEstimate e;
+    e.label = static_cast<int>(o.label);
+    e.model.name = o.name;
+    e.model.cls = o.object_class;
+    if (o.shape == "box") {
+      e.model.shape = retrieval_core::ShapeType::kBox;
+    } else if (o.shape == "cylinder") {
+      e.model.shape = retrieval_core::ShapeType::kCylinder;
+    } else {
+      *error = "/detected_objects: object " + std::to_string(o.label) + " has unknown shape '" + o.shape + "'";
+      return false;
+    }
+    e.model.size = Eigen::Vector3d(o.size.x, o.size.y, o.size.z);
+    const auto& q = o.pose.orientation;
+    const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+    const Eigen::Vector3d p = objects_in_cabinet * Eigen::Vector3d(o.pose.position.x, o.pose.position.y, 0.0);
+    const double frame_yaw = std::atan2(objects_in_cabinet.linear()(1, 0), objects_in_cabinet.linear()(0, 0));
+    e.model.pose = {p.x(), p.y(), yaw + frame_yaw};
+    e.model.target = o.is_target;
+    e.seen_fraction = o.seen_fraction;
+    e.num_points = o.num_points;
+    map->objects.push_back(e);
+  }
+  return true;
+}
+
+bool SystemLink::captureAndFuse(std::string* error) {
+  const std::string service = params_.sim_ns + "/capture";
+  for (int attempt = 1; attempt <= params_.capture_attempts; ++attempt) {
+    retrieval_msgs::FusionStats::ConstPtr before;
+    uint64_t generation = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      before = stats_;
+      generation = octomaps_;
+    }
+    if (!before) {
+      *error = "no " + params_.fusion_ns + "/stats from octomap_fusion";
+      return false;
+    }
+    retrieval_msgs::Capture cap;
+    if (!ros::service::call(service, cap)) {
+      *error = "service " + service + " unavailable";
+      return false;
+    }
+    if (!cap.response.success) {
+      *error = "capture refused by the driver: " + cap.response.message;
+      return false;
+    }
+    // Fusion answers each cloud with ~stats: inserted (then a new map pair) or refused with a reason.
+    retrieval_msgs::FusionStats::ConstPtr verdict;
+    const bool answered = waitUntil(
+        [&] {
+          if (!stats_ || stats_->clouds_received <= before->clouds_received) return false;
+          verdict = stats_;
+          return true;
+        },
+        params_.fusion_timeout);
+    std::string why;
+    if (!answered) {
+      why = "no verdict from octomap_fusion within " + std::to_string(params_.fusion_timeout) + " s";
+    } else if (verdict->clouds_inserted > before->clouds_inserted) {
+      if (waitUntil([&] { return octomaps_ > generation && pairReady(); }, params_.fusion_timeout)) return true;
+      why = "fusion inserted the cloud but published no new map";
+    } else {
+      why = refusalReason(*before, *verdict);
+    }
+    *error = "octomap_fusion did not insert capture " + std::to_string(attempt) + ": " + why;
+    ROS_WARN("retrieval_server: %s%s", error->c_str(), attempt < params_.capture_attempts ? "; retrying" : "");
+  }
+  return false;
+}
+
+trajectory_msgs::JointTrajectory SystemLink::toTrajectory(const JointPath& path) const {
+  trajectory_msgs::JointTrajectory t;
+  const auto& names = retrieval_core::UR5eModel::jointNames();
+  t.joint_names.assign(names.begin(), names.end());
+  const TimedTrajectory timed = timeParameterize(path, ur5eMaxVelocity(), params_.speed_scale);
+  for (size_t i = 0; i < timed.points.size(); ++i) {
+    trajectory_msgs::JointTrajectoryPoint p;
+    p.positions.assign(timed.points[i].data(), timed.points[i].data() + retrieval_core::kNumJoints);
+    p.time_from_start = ros::Duration(timed.times[i]);
+    t.points.push_back(p);
+  }
+  return t;
+}
+
+bool SystemLink::runPath(const JointPath& path, const CancelToken* cancel, trajectory_msgs::JointTrajectory* sent,
+                         std::string* error) {
+  retrieval_msgs::FollowJointTrajectoryGoal goal;
+  goal.trajectory = toTrajectory(path);
+  if (goal.trajectory.points.empty()) {
+    *error = "the path cannot be time-parameterised (empty or not finite)";
+    return false;
+  }
+  if (sent) *sent = goal.trajectory;
+  if (goal.trajectory.points.size() == 1) return true;  // already there
+  const JointVector last = path.back();
+  const double duration = goal.trajectory.points.back().time_from_start.toSec();
+  arm_->sendGoal(goal);
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(duration + params_.trajectory_margin);
+  bool cancelled = false;
+  while (!arm_->getState().isDone()) {
+    if (!ros::ok()) {
+      *error = "shutting down";
+      return false;
+    }
+    if (!cancelled && cancel != nullptr && cancel->cancelled()) {
+      arm_->cancelGoal();
+      cancelled = true;
+    }
+    if (ros::WallTime::now() > end) {
+      arm_->cancelGoal();
+      *error = "the driver did not finish the trajectory within " + std::to_string(duration + params_.trajectory_margin) + " s";
+      return false;
+    }
+    ros::WallDuration(0.005).sleep();
+  }
+  const actionlib::SimpleClientGoalState state = arm_->getState();
+  if (state != actionlib::SimpleClientGoalState::SUCCEEDED) {
+    const auto result = arm_->getResult();
+    *error = cancelled ? "cancelled" : "driver " + state.toString() + (result && !result->error_string.empty() ? ": " + result->error_string : "");
+    return false;
+  }
+  // The next path (and the driver's own start check) begins from the joint state: wait until it
+  // shows the end of this one.
+  if (!waitUntil([&] { return have_joints_ && (joints_ - last).cwiseAbs().maxCoeff() < 1e-3; }, 2.0)) {
+    *error = "the trajectory succeeded but /joint_states does not show its end";
+    return false;
+  }
+  return true;
+}
+
+bool SystemLink::simGrasp(int label, std::string* error) {
+  retrieval_msgs::Grasp srv;
+  srv.request.label = static_cast<uint32_t>(label);
+  return callService(params_.sim_ns + "/grasp", srv, error);
+}
+
+bool SystemLink::simRelease(geometry_msgs::Pose2D* placed, std::string* error) {
+  retrieval_msgs::Release srv;
+  if (!callService(params_.sim_ns + "/release", srv, error)) return false;
+  *placed = srv.response.placed_pose;
+  return true;
+}
+
+bool SystemLink::fusionPicked(int label, std::string* error) {
+  retrieval_msgs::ObjectPicked srv;
+  srv.request.label = static_cast<uint32_t>(label);
+  return callService(params_.fusion_ns + "/object_picked", srv, error);
+}
+
+bool SystemLink::fusionPlaced(int label, const geometry_msgs::Pose2D& pose, std::string* error) {
+  retrieval_msgs::ObjectPlaced srv;
+  srv.request.label = static_cast<uint32_t>(label);
+  srv.request.pose = pose;
+  return callService(params_.fusion_ns + "/object_placed", srv, error);
+}
+
+bool SystemLink::fusionSetTarget(const std::string& target, std::string* error) {
+  retrieval_msgs::SetFusionTarget srv;
+  srv.request.name_or_class = target;
+  return callService(params_.fusion_ns + "/set_target", srv, error);
+}
+
+bool SystemLink::fusionReset(std::string* error) {
+  std_srvs::Trigger srv;
+  return callService(params_.fusion_ns + "/reset", srv, error);
+}
+
+}  // namespace retrieval_planner

@@ -1,0 +1,157 @@
+#!/usr/bin/env python3
+"""/retrieve_object on the running system (retrieve.launch): bad goals are aborted with a message
+naming what is wrong, a planning goal succeeds with its metrics and a plan whose trajectories chain,
+an executing goal leaves the target in the gripper out of the cabinet, and the server answers the
+next goal after each. Only this test calls the simulator's ~ground_truth (for evaluation)."""
+import sys
+import unittest
+
+import actionlib
+import rospy
+import rostest
+import yaml
+from actionlib_msgs.msg import GoalStatus
+from retrieval_msgs.msg import LabelTable, RetrieveObjectAction, RetrieveObjectGoal
+from retrieval_msgs.srv import Grasp, GroundTruth
+
+PIPELINE_FAILURES = ("target_not_found", "no_target_path", "planning_failed", "scene_exhausted", "time_limit")
+
+
+def true_target():
+    """The scene's target name, from the simulator's ground truth (evaluation only: the server is
+    told the name, as an operator would)."""
+    rospy.wait_for_service("/sim/ground_truth", 60.0)
+    scene = yaml.safe_load(rospy.ServiceProxy("/sim/ground_truth", GroundTruth)().scene_yaml)
+    return [o for o in scene["objects"] if o.get("target")], scene
+
+
+class RetrievalServerTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        rospy.init_node("test_retrieval_server")
+        cls.client = actionlib.SimpleActionClient("/retrieve_object", RetrieveObjectAction)
+        assert cls.client.wait_for_server(rospy.Duration(120.0)), "no /retrieve_object server"
+        cls.feedback = []
+        targets, _ = true_target()
+        assert len(targets) == 1, "the scene has one target"
+        cls.target = targets[0]["name"]
+        cls.target_class = targets[0]["class"]
+
+    def send(self, timeout=600.0, **fields):
+        goal = RetrieveObjectGoal(**fields)
+        self.feedback = []
+        self.client.send_goal(goal, feedback_cb=self.feedback.append)
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout)), "no result within %.0f s" % timeout)
+        return self.client.get_state(), self.client.get_result()
+
+    def check_plan(self, res):
+        self.assertGreaterEqual(res.views, 1)
+        self.assertEqual(res.views, res.ias_views + res.sas_views + res.fas_views)
+        self.assertGreaterEqual(res.attempts, 1)
+        self.assertEqual(len(res.call_times), res.attempts)
+        self.assertGreater(res.planning_time, 0.0)
+        self.assertGreaterEqual(res.wall_time, res.planning_time)
+        self.assertGreater(res.coverage, 0.0)
+        self.assertGreater(res.target_label, 0)
+        self.assertEqual(len(res.moves), res.objects_moved)
+        self.assertAlmostEqual(sum(m.distance for m in res.moves), res.relocation_distance, places=6)
+        for m in res.moves:
+            self.assertGreater(m.label, 0)
+            self.assertNotEqual(m.label, res.target_label, "the target is not a blocker")
+        # pick, place, retreat per move, then target reach and retrieve; each starts where the last ended.
+        self.assertEqual(len(res.trajectories), 3 * len(res.moves) + 2)
+        self.assertEqual(res.trajectory_names[-2:], ["target reach", "target retrieve"])
+        previous = None
+        for name, t in zip(res.trajectory_names, res.trajectories):
+            self.assertGreaterEqual(len(t.points), 1, name)
+            self.assertEqual(t.points[0].time_from_start.to_sec(), 0.0, name)
+            times = [p.time_from_start.to_sec() for p in t.points]
+            self.assertEqual(times, sorted(set(times)), name + ": times strictly increase")
+            if previous is not None:
+                gap = max(abs(a - b) for a, b in zip(previous.points[-1].positions, t.points[0].positions))
+                self.assertLess(gap, 1e-6, name + " starts where the previous trajectory ended")
+            previous = t
+        stages = [f.stage for f in self.feedback]
+        self.assertIn("ias", stages)
+        self.assertIn("planning", stages)
+
+    def test_1_bad_variant_is_aborted(self):
+        state, res = self.send(target=self.target, variant="psychic")
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertFalse(res.success)
+        self.assertEqual(res.failure_reason, "invalid_goal")
+        self.assertIn("psychic", res.message)
+
+    def test_2_bad_planner_is_aborted(self):
+        state, res = self.send(target=self.target, planner="astar")
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertEqual(res.failure_reason, "invalid_goal")
+        self.assertIn("astar", res.message)
+
+    def test_3_unknown_target_is_aborted(self):
+        state, res = self.send(target="flux_capacitor")
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertEqual(res.failure_reason, "invalid_goal")
+        self.assertIn("flux_capacitor", res.message)
+        self.assertIn("label_table", res.message)
+        state, res = self.send(target="")
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertEqual(res.failure_reason, "invalid_goal")
+
+    def test_3b_ambiguous_class_is_aborted(self):
+        table = rospy.wait_for_message("/label_table", LabelTable, 30.0)
+        same_class = [row.name for row in table.labels if row.object_class == self.target_class]
+        self.assertGreater(len(same_class), 1, "test scene: the target's class has several objects")
+        state, res = self.send(target=self.target_class)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertEqual(res.failure_reason, "invalid_goal")
+        self.assertIn("give one object name", res.message)
+        for name in same_class:
+            self.assertIn(name, res.message)
+
+    def plan_with_retries(self, **fields):
+        """The pipeline is not exactly repeatable (f_orp's RRTConnect, wall-clock budgets): a run may
+        end without a plan. A goal that fails for the pipeline's reasons is tried again with the next
+        seed, up to three seeds; any other failure (bad goal, system, execution) fails at once."""
+        for seed in (1, 2, 3):
+            state, res = self.send(call_budget=15.0, time_limit=240.0, seed=seed, reset_map=True, **fields)
+            if state == GoalStatus.SUCCEEDED or res.failure_reason not in PIPELINE_FAILURES:
+                return state, res
+            rospy.logwarn("seed %d: %s: %s; next seed", seed, res.failure_reason, res.message)
+        return state, res
+
+    def test_4_planning_goal_succeeds(self):
+        state, res = self.plan_with_retries(target=self.target)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
+        self.assertTrue(res.success)
+        self.assertFalse(res.executed)
+        self.check_plan(res)
+        # The test scene's target stands behind another object: something must move.
+        self.assertGreaterEqual(res.objects_moved, 1)
+
+    def test_5_executing_goal_retrieves_the_target(self):
+        state, res = self.plan_with_retries(target=self.target, execute=True, timeout=900.0)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
+        self.assertTrue(res.executed)
+        self.assertTrue(res.execution_success, res.execution_message)
+        self.check_plan(res)
+        self.assertEqual(res.execution_steps_done, res.objects_moved)
+        self.assertGreaterEqual(len(res.executed_trajectories), len(res.trajectories))
+        self.assertTrue(any(f.stage.startswith("execute: ") for f in self.feedback))
+        # Evaluation against the truth: the gripper holds the target, and it is out of the cabinet.
+        grasp = rospy.ServiceProxy("/sim/grasp", Grasp)(label=res.target_label)
+        self.assertFalse(grasp.success)
+        self.assertIn("already holding", grasp.message)
+        target, _ = true_target()
+        self.assertEqual(len(target), 1)
+        self.assertIn(target[0]["name"], grasp.message)
+        self.assertLess(target[0]["x"], 0.0, "the target stands out of the cabinet (cabinet frame x < 0)")
+
+    def test_6_server_still_answers(self):
+        state, res = self.send(target="no_such_thing")
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("no_such_thing", res.message)
+
+
+if __name__ == "__main__":
+    rostest.rosrun("retrieval_planner", "retrieval_server_rostest", RetrievalServerTest, sys.argv)
