@@ -105,6 +105,47 @@ TEST(Pipeline, FasReplansAfterAFailedAttempt) {
   EXPECT_EQ(n.fas_views, 0);
 }
 
+// Without SAS, V_target is still partly unknown after IAS: the first call fails its precheck and
+// FAS, which looks first at clusters meeting V_target's unknown cells, provides what SAS would.
+TEST(Pipeline, IasFasSensesTheTargetPathThroughFeedback) {
+  SensedScene run(kEasySeed);
+  const PipelineResult r = run.go(options(SensingVariant::kIasFas, "or_mcts", kEasySeed));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_EQ(r.sas_views, 0);
+  EXPECT_GE(r.fas_views, 1);
+  EXPECT_GT(r.attempts, 1);
+  expectClears(r);
+}
+
+TEST(Pipeline, DiasSensesMoreThanIasAndPlansOnce) {
+  SensedScene ias(kEasySeed), dias(kEasySeed);
+  const PipelineResult a = ias.go(options(SensingVariant::kIas, "or_mcts", kEasySeed));
+  const PipelineResult d = dias.go(options(SensingVariant::kDias, "or_mcts", kEasySeed));
+  EXPECT_EQ(d.attempts, 1) << d.message;
+  EXPECT_EQ(d.sas_views + d.fas_views, 0);
+  EXPECT_GT(d.ias_views, a.ias_views);
+  EXPECT_GT(d.coverage, a.coverage);
+  for (const TakenView& v : d.views) EXPECT_EQ(v.stage, Stage::kDias);
+}
+
+TEST(Pipeline, SameSeedSameRun) {
+  SensedScene first(kEasySeed), second(kEasySeed);
+  const PipelineResult a = first.go(options(SensingVariant::kMas, "or_mcts", kEasySeed));
+  const PipelineResult b = second.go(options(SensingVariant::kMas, "or_mcts", kEasySeed));
+  ASSERT_EQ(a.views.size(), b.views.size());
+  for (size_t i = 0; i < a.views.size(); ++i) {
+    EXPECT_EQ(a.views[i].stage, b.views[i].stage);
+    EXPECT_TRUE(a.views[i].view.joints.isApprox(b.views[i].view.joints)) << "view " << i;
+  }
+  EXPECT_EQ(a.success, b.success);
+  EXPECT_EQ(a.attempts, b.attempts);
+  ASSERT_EQ(a.plan.moves.size(), b.plan.moves.size());
+  for (size_t i = 0; i < a.plan.moves.size(); ++i) {
+    EXPECT_EQ(a.plan.moves[i].object, b.plan.moves[i].object);
+    EXPECT_EQ(a.plan.moves[i].to, b.plan.moves[i].to);
+  }
+}
+
 TEST(Pipeline, IasOnlyPlansOnceWithoutSasViews) {
   SensedScene run(kEasySeed);
   const PipelineResult r = run.go(options(SensingVariant::kIas, "or_mcts", kEasySeed));
@@ -126,6 +167,15 @@ TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {
   EXPECT_EQ(r.reason, PipelineFailure::kTimeLimit) << r.message;
   EXPECT_EQ(r.totalViews(), 0);
   EXPECT_EQ(r.attempts, 0);
+
+  // A limit far below what the FAS scene needs: the run stops at it (every planner call and f_orp
+  // budget is cut to what is left), whatever stage it was in.
+  o.time_limit = 1.0;
+  SensedScene f(kFasSeed, SceneSize::kLarge);
+  const PipelineResult l = f.go(o);
+  EXPECT_FALSE(l.success);
+  EXPECT_EQ(l.reason, PipelineFailure::kTimeLimit) << l.message;
+  EXPECT_LT(l.wall_time, 6.0);
 
   // Cancelled at the first capture: no further capture, no planner call.
   SensedScene b(kEasySeed);

@@ -10,6 +10,8 @@
 //   --variants a,b     Table I variants (default mas,ias_fas,ias_sas,dias,ias)
 //   --planners a,b     Table II planners (default or_mcts,ss_mcts,tsad,wtl)
 // BENCH_VERBOSE=1 in the environment adds each failure's message to the per-scene lines.
+// RESULT: success rates as fractions (-1 for a run left out by --variants / --planners); mas_time,
+// mas_views and mas_attempts are means over MAS + OR-MCTS's successful runs.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -49,6 +51,7 @@ double sd(const std::vector<double>& v) {  // population standard deviation
   return std::sqrt(s / v.size());
 }
 std::string pm(const std::vector<double>& v, int precision = 2) {
+  if (v.empty()) return "-";  // no successful run
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.*f +- %.*f", precision, mean(v), precision, sd(v));
   return buf;
