@@ -11,8 +11,9 @@ import rospy
 import rostest
 import yaml
 from actionlib_msgs.msg import GoalStatus
-from retrieval_msgs.msg import LabelTable, RetrieveObjectAction, RetrieveObjectGoal
+from retrieval_msgs.msg import LabelTable, RetrieveObjectAction, RetrieveObjectActionResult, RetrieveObjectGoal
 from retrieval_msgs.srv import Grasp, GroundTruth
+from visualization_msgs.msg import MarkerArray
 
 PIPELINE_FAILURES = ("target_not_found", "no_target_path", "planning_failed", "scene_exhausted", "time_limit")
 
@@ -36,13 +37,31 @@ class RetrievalServerTest(unittest.TestCase):
         assert len(targets) == 1, "the scene has one target"
         cls.target = targets[0]["name"]
         cls.target_class = targets[0]["class"]
+        # Results by goal id from the result topic itself: the client's own state machine can miss
+        # the result of a goal the server ends within milliseconds (ros/actionlib#66).
+        cls.results = {}
+        cls.result_sub = rospy.Subscriber("/retrieve_object/result", RetrieveObjectActionResult,
+                                          lambda m: cls.results.__setitem__(m.status.goal_id.id, m))
+        deadline = rospy.Time.now() + rospy.Duration(30.0)
+        while rospy.Time.now() < deadline and cls.result_sub.get_num_connections() == 0:
+            rospy.sleep(0.05)
+        rospy.sleep(0.5)  # rospy counts a connection before its transport is up (ros/actionlib#180)
+
+    def wait_for(self, timeout):
+        """(state, result) of the goal sent last, from the result topic."""
+        goal_id = self.client.gh.comm_state_machine.action_goal.goal_id.id
+        deadline = rospy.Time.now() + rospy.Duration(timeout)
+        while not rospy.is_shutdown() and rospy.Time.now() < deadline and goal_id not in self.results:
+            rospy.sleep(0.01)
+        self.assertIn(goal_id, self.results, "no result within %.0f s" % timeout)
+        m = self.results[goal_id]
+        return m.status.status, m.result
 
     def send(self, timeout=600.0, **fields):
         goal = RetrieveObjectGoal(**fields)
         self.feedback = []
         self.client.send_goal(goal, feedback_cb=self.feedback.append)
-        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout)), "no result within %.0f s" % timeout)
-        return self.client.get_state(), self.client.get_result()
+        return self.wait_for(timeout)
 
     def check_plan(self, res):
         self.assertGreaterEqual(res.views, 1)
@@ -128,6 +147,11 @@ class RetrievalServerTest(unittest.TestCase):
         self.check_plan(res)
         # The test scene's target stands behind another object: something must move.
         self.assertGreaterEqual(res.objects_moved, 1)
+        markers = rospy.wait_for_message("/retrieval/markers", MarkerArray, 10.0)
+        namespaces = {m.ns for m in markers.markers}
+        self.assertTrue({"v_target", "moves", "viewpoints"} <= namespaces, namespaces)
+        self.assertEqual(len([m for m in markers.markers if m.ns == "moves"]), res.objects_moved)
+        self.assertEqual(len([m for m in markers.markers if m.ns == "viewpoints"]), res.views)
 
     def test_5_executing_goal_retrieves_the_target(self):
         state, res = self.plan_with_retries(target=self.target, execute=True, timeout=900.0)
@@ -147,7 +171,22 @@ class RetrievalServerTest(unittest.TestCase):
         self.assertIn(target[0]["name"], grasp.message)
         self.assertLess(target[0]["x"], 0.0, "the target stands out of the cabinet (cabinet frame x < 0)")
 
-    def test_6_server_still_answers(self):
+    def test_6_a_cancelled_goal_is_preempted(self):
+        # DIAS senses until 95 % coverage: long enough to be cancelled after its first capture.
+        self.feedback = []
+        self.client.send_goal(RetrieveObjectGoal(target=self.target, variant="dias", seed=1, reset_map=True),
+                              feedback_cb=self.feedback.append)
+        deadline = rospy.Time.now() + rospy.Duration(120.0)
+        while not rospy.is_shutdown() and rospy.Time.now() < deadline and not any(f.views >= 1 for f in self.feedback):
+            rospy.sleep(0.01)
+        self.assertTrue(any(f.views >= 1 for f in self.feedback), "no capture reported")
+        self.client.cancel_goal()
+        state, res = self.wait_for(120.0)
+        self.assertEqual(state, GoalStatus.PREEMPTED)
+        self.assertEqual(res.failure_reason, "cancelled")
+        self.assertFalse(res.success)
+
+    def test_7_server_still_answers(self):
         state, res = self.send(target="no_such_thing")
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn("no_such_thing", res.message)
