@@ -8,6 +8,7 @@ max_sas_rounds: 3       # SAS rounds while the unknown region of the swept volum
 max_views: 10           # view cap of each IAS / DIAS / pi_rs call
 speed_scale: 0.5        # of the UR5e velocity limits, for every trajectory sent to the driver
 view_plan_time: 5.0     # s of motion planning per route to a view
+settle_time: 0.1        # s the arm stands still before a capture (tf at the cloud's stamp must be the still pose)
 transit_time: 5.0       # s of motion planning for the transit to a plan's start
 start_from_home: true   # each goal first moves the arm to the start configuration (runs independent of the last)
 system_timeout: 30.0    # s a goal waits for the driver and fusion to be up

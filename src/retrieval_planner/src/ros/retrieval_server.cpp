@@ -52,6 +52,9 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("fusion_ns", link_params_.fusion_ns, link_params_.fusion_ns);
   pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
   sensing_options_.plan_time = positive(pnh_, "view_plan_time", sensing_options_.plan_time);
+  pnh_.param("settle_time", sensing_options_.settle_time, sensing_options_.settle_time);
+  if (!(sensing_options_.settle_time >= 0.0 && sensing_options_.settle_time <= 10.0))
+    throw std::invalid_argument("~settle_time must be in [0, 10] s");
   transit_time_ = positive(pnh_, "transit_time", transit_time_);
   system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
   pnh_.param("start_from_home", start_from_home_, start_from_home_);

@@ -76,6 +76,7 @@ bool RosSensingBackend::moveTo(const JointVector& goal, std::string* error) {
 
 bool RosSensingBackend::moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) {
   if (!moveTo(v.joints, error)) return false;
+  ros::WallDuration(options_.settle_time).sleep();
   if (!link_.captureAndFuse(error)) return false;
   return refresh(error);
 }

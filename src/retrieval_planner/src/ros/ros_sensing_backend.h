@@ -17,6 +17,10 @@ namespace retrieval_planner {
 
 struct RosSensingOptions {
   double plan_time = 5.0;          // s of motion planning per route to a view
+  // s the arm stands still before a capture: fusion looks the camera pose up in tf at the cloud's
+  // stamp, and robot_state_publisher (50 Hz) drops joint states, so without a pause the pose can be
+  // interpolated from the last moving state (centimetres off at 4x time scale).
+  double settle_time = 0.1;
   MotionPlannerOptions motion;
 };
 

@@ -15,9 +15,6 @@ from retrieval_msgs.msg import LabelTable, RetrieveObjectAction, RetrieveObjectA
 from retrieval_msgs.srv import Grasp, GroundTruth
 from visualization_msgs.msg import MarkerArray
 
-PIPELINE_FAILURES = ("target_not_found", "no_target_path", "planning_failed", "scene_exhausted", "time_limit")
-
-
 def true_target():
     """The scene's target name, from the simulator's ground truth (evaluation only: the server is
     told the name, as an operator would)."""
@@ -128,19 +125,8 @@ class RetrievalServerTest(unittest.TestCase):
         for name in same_class:
             self.assertIn(name, res.message)
 
-    def plan_with_retries(self, **fields):
-        """The pipeline is not exactly repeatable (f_orp's RRTConnect, wall-clock budgets): a run may
-        end without a plan. A goal that fails for the pipeline's reasons is tried again with the next
-        seed, up to three seeds; any other failure (bad goal, system, execution) fails at once."""
-        for seed in (1, 2, 3):
-            state, res = self.send(call_budget=15.0, time_limit=240.0, seed=seed, reset_map=True, **fields)
-            if state == GoalStatus.SUCCEEDED or res.failure_reason not in PIPELINE_FAILURES:
-                return state, res
-            rospy.logwarn("seed %d: %s: %s; next seed", seed, res.failure_reason, res.message)
-        return state, res
-
     def test_4_planning_goal_succeeds(self):
-        state, res = self.plan_with_retries(target=self.target)
+        state, res = self.send(target=self.target, call_budget=15.0, time_limit=240.0, seed=1, reset_map=True)
         self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
         self.assertTrue(res.success)
         self.assertFalse(res.executed)
@@ -154,7 +140,8 @@ class RetrievalServerTest(unittest.TestCase):
         self.assertEqual(len([m for m in markers.markers if m.ns == "viewpoints"]), res.views)
 
     def test_5_executing_goal_retrieves_the_target(self):
-        state, res = self.plan_with_retries(target=self.target, execute=True, timeout=900.0)
+        state, res = self.send(target=self.target, call_budget=15.0, time_limit=240.0, seed=1, reset_map=True,
+                               execute=True, timeout=900.0)
         self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
         self.assertTrue(res.executed)
         self.assertTrue(res.execution_success, res.execution_message)
