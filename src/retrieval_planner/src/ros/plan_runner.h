@@ -1,6 +1,6 @@
 // Runs a retrieval plan on the running system: executePlan with RosArmBackend, the transit from
 // wherever the arm stands to the plan's start planned on the map the plan was made on (objects
-// in). Kept apart from the pipeline's headers (their progress callback types differ).
+// in). The server's execution step, in its own file next to the arm backend it drives.
 #pragma once
 
 #include <functional>
