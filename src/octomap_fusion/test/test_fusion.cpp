@@ -231,22 +231,34 @@ TEST(Fusion, ResetForgetsEverything) {
   EXPECT_EQ(f.tracker().find(1), nullptr);
 }
 
+// Also for widths of an odd number of cells (cell centres on octree cell borders) and of no whole
+// number of cells (the grid off the octree's key lattice).
 TEST(OctreeExport, RoundTripKeepsEveryObservedCell) {
-  const Scene s = scene();
-  Fusion f = fused(s);
-  ASSERT_TRUE(f.insert(octomap_fusion_test::render(s, kFront), kFront).accepted);
-  const auto tree = toOcTree(f.map());
-  const std::vector<int8_t> data = binaryData(*tree);
-  std::stringstream ss(std::string(data.begin(), data.end()));
-  octomap::OcTree back(f.map().grid().resolution);
-  ASSERT_TRUE(back.readBinaryData(ss));
-  const auto& g = f.map().grid();
-  size_t differ = 0;
-  for (uint32_t c = 0; c < g.size(); ++c) {
-    const Eigen::Vector3d x = g.centre(c);
-    const octomap::OcTreeNode* n = back.search(x.x(), x.y(), x.z());
-    const CellState st = !n ? CellState::kUnobserved : back.isNodeOccupied(n) ? CellState::kOccupied : CellState::kFree;
-    differ += st != f.map().state(c);
+  for (const double extra_width : {0.0, 0.05, 0.055}) {
+    Scene s = scene();
+    s.cabinet.width += extra_width;
+    Fusion f = fused(s);
+    ASSERT_TRUE(f.insert(octomap_fusion_test::render(s, kFront), kFront).accepted);
+    const auto tree = toOcTree(f.map());
+    const std::vector<int8_t> data = binaryData(*tree);
+    std::stringstream ss(std::string(data.begin(), data.end()));
+    octomap::OcTree back(f.map().grid().resolution);
+    ASSERT_TRUE(back.readBinaryData(ss));
+    const auto& g = f.map().grid();
+    size_t differ = 0, observed = 0;
+    for (uint32_t c = 0; c < g.size(); ++c) {
+      const Eigen::Vector3d x = g.octreeCellCentre(c);
+      const octomap::OcTreeNode* n = back.search(x.x(), x.y(), x.z());
+      const CellState st = !n ? CellState::kUnobserved : back.isNodeOccupied(n) ? CellState::kOccupied : CellState::kFree;
+      differ += st != f.map().state(c);
+      observed += st != CellState::kUnobserved;
+    }
+    EXPECT_EQ(differ, 0u) << "width " << s.cabinet.width;
+    EXPECT_GT(observed, g.size() / 10) << "width " << s.cabinet.width;
+    // One octree leaf per observed cell: no two cells were folded into one.
+    size_t leaves = 0;
+    tree->expand();
+    for (auto it = tree->begin_leafs(); it != tree->end_leafs(); ++it) ++leaves;
+    EXPECT_EQ(leaves, observed) << "width " << s.cabinet.width;
   }
-  EXPECT_EQ(differ, 0u);
 }

@@ -12,7 +12,7 @@ WorldModel worldModelFromOcTree(const octomap::OcTree& tree, const retrieval_cor
   WorldModel map(cabinet, resolution);
   const Eigen::Isometry3d cabinet_to_tree = tree_in_cabinet.inverse();
   for (uint32_t c = 0; c < map.grid().size(); ++c) {
-    const Eigen::Vector3d p = cabinet_to_tree * map.grid().centre(c);
+    const Eigen::Vector3d p = cabinet_to_tree * map.grid().octreeCellCentre(c);
     const octomap::OcTreeNode* node = tree.search(p.x(), p.y(), p.z());
     if (node != nullptr) map.setState(c, tree.isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree);
   }
@@ -24,7 +24,7 @@ std::unique_ptr<octomap::OcTree> ocTreeFromWorldModel(const WorldModel& map) {
   for (uint32_t c = 0; c < map.grid().size(); ++c) {
     const CellState s = map.state(c);
     if (s == CellState::kUnobserved) continue;
-    const Eigen::Vector3d p = map.grid().centre(c);
+    const Eigen::Vector3d p = map.grid().octreeCellCentre(c);
     tree->updateNode(octomap::point3d(p.x(), p.y(), p.z()), s == CellState::kOccupied, true);
   }
   tree->updateInnerOccupancy();
@@ -37,6 +37,7 @@ std::unique_ptr<octomap::OcTree> readBinaryTree(const std::string& bytes, double
     return nullptr;
   }
   auto tree = std::make_unique<octomap::OcTree>(resolution);
+  if (bytes.empty()) return tree;  // fusion's map before the first capture or after ~reset: nothing observed
   std::istringstream in(bytes);
   // octomap_msgs::binaryMapToMsg carries the bare node stream (writeBinaryData); a whole file as
   // writeBinary makes it starts with a header line, which readBinary understands.

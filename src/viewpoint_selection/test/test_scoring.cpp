@@ -231,6 +231,30 @@ TEST(OctreeConversion, RoundTripKeepsAllThreeStates) {
   EXPECT_NE(error.find("resolution"), std::string::npos);
 }
 
+// Widths of an odd number of cells put the cell centres on octree cell borders, widths of no whole
+// number of cells put the grid off the octree's lattice: still one octree cell per grid cell.
+TEST(OctreeConversion, RoundTripHoldsForAnyCabinetWidth) {
+  retrieval_core::Random rng(3);
+  for (const double width : {0.50, 0.51, 0.515}) {
+    Cabinet cabinet = testCabinet();
+    cabinet.width = width;
+    WorldModel map(cabinet, 0.02);
+    for (uint32_t c = 0; c < map.grid().size(); ++c)
+      map.setState(c, static_cast<CellState>(rng.uniformInt(0, 2)));
+    const auto tree = ocTreeFromWorldModel(map);
+    const WorldModel back = worldModelFromOcTree(*tree, cabinet, Eigen::Isometry3d::Identity(), 0.02);
+    size_t differ = 0;
+    for (uint32_t c = 0; c < map.grid().size(); ++c) differ += map.state(c) != back.state(c);
+    EXPECT_EQ(differ, 0u) << "width " << width;
+  }
+  // Fusion's map before its first capture is published as no bytes: an empty tree, all unobserved.
+  std::string error;
+  const auto empty = readBinaryTree("", 0.02, &error);
+  ASSERT_TRUE(empty) << error;
+  const WorldModel none = worldModelFromOcTree(*empty, testCabinet(), Eigen::Isometry3d::Identity(), 0.02);
+  EXPECT_EQ(none.cellsInState(CellState::kUnobserved).size(), none.grid().size());
+}
+
 TEST(OctreeConversion, GarbageBytesNeverCrashAndAWrongHeaderIsRefused) {
   retrieval_core::Random rng(5);
   for (size_t n : {1u, 7u, 100u, 5000u}) {

@@ -13,8 +13,10 @@ class OcTree;
 
 namespace octomap_fusion {
 
-// The tree's resolution is the grid's. Cells whose centres do not fall on the octree's key grid
-// (grid origin not a multiple of the resolution) land in the octree cell holding their centre.
+// The tree's resolution is the grid's. Each cell goes to the octree cell at
+// CabinetGrid::octreeCellCentre (its own centre when the grid lies on the octree's key lattice,
+// else shifted by less than half a cell), so no two cells share an octree cell; read it back with
+// viewpoint_selection::worldModelFromOcTree.
 std::unique_ptr<octomap::OcTree> toOcTree(const retrieval_core::WorldModel& map);
 
 // octomap's binary stream (as octomap_msgs::binaryMapToMsg fills `data`).

@@ -20,7 +20,7 @@ std::unique_ptr<octomap::OcTree> toOcTree(const retrieval_core::WorldModel& map)
   for (uint32_t c = 0; c < g.size(); ++c) {
     const CellState s = map.state(c);
     if (s == CellState::kUnobserved) continue;
-    const Eigen::Vector3d x = g.centre(c);
+    const Eigen::Vector3d x = g.octreeCellCentre(c);
     const float value = s == CellState::kOccupied ? tree->getClampingThresMaxLog() : tree->getClampingThresMinLog();
     tree->setNodeValue(octomap::point3d(x.x(), x.y(), x.z()), value, true);
   }

@@ -33,6 +33,18 @@ struct CabinetGrid {
   }
   Eigen::Vector3d centre(int i, int j, int k) const { return origin + resolution * Eigen::Vector3d(i + 0.5, j + 0.5, k + 0.5); }
   Eigen::Vector3d centre(uint32_t index) const { Eigen::Vector3i c = cell(index); return centre(c.x(), c.y(), c.z()); }
+
+  // Where cell `index` lives in an octomap::OcTree of the same resolution kept in the cabinet
+  // frame: the centre of the octree cell that is this cell shifted by the grid's offset from the
+  // octree's key lattice, rounded to whole cells. The cell centres themselves lie on octree cell
+  // borders whenever the origin is an odd multiple of half a cell (an odd number of cells across
+  // the width), where two grid cells would share one octree cell; these points never do, so the
+  // export and the import (octomap_fusion, viewpoint_selection) map cells one to one. For a grid
+  // on the lattice (origin a multiple of the resolution) this is the cell's own centre.
+  Eigen::Vector3d octreeCellCentre(uint32_t index) const {
+    const Eigen::Vector3d shift = (origin / resolution).array().round();
+    return resolution * (shift + cell(index).cast<double>() + Eigen::Vector3d::Constant(0.5));
+  }
 };
 
 }  // namespace retrieval_core

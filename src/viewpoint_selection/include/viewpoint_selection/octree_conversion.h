@@ -11,19 +11,21 @@
 
 namespace viewpoint_selection {
 
-// Samples the tree at every cell centre of a grid over `cabinet`: occupied / free as the tree says,
-// cells the tree does not know are unobserved. `tree_in_cabinet` maps the tree's frame into the
+// Samples the tree at every cell of a grid over `cabinet` (at CabinetGrid::octreeCellCentre, where
+// octomap_fusion::toOcTree puts it): occupied / free as the tree says, cells the tree does not know
+// are unobserved. `tree_in_cabinet` maps the tree's frame into the
 // cabinet frame (identity when the tree is kept in the cabinet frame).
 retrieval_core::WorldModel worldModelFromOcTree(const octomap::OcTree& tree, const retrieval_core::Cabinet& cabinet,
                                                 const Eigen::Isometry3d& tree_in_cabinet, double resolution);
 
 // A tree in the cabinet frame holding the map's free and occupied cells (unobserved cells absent).
-// Only exact when the grid's cells coincide with the tree's (origin on a multiple of the resolution).
+// Cells go where worldModelFromOcTree reads them (CabinetGrid::octreeCellCentre).
 std::unique_ptr<octomap::OcTree> ocTreeFromWorldModel(const retrieval_core::WorldModel& map);
 
 // A binary tree from retrieval_msgs/Octomap.data: the bare node stream of writeBinaryData (as
 // octomap_msgs::binaryMapToMsg fills it) or a whole writeBinary file; nullptr with `error` set when
-// the bytes are not a tree.
+// the bytes are not a tree. Empty bytes are an empty tree (fusion publishes them before its first
+// capture and after ~reset).
 std::unique_ptr<octomap::OcTree> readBinaryTree(const std::string& bytes, double resolution, std::string* error);
 
 }  // namespace viewpoint_selection
