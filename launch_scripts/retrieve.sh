@@ -1,20 +1,31 @@
 #!/usr/bin/env bash
-# The main job: bring up the simulated UR5e in front of a cluttered cabinet and report what it sees.
+# The main job: bring up the simulated UR5e in front of a cluttered cabinet, report what it sees, and
+# retrieve the target through the /retrieve_object action (sense, plan, execute).
 set -euo pipefail
 
 usage() {
   cat <<'EOF'
-Usage: launch_scripts/retrieve.sh [--scene FILE | --seed N [--size small|large]] [--rviz] [--no-install] [--help]
+Usage: launch_scripts/retrieve.sh [--scene FILE | --seed N [--size small|large]] [--target NAME]
+         [--variant V] [--planner P] [--no-execute] [--time-scale X] [--rviz] [--no-install] [--help]
 
 Runs setup.sh (install when missing + Release build), then uses the roscore at $ROS_MASTER_URI
-(default http://localhost:11311) or starts one on loopback, brings up the simulator (driver,
-robot_state_publisher) on the default scene, and prints what the robot knows and sees: the
-cabinet box, the detector's class list and one wrist-camera capture summarised per object.
-Everything it started is stopped on exit; a roscore that was already running is left alone.
+(default http://localhost:11311) or starts one on loopback, brings up the simulator, map fusion,
+viewpoint selection and the retrieval server (retrieval_bringup/retrieve.launch) on the default
+scene, prints what the robot knows and sees (the cabinet box, the detector's class list, one
+wrist-camera capture summarised per object, what fusion made of it), then sends one
+/retrieve_object goal and prints its feedback, the paper's metrics, the plan and how its execution
+went. Exits 0 when the target was retrieved. Everything it started is stopped on exit; a roscore
+that was already running is left alone.
 
   --scene FILE     a scene file (YAML; README "Scene files"); default: the shipped default scene
   --seed N         generate a seeded scene instead (paper §IV distribution)
   --size S         small (default) or large, with --seed
+  --target NAME    the object to retrieve: a name or class from the detector's list (default: apple,
+                   the default scene's target; required with --scene or --seed)
+  --variant V      sensing: mas (default), ias_fas, ias_sas, dias, ias
+  --planner P      or_mcts (default), ss_mcts, tsad, wtl
+  --no-execute     plan only; the arm does not carry the plan out
+  --time-scale X   simulated motion runs X times faster than real time (default 2)
   --rviz           also open RViz with rviz/retrieval.rviz (needs a display; see README)
   --no-install     skip the Debian package check
 EOF
@@ -23,6 +34,10 @@ EOF
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 setup_args=()
 launch_args=()
+client_args=(--reset-map)
+execute=1
+target=""
+time_scale=2
 rviz=0
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -32,6 +47,12 @@ while [ $# -gt 0 ]; do
             launch_args+=("seed:=$2"); shift ;;
     --size) [[ "${2:-}" =~ ^(small|large)$ ]] || { echo "retrieve.sh: --size must be small or large" >&2; exit 2; }
             launch_args+=("size:=$2"); shift ;;
+    --target) target="${2:?--target needs an object name or class}"; shift ;;
+    --variant) client_args+=(--variant "${2:?--variant needs a name}"); shift ;;
+    --planner) client_args+=(--planner "${2:?--planner needs a name}"); shift ;;
+    --no-execute) execute=0 ;;
+    --time-scale) [[ "${2:-}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "retrieve.sh: --time-scale needs a positive number" >&2; exit 2; }
+                  time_scale="$2"; shift ;;
     --rviz) rviz=1 ;;
     --no-install) setup_args+=(--no-install) ;;
     -h|--help) usage; exit 0 ;;
@@ -39,6 +60,12 @@ while [ $# -gt 0 ]; do
   esac
   shift
 done
+
+if [ -z "$target" ]; then
+  [ ${#launch_args[@]} = 0 ] || { echo "retrieve.sh: --scene and --seed need --target NAME (the object to retrieve)" >&2; exit 2; }
+  target=apple
+fi
+launch_args+=("time_scale:=$time_scale")
 
 "$root/launch_scripts/setup.sh" "${setup_args[@]}"
 
@@ -78,7 +105,7 @@ else
   rosnode list >/dev/null 2>&1 || { echo "retrieve.sh: roscore did not come up (see $logs/roscore.log)" >&2; exit 1; }
 fi
 
-echo "retrieve.sh: bringing up the simulator (log: $logs/bringup.log)"
+echo "retrieve.sh: bringing up the simulator, fusion, viewpoint selection and the retrieval server (log: $logs/bringup.log)"
 roslaunch --wait retrieval_bringup retrieve.launch "${launch_args[@]}" > "$logs/bringup.log" 2>&1 &
 pids+=($!)
 if [ "$rviz" = 1 ]; then
@@ -86,9 +113,14 @@ if [ "$rviz" = 1 ]; then
   pids+=($!)
 fi
 
-if ! rosrun retrieval_bringup describe_scene.py; then
-  echo "retrieve.sh: failed; the last lines of the bring-up log:" >&2
+fail() {
+  echo "retrieve.sh: $1; the last lines of the bring-up log:" >&2
   tail -n 30 "$logs/bringup.log" >&2
   exit 1
-fi
+}
+rosrun retrieval_bringup describe_scene.py || fail "describing the scene failed"
+echo "retrieve.sh: retrieving '$target'"
+if [ "$execute" = 1 ]; then client_args+=(--execute); fi
+rosrun retrieval_bringup retrieve_client.py "$target" "${client_args[@]}" ||
+  fail "the retrieval of '$target' did not succeed"
 echo "retrieve.sh: done (logs in $logs)"

@@ -5,7 +5,7 @@ its feedback as it comes and the result's metrics and plan; exit status 0 on suc
   rosrun retrieval_bringup retrieve_client.py [target] [--variant mas] [--planner or_mcts] [--execute]
       [--call-budget S] [--time-limit S] [--seed N] [--reset-map] [--timeout S]
 
-target: an object name or class from /label_table (default mustard_bottle, the default scene's target)."""
+target: an object name or class from /label_table (default apple, the default scene's target)."""
 import argparse
 import sys
 
@@ -44,7 +44,7 @@ def print_result(state, res):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("target", nargs="?", default="mustard_bottle")
+    parser.add_argument("target", nargs="?", default="apple")
     parser.add_argument("--variant", default="mas", help="mas | ias_fas | ias_sas | dias | ias")
     parser.add_argument("--planner", default="or_mcts", help="or_mcts | ss_mcts | tsad | wtl")
     parser.add_argument("--call-budget", type=float, default=0.0, help="s per planner call (0: server default)")
