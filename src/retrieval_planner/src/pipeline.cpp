@@ -299,28 +299,36 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
     std::vector<UnobservedCluster> clusters =
         rankClusters(robot_, problem, state, grasps_, options.fas, callBudget(options.call_budget, total));
     if (total.stopRequested()) return stopped("FAS ranking");
-    // Clusters meeting the unknown cells of V_target or of a needed pick come first: while those
-    // are unobserved no opened place can help (the paper's FAS weighs the complete robot motion).
+    // The regions to sense, in order: clusters meeting the unknown cells of V_target or of a needed
+    // pick (while those are unobserved no opened place can help: the paper's FAS weighs the
+    // complete robot motion), then those cells where no cluster holds them (above the objects'
+    // height, or in clusters too small to rank), then the other clusters as ranked.
     const VoxelSet required = requiredUnknown(res.reachability);
-    std::stable_partition(clusters.begin(), clusters.end(),
-                          [&](const UnobservedCluster& c) { return c.cells.intersects(required); });
+    std::vector<VoxelSet> regions, others;
+    VoxelSet clustered;
+    for (UnobservedCluster& c : clusters) {
+      clustered = clustered.unionWith(c.cells);
+      (c.cells.intersects(required) ? regions : others).push_back(std::move(c.cells));
+    }
+    if (const VoxelSet rest = required.minus(clustered); !rest.empty()) regions.push_back(rest);
+    regions.insert(regions.end(), others.begin(), others.end());
     bool uncovered = false;
-    for (const UnobservedCluster& cluster : clusters) {
+    for (const VoxelSet& region : regions) {
       if (total.stopRequested()) return stopped("FAS sensing");
-      if (std::find(futile.begin(), futile.end(), cluster.cells) != futile.end()) continue;
-      const size_t before = backend.map().cellsInState(CellState::kUnobserved, cluster.cells).size();
-      viewpoint_selection::regionSensing(selector, metered, cluster.cells, options.sensing);
-      if (backend.map().cellsInState(CellState::kUnobserved, cluster.cells).size() < before) {
+      if (std::find(futile.begin(), futile.end(), region) != futile.end()) continue;
+      const size_t before = backend.map().cellsInState(CellState::kUnobserved, region).size();
+      viewpoint_selection::regionSensing(selector, metered, region, options.sensing);
+      if (backend.map().cellsInState(CellState::kUnobserved, region).size() < before) {
         uncovered = true;
         break;
       }
-      futile.push_back(cluster.cells);
+      futile.push_back(region);
     }
     if (total.stopRequested()) return stopped("FAS sensing");
     if (!uncovered)
       return finish(PipelineFailure::kSceneExhausted,
                     "planner failed (" + failed + ") and FAS can uncover nothing more (" +
-                        std::to_string(clusters.size()) + " unobserved clusters, after " +
+                        std::to_string(regions.size()) + " unobserved regions, after " +
                         std::to_string(res.attempts) + " attempts)");
   }
 }

@@ -15,10 +15,15 @@ namespace {
 using namespace retrieval_planner;
 using retrieval_core::Scene;
 using retrieval_core::SceneSize;
-using retrieval_planner_test::grasps;
 using retrieval_planner_test::robot;
 using viewpoint_selection::SimFusionSensing;
 using viewpoint_selection::ViewpointSelector;
+
+// The planner's own grasps, as the bench (hand_scenes' grasps() are the hand-built scenes' narrower cone).
+const GraspGenerator& grasps() {
+  static const SideGraspGenerator generator;
+  return generator;
+}
 
 // Seeds found by running retrieval_pipeline_bench: small scene 1 is solved at the first attempt; on
 // large scene 4 MAS's first OR-MCTS call fails (no free space) and FAS's views make a later one succeed.
@@ -113,6 +118,17 @@ TEST(Pipeline, IasFasSensesTheTargetPathThroughFeedback) {
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_EQ(r.sas_views, 0);
   EXPECT_GE(r.fas_views, 1);
+  EXPECT_GT(r.attempts, 1);
+  expectClears(r);
+}
+
+// Small scene 21: without SAS, part of V_target's unknown space lies where no FAS cluster holds it
+// (above the objects' height); FAS senses those cells themselves, and the plan follows.
+TEST(Pipeline, FasSensesTargetPathCellsNoClusterHolds) {
+  SensedScene run(21);
+  const PipelineResult r = run.go(options(SensingVariant::kIasFas, "or_mcts", 21));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_EQ(r.sas_views, 0);
   EXPECT_GT(r.attempts, 1);
   expectClears(r);
 }

@@ -10,9 +10,10 @@
 //   4. the planner, with a per-call budget;
 //   5. on failure, FAS (mas, ias_fas): the failed tree's most promising node (the root state for
 //      planners without a tree), its unobserved clusters ranked (rankClusters), pi_rs on the best
-//      one a view can still uncover; then 2.-4. again. The run fails when no cluster can be
-//      uncovered any more (the scene is observed as far as it can be), at the time limit, or on
-//      cancel.
+//      region a view can still uncover (first clusters meeting the unknown cells of V_target and
+//      of the needed picks, then such cells no cluster holds, then the rest as ranked); then 2.-4.
+//      again. The run fails when no region can be uncovered any more (the scene is observed as
+//      far as it can be), at the time limit, or on cancel.
 // The planner only ever sees the backend's map (a snapshot per attempt), never ground truth.
 // Deterministic for a fixed seed, except that OMPL's RRTConnect (f_orp's and finishPlan's
 // fallback) draws from OMPL's process-global RNG.
