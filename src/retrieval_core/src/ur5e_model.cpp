@@ -84,6 +84,17 @@ const std::array<std::string, kNumJoints>& UR5eModel::jointNames() {
   return names;
 }
 
+bool UR5eModel::jointsFromNamed(const std::vector<std::string>& names, const std::vector<double>& positions,
+                                JointVector* q) {
+  if (names.size() != positions.size()) return false;
+  for (int j = 0; j < kNumJoints; ++j) {
+    const auto it = std::find(names.begin(), names.end(), jointNames()[j]);
+    if (it == names.end() || !std::isfinite(positions[it - names.begin()])) return false;
+    (*q)[j] = positions[it - names.begin()];
+  }
+  return true;
+}
+
 UR5eModel::UR5eModel() {
   // UR5e data sheet: every joint +-360 deg, 180 deg/s.
   limits_.lower = JointVector::Constant(-2.0 * M_PI);

@@ -159,3 +159,18 @@ TEST(UR5eKinematics, HomeLooksIntoTheCabinetOpening) {
   EXPECT_LT(optical.linear().col(1).z(), -0.5);
   EXPECT_NEAR(optical.linear().col(0).z(), 0.0, 1e-9);
 }
+
+TEST(UR5eModel, JointsFromANamedListInAnyOrder) {
+  std::vector<std::string> names(UR5eModel::jointNames().rbegin(), UR5eModel::jointNames().rend());
+  names.push_back("gripper_finger_joint");  // other joints are ignored
+  const std::vector<double> positions = {6, 5, 4, 3, 2, 1, 99};
+  JointVector q;
+  ASSERT_TRUE(UR5eModel::jointsFromNamed(names, positions, &q));
+  for (int j = 0; j < kNumJoints; ++j) EXPECT_EQ(q[j], j + 1);
+  EXPECT_FALSE(UR5eModel::jointsFromNamed(names, {1, 2, 3}, &q));  // sizes differ
+  std::vector<double> nan = positions;
+  nan[2] = std::nan("");
+  EXPECT_FALSE(UR5eModel::jointsFromNamed(names, nan, &q));
+  names[0] = "elbow";  // wrist_3_joint missing
+  EXPECT_FALSE(UR5eModel::jointsFromNamed(names, positions, &q));
+}

@@ -21,6 +21,13 @@ btVector3 toBullet(const Eigen::Vector3d& p_metres);
 btTransform toBullet(const Eigen::Isometry3d& t);
 std::unique_ptr<btCollisionShape> makeShape(const Primitive& p);
 
+// The stock camera: one btCollisionWorld::rayTest (closest hit) per pixel, the ray's optical-axis
+// component max_range so that fraction * max_range is the depth; `label_of(hit object)` labels it.
+// `ray_flags` go to the callback (btTriangleRaycastCallback::kF_*).
+DepthImage rayTestImage(const btCollisionWorld& world, const Eigen::Isometry3d& camera,
+                        const retrieval_core::CameraIntrinsics& k, const std::vector<uint32_t>& labels,
+                        unsigned int ray_flags = 0);
+
 struct SimWorld::Bullet {
   btDefaultCollisionConfiguration config;
   btCollisionDispatcher dispatcher{&config};

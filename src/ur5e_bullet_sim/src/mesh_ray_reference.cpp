@@ -78,26 +78,7 @@ MeshRayReference::MeshRayReference(const std::vector<Primitive>& primitives, int
 MeshRayReference::~MeshRayReference() = default;
 
 DepthImage MeshRayReference::render(const Eigen::Isometry3d& camera, const retrieval_core::CameraIntrinsics& k) const {
-  DepthImage image;
-  image.width = k.width;
-  image.height = k.height;
-  image.depth.assign(static_cast<size_t>(k.width) * k.height, 0.0f);
-  image.label.assign(image.depth.size(), 0);
-  const btVector3 from = toBullet(camera.translation());
-  for (int v = 0; v < k.height; ++v)
-    for (int u = 0; u < k.width; ++u) {
-      // As SimWorld::renderWithRayTest: the ray's optical-axis component is max_range.
-      const btVector3 to = toBullet(camera * (k.max_range * k.ray(u, v)));
-      btCollisionWorld::ClosestRayResultCallback hit(from, to);
-      bullet_->world.rayTest(from, to, hit);
-      if (!hit.hasHit()) continue;
-      const double depth = hit.m_closestHitFraction * k.max_range;
-      if (depth < k.min_range) continue;
-      const size_t i = static_cast<size_t>(v) * k.width + u;
-      image.depth[i] = static_cast<float>(depth);
-      image.label[i] = labels_[hit.m_collisionObject->getUserIndex()];
-    }
-  return image;
+  return rayTestImage(bullet_->world, camera, k, labels_);
 }
 
 }  // namespace ur5e_bullet_sim

@@ -147,31 +147,37 @@ retrieval_core::LabelledCloud SimWorld::capture(const retrieval_core::CameraIntr
   return toCloud(render(k, threads), k, arm_->cameraPose(q_));
 }
 
-DepthImage SimWorld::renderWithRayTest(const retrieval_core::CameraIntrinsics& k) const {
+DepthImage rayTestImage(const btCollisionWorld& world, const Eigen::Isometry3d& camera,
+                        const retrieval_core::CameraIntrinsics& k, const std::vector<uint32_t>& labels,
+                        unsigned int ray_flags) {
   DepthImage image;
   image.width = k.width;
   image.height = k.height;
   image.depth.assign(static_cast<size_t>(k.width) * k.height, 0.0f);
   image.label.assign(image.depth.size(), 0);
-  const Eigen::Isometry3d camera = arm_->cameraPose(q_);
   const btVector3 from = toBullet(camera.translation());
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u) {
-      // Ray direction scaled so that its optical-axis component is max_range: fraction * max_range = depth.
-      const Eigen::Vector3d end = camera * (k.max_range * k.ray(u, v));
-      const btVector3 to = toBullet(end);
+      const btVector3 to = toBullet(camera * (k.max_range * k.ray(u, v)));
       btCollisionWorld::ClosestRayResultCallback hit(from, to);
-      // The GJK cast is closer to the true surface than the default subsimplex cast (bench).
-      hit.m_flags |= btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest;
-      bullet_->world.rayTest(from, to, hit);
+      hit.m_flags |= ray_flags;
+      world.rayTest(from, to, hit);
       if (!hit.hasHit()) continue;
       const double depth = hit.m_closestHitFraction * k.max_range;
       if (depth < k.min_range) continue;
       const size_t i = static_cast<size_t>(v) * k.width + u;
       image.depth[i] = static_cast<float>(depth);
-      image.label[i] = primitives_[hit.m_collisionObject->getUserIndex()].label;
+      image.label[i] = labels[hit.m_collisionObject->getUserIndex()];
     }
   return image;
+}
+
+DepthImage SimWorld::renderWithRayTest(const retrieval_core::CameraIntrinsics& k) const {
+  std::vector<uint32_t> labels;
+  for (const Primitive& p : primitives_) labels.push_back(p.label);
+  // The GJK cast is closer to the true surface than the default subsimplex cast (bench).
+  return rayTestImage(bullet_->world, arm_->cameraPose(q_), k, labels,
+                      btTriangleRaycastCallback::kF_UseGjkConvexCastRaytest);
 }
 
 }  // namespace ur5e_bullet_sim

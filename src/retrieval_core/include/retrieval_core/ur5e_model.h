@@ -38,6 +38,10 @@ class UR5eModel {
   // Official UR5e DH parameters (metres, radians).
   static constexpr double kD1 = 0.1625, kA2 = -0.425, kA3 = -0.3922, kD4 = 0.1333, kD5 = 0.0997, kD6 = 0.0996;
   static const std::array<std::string, kNumJoints>& jointNames();
+  // The arm's joints out of a named list (a sensor_msgs/JointState's name and position): false when
+  // the sizes differ, or one of jointNames() is missing or not finite (not the arm's full state).
+  static bool jointsFromNamed(const std::vector<std::string>& names, const std::vector<double>& positions,
+                              JointVector* q);
 
   UR5eModel();
 

@@ -84,15 +84,8 @@ void ViewpointSelectionServer::octomapCallback(const retrieval_msgs::Octomap::Co
 }
 
 void ViewpointSelectionServer::jointStateCallback(const sensor_msgs::JointState::ConstPtr& msg) {
-  if (msg->name.size() != msg->position.size()) return;
-  const auto& names = retrieval_core::UR5eModel::jointNames();
   retrieval_core::JointVector q;
-  for (int j = 0; j < retrieval_core::kNumJoints; ++j) {
-    size_t i = 0;
-    while (i < msg->name.size() && msg->name[i] != names[j]) ++i;
-    if (i == msg->name.size() || !std::isfinite(msg->position[i])) return;  // not the arm's full state
-    q[j] = msg->position[i];
-  }
+  if (!retrieval_core::UR5eModel::jointsFromNamed(msg->name, msg->position, &q)) return;
   std::lock_guard<std::mutex> lock(mutex_);
   joints_ = q;
   have_joints_ = true;
