@@ -12,8 +12,11 @@
   <arg name="time_scale" default="1.0"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
+  <!-- Every joint state becomes tf (publish_frequency is a cap: at 50 Hz it dropped every other
+       one of the driver's 100 Hz states, among them the one the driver publishes at each cloud's
+       stamp, so tf at that stamp could be interpolated from a pose taken while the arm still moved). -->
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <param name="publish_frequency" value="50"/>
+    <param name="publish_frequency" value="1000"/>
   </node>
   <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen" required="true">
     <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
