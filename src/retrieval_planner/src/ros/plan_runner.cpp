@@ -10,10 +10,7 @@ namespace retrieval_planner {
 PlanRunOutcome runPlan(const PlanResult& plan, const retrieval_core::WorldModel& map,
                        const retrieval_core::UR5eModel& robot, SystemLink& link, const PlanRunOptions& options,
                        const std::function<void(const std::string&)>& progress) {
-  CollisionWorld world(robot, map);
-  std::vector<retrieval_core::SceneObject> objects;
-  for (const auto& e : map.objects) objects.push_back(e.model);
-  world.setObjects(objects);
+  const CollisionWorld world(robot, map);  // with the map's objects, as the planner saw them
   const MotionPlanner transit(world);
   ExecutionOptions eo;
   eo.speed_scale = link.params().speed_scale;

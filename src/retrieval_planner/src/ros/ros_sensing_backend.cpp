@@ -31,10 +31,7 @@ bool RosSensingBackend::moveAlongPlan(const JointVector& goal, std::string* erro
     return false;
   }
   if ((goal - start).cwiseAbs().maxCoeff() < 1e-4) return true;
-  CollisionWorld world(robot_, map_);
-  std::vector<retrieval_core::SceneObject> objects;
-  for (const auto& e : map_.objects) objects.push_back(e.model);
-  world.setObjects(objects);
+  const CollisionWorld world(robot_, map_);  // with the map's objects
   const MotionPlanner planner(world, options_.motion);
   const auto path = planner.connect(start, goal, nullptr, Budget(options_.plan_time, cancel_));
   if (!path) {
