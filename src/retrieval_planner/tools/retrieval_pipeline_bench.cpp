@@ -4,6 +4,7 @@
 // Table I: the sensing variants with OR-MCTS; Table II: MAS with each planner. Means and standard
 // deviations are over the successful runs, as the paper's; the paper's figures are printed beside.
 //   --n N              scenes (default 20)
+//   --scenes DIR       every *.yaml scene file of DIR (sorted by name) instead of generated scenes
 //   --seed S           first scene seed (default 1)
 //   --budget B         seconds per planner call (default 30, the paper's)
 //   --time-limit T     seconds per run, wall clock (default 120)
@@ -13,6 +14,7 @@
 // RESULT: success rates as fractions (-1 for a run left out by --variants / --planners); mas_time,
 // mas_views and mas_attempts are means over MAS + OR-MCTS's successful runs.
 #include <algorithm>
+#include <filesystem>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/pipeline.h"
 // The simulator + fusion sensing backend of viewpoint_selection's tests (bench-only, DESIGN §3).
@@ -87,7 +90,7 @@ const std::map<std::string, PaperRow> kPaper = {
 
 int usage(const std::string& why) {
   std::fprintf(stderr,
-               "retrieval_pipeline_bench: %s\nusage: retrieval_pipeline_bench [--n N] [--seed S] [--budget SECONDS] "
+               "retrieval_pipeline_bench: %s\nusage: retrieval_pipeline_bench [--n N] [--seed S] [--scenes DIR] [--budget SECONDS] "
                "[--time-limit SECONDS] [--variants mas,ias_fas,ias_sas,dias,ias] [--planners or_mcts,ss_mcts,tsad,wtl]\n",
                why.c_str());
   return 2;
@@ -100,6 +103,7 @@ int main(int argc, char** argv) {
   uint64_t seed = 1;
   double budget = 30.0, time_limit = 120.0;
   std::vector<std::string> variants = variantNames(), planners = pipelinePlannerNames();
+  std::string scene_dir;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") {
@@ -115,6 +119,8 @@ int main(int argc, char** argv) {
     } else if (a == "--seed") {
       seed = std::strtoull(v.c_str(), &end, 10);
       if (*end) return usage("--seed must be an integer");
+    } else if (a == "--scenes") {
+      scene_dir = v;
     } else if (a == "--budget") {
       budget = std::strtod(v.c_str(), &end);
       if (*end || !(budget > 0)) return usage("--budget must be a positive number of seconds");
@@ -145,6 +151,29 @@ int main(int argc, char** argv) {
     if (p != "or_mcts" || std::find(variants.begin(), variants.end(), "mas") == variants.end())
       configs.emplace_back("mas", p);
 
+  // The scenes: a folder's files, or generated ones (alternately small and large).
+  std::vector<std::pair<uint64_t, Scene>> scenes;
+  if (!scene_dir.empty()) {
+    std::vector<std::string> files;
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(scene_dir, ec))
+      if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+    if (ec) return usage("cannot read --scenes " + scene_dir + ": " + ec.message());
+    std::sort(files.begin(), files.end());
+    for (size_t i = 0; i < files.size(); ++i) {
+      try {
+        scenes.emplace_back(seed + i, loadSceneFile(files[i]));
+      } catch (const std::exception& e) {
+        return usage(e.what());
+      }
+    }
+    if (scenes.empty()) return usage("no *.yaml scene file in " + scene_dir);
+    n = static_cast<int>(scenes.size());
+  } else {
+    for (int i = 0; i < n; ++i)
+      scenes.emplace_back(seed + i, generateScene(seed + i, i % 2 ? SceneSize::kLarge : SceneSize::kSmall));
+  }
+
   const UR5eModel robot;
   const SideGraspGenerator grasps;
   const RetrievalPipeline pipeline(robot, grasps);
@@ -154,9 +183,9 @@ int main(int argc, char** argv) {
               time_limit, n, static_cast<unsigned long long>(seed));
   std::printf("%-5s %-5s %-16s %s\n", "scene", "size", "run", "ok reason views(ias+sas+fas) attempts time[s] moved dist[cm] wall[s]");
   for (int i = 0; i < n; ++i) {
-    const uint64_t s = seed + static_cast<uint64_t>(i);
-    const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
-    const Scene scene = generateScene(s, size);
+    const uint64_t s = scenes[i].first;
+    const Scene& scene = scenes[i].second;
+    const char* size = scene.cabinet.height < 0.475 ? "small" : "large";
     for (const auto& [variant, planner] : configs) {
       const std::string key = variant + "/" + planner;
       std::fprintf(stderr, "[%d/%d scene %llu] %s (%.0f s elapsed)\n", i + 1, n, static_cast<unsigned long long>(s),
@@ -185,7 +214,7 @@ int main(int argc, char** argv) {
         ++st.reasons[pipelineFailureName(r.reason)];
       }
       std::printf("%-5llu %-5s %-16s %d %-16s %2d+%d+%d %2d %7.2f %2zu %6.1f %6.1f", static_cast<unsigned long long>(s),
-                  size == SceneSize::kSmall ? "small" : "large", key.c_str(), r.success ? 1 : 0,
+                  size, key.c_str(), r.success ? 1 : 0,
                   pipelineFailureName(r.reason), r.ias_views, r.sas_views, r.fas_views, r.attempts, r.planning_time,
                   r.objects_moved, 100.0 * r.distance, r.wall_time);
       if (!r.success && std::getenv("BENCH_VERBOSE")) std::printf("  (%s)", r.message.c_str());
