@@ -13,7 +13,7 @@ using retrieval_core::VoxelSet;
 using retrieval_core::WorldModel;
 using viewpoint_selection::SensingBackend;
 using viewpoint_selection::SensingResult;
-using viewpoint_selection::ViewpointSelector;
+using viewpoint_selection::ViewpointSource;
 
 namespace {
 
@@ -179,7 +179,7 @@ std::string PipelineOptions::validate() const {
 }
 
 ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
-                                      ViewpointSelector& selector, SensingBackend& backend,
+                                      ViewpointSource& selector, SensingBackend& backend,
                                       const viewpoint_selection::SensingParams& sensing,
                                       const ReachabilityOptions& reachability, int max_rounds, double call_budget,
                                       const Budget& run, int* views) {
@@ -202,7 +202,7 @@ RetrievalPipeline::RetrievalPipeline(const retrieval_core::UR5eModel& robot, con
     : robot_(robot), grasps_(grasps) {}
 
 PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBackend& backend,
-                                      ViewpointSelector& selector, const CancelToken* cancel,
+                                      ViewpointSource& selector, const CancelToken* cancel,
                                       const ProgressCallback& progress) const {
   const Clock::time_point start = Clock::now();
   PipelineResult res;

@@ -7,6 +7,7 @@
 
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/pipeline.h"
+#include "viewpoint_selection/viewpoint_selector.h"
 #include "../../viewpoint_selection/test/sim_fusion_sensing.h"
 #include "hand_scenes.h"
 

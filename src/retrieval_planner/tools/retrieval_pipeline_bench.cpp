@@ -26,6 +26,7 @@
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/pipeline.h"
+#include "viewpoint_selection/viewpoint_selector.h"
 // The simulator + fusion sensing backend of viewpoint_selection's tests (bench-only, DESIGN §3).
 #include "../../viewpoint_selection/test/sim_fusion_sensing.h"
 

@@ -25,6 +25,7 @@
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/pipeline.h"
+#include "viewpoint_selection/viewpoint_selector.h"
 #ifdef RETRIEVAL_BENCH_FRONT
 #include "octomap_fusion/fusion.h"
 #include "ur5e_bullet_sim/sim_world.h"

@@ -33,7 +33,7 @@ bool take(SensingBackend& backend, const Viewpoint& v, SensingResult* result) {
 
 // Repeats the best coverage view until `done` says stop.
 template <class Done>
-SensingResult coverageLoop(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params,
+SensingResult coverageLoop(ViewpointSource& selector, SensingBackend& backend, const SensingParams& params,
                            double min_gain, Done done) {
   SensingResult result;
   while (true) {
@@ -62,7 +62,7 @@ SensingResult coverageLoop(ViewpointSelector& selector, SensingBackend& backend,
 }
 
 struct RegionContext {
-  ViewpointSelector& selector;
+  ViewpointSource& selector;
   SensingBackend& backend;
   const SensingParams& params;
   SensingResult& result;
@@ -93,7 +93,7 @@ bool senseRegion(RegionContext& ctx, const VoxelSet& region, int depth) {
 
 }  // namespace
 
-SensingResult runIAS(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params) {
+SensingResult runIAS(ViewpointSource& selector, SensingBackend& backend, const SensingParams& params) {
   return coverageLoop(selector, backend, params, 0.0, [&](SensingResult* r) {
     if (!backend.targetDetected()) return false;
     r->reason = StopReason::kTargetDetected;
@@ -102,7 +102,7 @@ SensingResult runIAS(ViewpointSelector& selector, SensingBackend& backend, const
   });
 }
 
-SensingResult runDIAS(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params) {
+SensingResult runDIAS(ViewpointSource& selector, SensingBackend& backend, const SensingParams& params) {
   return coverageLoop(selector, backend, params, params.min_gain, [&](SensingResult* r) {
     const double c = backend.map().coverage();
     if (c < params.coverage_goal) return false;
@@ -112,7 +112,7 @@ SensingResult runDIAS(ViewpointSelector& selector, SensingBackend& backend, cons
   });
 }
 
-SensingResult regionSensing(ViewpointSelector& selector, SensingBackend& backend, const VoxelSet& region,
+SensingResult regionSensing(ViewpointSource& selector, SensingBackend& backend, const VoxelSet& region,
                             const SensingParams& params) {
   SensingResult result;
   RegionContext ctx{selector, backend, params, result};

@@ -8,6 +8,7 @@
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "viewpoint_selection/sensing.h"
+#include "viewpoint_selection/viewpoint_selector.h"
 
 using namespace viewpoint_selection;
 using retrieval_core::CameraIntrinsics;

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "retrieval_core/scene_generator.h"
+#include "viewpoint_selection/viewpoint_selector.h"
 #include "sim_fusion_sensing.h"
 
 using namespace viewpoint_selection;

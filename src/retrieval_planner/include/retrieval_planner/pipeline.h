@@ -111,7 +111,7 @@ struct PipelineResult {
 // sensing rounds). Each f_orp gets `call_budget` seconds, cut to what is left of `run` (whose
 // token also cancels). Returns f_orp on the final map; `views` (optional) counts the captures.
 ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
-                                      viewpoint_selection::ViewpointSelector& selector,
+                                      viewpoint_selection::ViewpointSource& selector,
                                       viewpoint_selection::SensingBackend& backend,
                                       const viewpoint_selection::SensingParams& sensing,
                                       const ReachabilityOptions& reachability, int max_rounds, double call_budget,
@@ -126,7 +126,7 @@ class RetrievalPipeline {
   // throws on bad options: the result says kInvalidInput and why. `cancel` may be set from any
   // thread; `progress` is called from the calling thread at every stage and after every capture.
   PipelineResult run(const PipelineOptions& options, viewpoint_selection::SensingBackend& backend,
-                     viewpoint_selection::ViewpointSelector& selector, const CancelToken* cancel = nullptr,
+                     viewpoint_selection::ViewpointSource& selector, const CancelToken* cancel = nullptr,
                      const ProgressCallback& progress = {}) const;
 
  private:

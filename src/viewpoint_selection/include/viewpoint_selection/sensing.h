@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "retrieval_core/world_model.h"
-#include "viewpoint_selection/viewpoint_selector.h"
+#include "viewpoint_selection/viewpoint_source.h"
 
 namespace viewpoint_selection {
 
@@ -51,13 +51,13 @@ struct SensingParams {
   int max_depth = 4;             // pi_rs recursion depth
 };
 
-SensingResult runIAS(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params);
-SensingResult runDIAS(ViewpointSelector& selector, SensingBackend& backend, const SensingParams& params);
+SensingResult runIAS(ViewpointSource& selector, SensingBackend& backend, const SensingParams& params);
+SensingResult runDIAS(ViewpointSource& selector, SensingBackend& backend, const SensingParams& params);
 // pi_rs: focus on the region's unobserved centroid, take the best region view; if part of it is
 // still unobserved, split that part into clusters (region growing) and sense each recursively; a
 // branch ends when it is observed, when no reachable view gains anything, or when a view taken for
 // it observed none of its cells.
-SensingResult regionSensing(ViewpointSelector& selector, SensingBackend& backend, const retrieval_core::VoxelSet& region,
+SensingResult regionSensing(ViewpointSource& selector, SensingBackend& backend, const retrieval_core::VoxelSet& region,
                             const SensingParams& params);
 
 }  // namespace viewpoint_selection

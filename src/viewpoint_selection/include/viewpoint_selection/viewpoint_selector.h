@@ -14,6 +14,7 @@
 #include "viewpoint_selection/candidate_sampler.h"
 #include "viewpoint_selection/frontiers.h"
 #include "viewpoint_selection/ray_scorer.h"
+#include "viewpoint_selection/viewpoint_source.h"
 
 namespace viewpoint_selection {
 
@@ -26,25 +27,17 @@ struct SelectorParams {
   std::string validate() const;
 };
 
-struct Selection {
-  bool ok = false;
-  Viewpoint best;                       // valid when ok
-  std::vector<Viewpoint> candidates;    // every feasible candidate with its gain, sampling order
-  std::vector<CellCluster> frontiers;   // coverage mode: the frontier clusters used as foci
-  std::string message;                  // why not ok, or a one-line summary
-};
-
-class ViewpointSelector {
+class ViewpointSelector : public ViewpointSource {
  public:
   // Throws std::invalid_argument on bad parameters.
   ViewpointSelector(const retrieval_core::UR5eModel& model, const retrieval_core::CameraIntrinsics& intrinsics,
                     const SelectorParams& params = {});
 
   // Coverage mode: gain = unobserved cells of the whole cabinet a view reaches.
-  Selection selectCoverage(const retrieval_core::WorldModel& map, const retrieval_core::JointVector& current);
+  Selection selectCoverage(const retrieval_core::WorldModel& map, const retrieval_core::JointVector& current) override;
   // Region mode: gain = unobserved cells of `region` a view reaches; focus = their centroid.
   Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
-                         const retrieval_core::JointVector& current);
+                         const retrieval_core::JointVector& current) override;
 
   const RayScorer& scorer() const { return scorer_; }
   const CandidateSampler& sampler() const { return sampler_; }
