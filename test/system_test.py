@@ -22,7 +22,7 @@ from retrieval_msgs.srv import Capture, LoadScene, RegionCoverage, SelectViewpoi
 from sensor_msgs.msg import JointState, PointCloud2, PointField
 from trajectory_msgs.msg import JointTrajectoryPoint
 
-NODES = ("/sim", "/robot_state_publisher", "/octomap_fusion", "/viewpoint_selection_manager")
+NODES = ("/sim", "/octomap_fusion", "/viewpoint_selection_manager")
 CAMERA_FRAME = "camera_depth_optical_frame"
 REJECTED = 5  # actionlib_msgs/GoalStatus.REJECTED
 SUCCEEDED = 3

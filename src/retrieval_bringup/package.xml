@@ -7,6 +7,5 @@
   <license>BSD</license>
   <buildtool_depend>catkin</buildtool_depend>
   <exec_depend>ur5e_bullet_sim</exec_depend>
-  <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>retrieval_planner</exec_depend>
 </package>

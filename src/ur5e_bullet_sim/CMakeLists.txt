@@ -9,10 +9,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
 find_package(catkin REQUIRED COMPONENTS retrieval_core retrieval_msgs roscpp actionlib sensor_msgs geometry_msgs
-  trajectory_msgs tf2_ros roslib)
+  trajectory_msgs tf2_ros tf2_msgs roslib)
 find_package(Eigen3 REQUIRED)
 find_package(Bullet REQUIRED)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)
 # Debian's BulletConfig gives its include dir relative to the root.
 set(BULLET_INCLUDE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
 
@@ -28,12 +29,13 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 # ROS-free core: no ros/ include in these files.
 add_library(ur5e_bullet_sim_core
   src/sim_world.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
-  src/image_comparison.cpp src/mesh_ray_reference.cpp)
-target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE})
-target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads)
+  src/image_comparison.cpp src/mesh_ray_reference.cpp src/robot_tf_tree.cpp)
+target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE} ${urdfdom_INCLUDE_DIRS})
+target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads
+  ${urdfdom_LIBRARIES})
 
 # The driver node: a thin ROS shell.
-add_executable(ur5e_bullet_sim_node src/sim_node.cpp src/sim_driver.cpp src/ros_conversions.cpp)
+add_executable(ur5e_bullet_sim_node src/sim_node.cpp src/sim_driver.cpp src/arm_tf_publisher.cpp src/ros_conversions.cpp)
 add_dependencies(ur5e_bullet_sim_node ${catkin_EXPORTED_TARGETS})
 target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${catkin_LIBRARIES})
 
@@ -53,7 +55,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(test_source ${TEST_SOURCES})
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source})
-    target_compile_definitions(${test_name} PRIVATE SIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes")
+    target_compile_definitions(${test_name} PRIVATE SIM_SCENES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/scenes"
+      SIM_URDF_PATH="${CMAKE_CURRENT_SOURCE_DIR}/../../urdf/ur5e_gripper_camera.urdf")
     target_link_libraries(${test_name} gtest_main ur5e_bullet_sim_core)
   endforeach()
 
@@ -65,4 +68,11 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(sim_driver_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES} ${tf2_sensor_msgs_LIBRARIES})
   add_dependencies(sim_driver_rostest ur5e_bullet_sim_node)
   add_rostest(test/sim_hz.test DEPENDENCIES ur5e_bullet_sim_node)
+  # The driver's own arm tf: alone (as rosrun starts it), and beside a robot_state_publisher.
+  find_package(tf2_eigen REQUIRED)
+  add_rostest_gtest(arm_tf_rostest test/arm_tf.test test/arm_tf_rostest.cpp)
+  add_rostest(test/arm_tf_yield.test DEPENDENCIES arm_tf_rostest)
+  target_include_directories(arm_tf_rostest PRIVATE ${tf2_eigen_INCLUDE_DIRS})
+  target_link_libraries(arm_tf_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES})
+  add_dependencies(arm_tf_rostest ur5e_bullet_sim_node)
 endif()

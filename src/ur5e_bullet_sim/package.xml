@@ -16,10 +16,13 @@
   <depend>geometry_msgs</depend>
   <depend>trajectory_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>tf2_msgs</depend>
+  <depend>urdfdom</depend>
   <depend>roslib</depend>
   <depend>bullet</depend>
   <depend>eigen</depend>
-  <exec_depend>robot_state_publisher</exec_depend>
   <test_depend>rostest</test_depend>
   <test_depend>tf2_sensor_msgs</test_depend>
+  <test_depend>robot_state_publisher</test_depend>
+  <test_depend>tf2_eigen</test_depend>
 </package>

@@ -74,7 +74,7 @@ TEST(FusionWithSimulator, TwoViewsMapTheSceneAndDetectItsObjects) {
     EXPECT_TRUE(ros::service::call("/octomap_fusion/coverage", c));
     return c.response.coverage;
   };
-  // A capture taken before robot_state_publisher's first tf reaches fusion's buffer is refused
+  // A capture taken before the driver's first tf reaches fusion's buffer is refused
   // (no transform at that stamp), which is fusion doing its job; under load that can be the first
   // capture, so a refused capture is taken again, up to three times.
   const auto capture = [&] {

@@ -1,6 +1,9 @@
-<!-- The simulated UR5e + wrist camera + cabinet: robot_description, robot_state_publisher (tf from
-     /joint_states; the URDF's root publishes world -> base_link) and the driver `sim` (which adds the
-     static world -> cabinet). The URDF lives at the repository's top-level urdf/.
+<!-- The simulated UR5e + wrist camera + cabinet: robot_description and the driver `sim`, which
+     publishes the arm's tf itself (~publish_tf auto: at every joint state, the one stamped with each
+     cloud among them, so tf at a capture's stamp is exactly the pose it was taken from; the URDF's
+     root publishes world -> base_link) and the static world -> cabinet. No robot_state_publisher: a
+     second publisher of the arm's tf would double it (one started by hand makes the driver yield).
+     The URDF lives at the repository's top-level urdf/.
      Parameters not given as args take the node's defaults, or those of `config` (a YAML of ~params,
      e.g. retrieval_bringup/config/sim.yaml). -->
 <launch>
@@ -12,12 +15,6 @@
   <arg name="time_scale" default="1.0"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
-  <!-- Every joint state becomes tf (publish_frequency is a cap: at 50 Hz it dropped every other
-       one of the driver's 100 Hz states, among them the one the driver publishes at each cloud's
-       stamp, so tf at that stamp could be interpolated from a pose taken while the arm still moved). -->
-  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
-    <param name="publish_frequency" value="1000"/>
-  </node>
   <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen" required="true">
     <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
     <param name="scene_file" value="$(arg scene_file)"/>

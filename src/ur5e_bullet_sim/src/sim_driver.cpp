@@ -5,7 +5,11 @@
 #include <sensor_msgs/JointState.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
+
+#include "arm_tf_publisher.h"
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
@@ -55,6 +59,9 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   if (camera_threads_ < 1 || camera_threads_ > 16) throw std::runtime_error("~camera_threads must be in [1, 16]");
   if (seed < 0) throw std::runtime_error("~seed must be >= 0");
   intrinsics_ = retrieval_core::CameraIntrinsics::wristCamera(resolution_scale_);
+  const auto& joints = retrieval_core::UR5eModel::jointNames();
+  arm_tf_ = std::make_unique<ArmTfPublisher>(nh_, pnh_, robotDescription(),
+                                             std::vector<std::string>(joints.begin(), joints.end()), static_tf_);
 
   joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
   cloud_pub_ = nh_.advertise<sensor_msgs::PointCloud2>("camera/depth/points", 2);
@@ -71,6 +78,24 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   std::string message;
   if (!setScene(scene, message)) throw std::runtime_error("cannot load the first scene: " + message);
   ROS_INFO_STREAM("sim: " << message);
+}
+
+SimDriver::~SimDriver() = default;
+
+std::string SimDriver::robotDescription() {
+  std::string xml;
+  if (nh_.getParam("robot_description", xml)) return xml;
+  // The repository's urdf/ (generated from the kinematic model the simulator moves).
+  std::string file;
+  pnh_.param("urdf_file", file, ros::package::getPath("ur5e_bullet_sim") + "/../../urdf/ur5e_gripper_camera.urdf");
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  if (!in || text.str().empty())
+    throw std::runtime_error("robot_description is not set and ~urdf_file '" + file + "' cannot be read");
+  nh_.setParam("robot_description", text.str());
+  ROS_INFO_STREAM("sim: set " << nh_.resolveName("robot_description") << " from " << file);
+  return text.str();
 }
 
 void SimDriver::start() {
@@ -158,6 +183,7 @@ void SimDriver::publishJointState(const JointVector& q, const ros::Time& stamp) 
   const auto& names = retrieval_core::UR5eModel::jointNames();
   msg.name.assign(names.begin(), names.end());
   msg.position.assign(q.data(), q.data() + q.size());
+  arm_tf_->publish(msg.name, msg.position, stamp);  // tf first: a cloud's transform is there before it is
   joint_state_pub_.publish(msg);
 }
 
@@ -242,6 +268,7 @@ void SimDriver::onControlTimer(const ros::WallTimerEvent&) {
 }
 
 bool SimDriver::onCapture(retrieval_msgs::Capture::Request&, retrieval_msgs::Capture::Response& res) {
+  arm_tf_->awaitStartup();
   retrieval_core::LabelledCloud cloud;
   JointVector q;
   ros::Time stamp;

@@ -1,5 +1,6 @@
-// The driver node's ROS shell around SimWorld: joint states, clouds on capture, the latched label
-// table and cabinet, the world->cabinet static tf, the trajectory action and the scene services.
+// The driver node's ROS shell around SimWorld: joint states (and the arm's tf with them, see
+// arm_tf_publisher.h), clouds on capture, the latched label table and cabinet, the world->cabinet
+// static tf, /robot_description when unset, the trajectory action and the scene services.
 // Everything it knows comes from the core; it only converts messages and keeps time.
 #pragma once
 
@@ -24,17 +25,22 @@
 
 namespace ur5e_bullet_sim {
 
+class ArmTfPublisher;
+
 class SimDriver {
  public:
   // Reads and validates the parameters and loads the first scene; throws std::runtime_error with a
   // clear message when either is wrong (the node then exits).
   SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh);
+  ~SimDriver();
   void start();  // advertise the action server (auto-start is off until setup is complete)
 
  private:
   using ActionServer = actionlib::ActionServer<retrieval_msgs::FollowJointTrajectoryAction>;
   using GoalHandle = ActionServer::GoalHandle;
 
+  // /robot_description: set from ~urdf_file when unset; returns the description in use.
+  std::string robotDescription();
   // Swap in a new world (old one kept on error) and republish what depends on the scene.
   bool setScene(const retrieval_core::Scene& scene, std::string& message);
   void publishSceneTopics();
@@ -77,6 +83,7 @@ class SimDriver {
 
   ros::Publisher joint_state_pub_, cloud_pub_, info_pub_, label_pub_, cabinet_pub_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::unique_ptr<ArmTfPublisher> arm_tf_;
   ros::WallTimer joint_state_timer_, control_timer_;
   std::vector<ros::ServiceServer> services_;
   std::unique_ptr<ActionServer> action_server_;
