@@ -4,6 +4,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "octomap_fusion/cloud_conversion.h"
@@ -30,6 +31,7 @@ OctomapFusionServer::OctomapFusionServer(ros::NodeHandle nh, ros::NodeHandle pri
   tf_filter_ = std::make_unique<tf2_ros::MessageFilter<sensor_msgs::PointCloud2>>(
       cloud_sub_, tf_buffer_, cabinet_frame_, static_cast<uint32_t>(tf_queue_size_), nh_);
   tf_filter_->registerCallback(&OctomapFusionServer::cloudCallback, this);
+  cloud_sub_.registerCallback(&OctomapFusionServer::cloudArrived, this);
   tf_filter_->registerFailureCallback(
       [this](const sensor_msgs::PointCloud2::ConstPtr& msg, tf2_ros::FilterFailureReason reason) { cloudDropped(msg, reason); });
   cabinet_sub_ = nh_.subscribe("cabinet", 1, &OctomapFusionServer::cabinetCallback, this);
@@ -43,7 +45,9 @@ OctomapFusionServer::OctomapFusionServer(ros::NodeHandle nh, ros::NodeHandle pri
   if (marker_rate_ > 0.0)
     marker_timer_ = nh_.createTimer(ros::Duration(1.0 / marker_rate_), &OctomapFusionServer::markerTimer, this);
   publishStats();
-  ROS_INFO("octomap_fusion: waiting for /cabinet; resolution %.3f m, target '%s'", params_.resolution, target_.c_str());
+  wait_timer_ = nh_.createWallTimer(ros::WallDuration(0.5), &OctomapFusionServer::waitTimer, this);
+  ROS_INFO("octomap_fusion: resolution %.3f m, target '%s'; clouds from %s into frame '%s'", params_.resolution,
+           target_.c_str(), cloud_sub_.getTopic().c_str(), cabinet_frame_.c_str());
 }
 
 void OctomapFusionServer::readParameters() {
@@ -99,8 +103,10 @@ void OctomapFusionServer::readParameters() {
   }
 }
 
-void OctomapFusionServer::refuse(uint64_t& counter, const std::string& why) {
+void OctomapFusionServer::refuse(uint64_t& counter, const std::string& why, const ros::Time& stamp) {
   ++counter;
+  stats_.last_refusal = why;
+  stats_.last_refusal_stamp = stamp;
   const ros::WallTime now = ros::WallTime::now();
   auto it = last_warn_.find(&counter);
   if (it == last_warn_.end() || (now - it->second).toSec() >= warn_period_) {
@@ -111,44 +117,100 @@ void OctomapFusionServer::refuse(uint64_t& counter, const std::string& why) {
   publishStats();
 }
 
+void OctomapFusionServer::cloudArrived(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Held& h = held_[{msg->header.stamp, msg->header.frame_id}];
+  if (h.count == 0) h.since = ros::WallTime::now();
+  if (++h.count == 0) held_.erase({msg->header.stamp, msg->header.frame_id});
+}
+
+void OctomapFusionServer::decided(const sensor_msgs::PointCloud2& msg) {
+  Held& h = held_[{msg.header.stamp, msg.header.frame_id}];
+  if (--h.count == 0) held_.erase({msg.header.stamp, msg.header.frame_id});
+}
+
+void OctomapFusionServer::waitTimer(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!fusion_)
+    ROS_INFO_THROTTLE(warn_period_, "octomap_fusion: waiting for %s (the driver publishes it: rosrun ur5e_bullet_sim "
+                      "ur5e_bullet_sim_node)", cabinet_sub_.getTopic().c_str());
+  const ros::WallTime now = ros::WallTime::now();
+  const std::pair<ros::Time, std::string>* oldest = nullptr;
+  ros::WallTime since = now;
+  for (const auto& [key, h] : held_)
+    if (h.count > 0 && h.since < since) {
+      oldest = &key;
+      since = h.since;
+    }
+  std::string waiting;
+  if (oldest != nullptr && (now - since).toSec() > 0.5) {
+    std::string tf_error;
+    tf_buffer_.canTransform(cabinet_frame_, oldest->second, oldest->first, &tf_error);
+    char stamp[32];
+    std::snprintf(stamp, sizeof(stamp), "%.6f", oldest->first.toSec());
+    waiting = "tf " + oldest->second + " -> " + cabinet_frame_ + " at the cloud's stamp " + stamp + " (held " +
+              std::to_string(static_cast<int>((now - since).toSec())) + " s" + (tf_error.empty() ? "" : ": " + tf_error) +
+              ")";
+    ROS_WARN_THROTTLE(warn_period_, "octomap_fusion: waiting for %s", waiting.c_str());
+  }
+  if (waiting != stats_.waiting_for) {
+    stats_.waiting_for = waiting;
+    publishStats();
+  }
+}
+
 void OctomapFusionServer::cloudDropped(const sensor_msgs::PointCloud2::ConstPtr& msg,
                                        tf2_ros::FilterFailureReason reason) {
   std::lock_guard<std::mutex> lock(mutex_);
+  decided(*msg);
   ++stats_.clouds_received;
-  if (reason == tf2_ros::filter_failure_reasons::OutTheBack)
-    refuse(stats_.refused_stale, "stamp older than the tf buffer (frame '" + msg->header.frame_id + "')");
-  else
-    refuse(stats_.refused_unknown_frame, "no transform from '" + msg->header.frame_id + "' to '" + cabinet_frame_ + "'");
+  const std::string& frame = msg->header.frame_id;
+  if (reason == tf2_ros::filter_failure_reasons::OutTheBack) {
+    refuse(stats_.refused_stale, "stamp older than the tf buffer (frame '" + frame + "')", msg->header.stamp);
+  } else if (reason == tf2_ros::filter_failure_reasons::EmptyFrameID) {
+    refuse(stats_.refused_unknown_frame, "the cloud has an empty frame_id", msg->header.stamp);
+  } else {
+    std::string tf_error;
+    tf_buffer_.canTransform(cabinet_frame_, frame, msg->header.stamp, &tf_error);
+    refuse(stats_.refused_unknown_frame,
+           "no transform from '" + frame + "' to '" + cabinet_frame_ + "' at the cloud's stamp before tf_queue_size (" +
+               std::to_string(tf_queue_size_) + ") newer clouds came" + (tf_error.empty() ? "" : ": " + tf_error),
+           msg->header.stamp);
+  }
 }
 
 void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  decided(*msg);
   ++stats_.clouds_received;
-  if (!fusion_) return refuse(stats_.refused_no_cabinet, "no /cabinet received yet");
-  if (max_cloud_age_ > 0.0 && (ros::Time::now() - msg->header.stamp).toSec() > max_cloud_age_)
-    return refuse(stats_.refused_stale, "stamp " + std::to_string((ros::Time::now() - msg->header.stamp).toSec()) +
-                                            " s old (max_cloud_age " + std::to_string(max_cloud_age_) + ")");
+  const ros::Time stamp = msg->header.stamp;
+  if (!fusion_) return refuse(stats_.refused_no_cabinet, "no /cabinet received yet", stamp);
+  if (max_cloud_age_ > 0.0 && (ros::Time::now() - stamp).toSec() > max_cloud_age_)
+    return refuse(stats_.refused_stale,
+                  "stamp " + std::to_string((ros::Time::now() - stamp).toSec()) + " s old (max_cloud_age " +
+                      std::to_string(max_cloud_age_) + " s; are the driver's and fusion's clocks the same?)",
+                  stamp);
   retrieval_core::LabelledCloud cloud;
   std::string why;
   switch (toLabelledCloud(*msg, &cloud, &why)) {
     case CloudProblem::kNone: break;
-    case CloudProblem::kEmpty: return refuse(stats_.refused_empty, why);
+    case CloudProblem::kEmpty: return refuse(stats_.refused_empty, why, stamp);
     case CloudProblem::kSizeMismatch:
-    case CloudProblem::kBigEndian: return refuse(stats_.refused_size_mismatch, why);
-    case CloudProblem::kMissingFields: return refuse(stats_.refused_missing_fields, why);
-    case CloudProblem::kLabelWrongType: return refuse(stats_.refused_label_type, why);
+    case CloudProblem::kBigEndian: return refuse(stats_.refused_size_mismatch, why, stamp);
+    case CloudProblem::kMissingFields: return refuse(stats_.refused_missing_fields, why, stamp);
+    case CloudProblem::kLabelWrongType: return refuse(stats_.refused_label_type, why, stamp);
   }
   Eigen::Isometry3d sensor_in_cabinet;
   try {
-    sensor_in_cabinet = tf2::transformToEigen(tf_buffer_.lookupTransform(cabinet_frame_, msg->header.frame_id, msg->header.stamp));
+    sensor_in_cabinet = tf2::transformToEigen(tf_buffer_.lookupTransform(cabinet_frame_, msg->header.frame_id, stamp));
   } catch (const tf2::TransformException& e) {
-    return refuse(stats_.refused_unknown_frame, e.what());
+    return refuse(stats_.refused_unknown_frame, e.what(), stamp);
   }
   const InsertReport r = fusion_->insert(cloud, sensor_in_cabinet);
   stats_.points_non_finite += r.filter.non_finite;
   if (!r.accepted) {
-    if (r.error == "empty cloud") return refuse(stats_.refused_empty, r.error);
-    return refuse(stats_.refused_no_valid_points, r.error);
+    if (r.error == "empty cloud") return refuse(stats_.refused_empty, r.error, stamp);
+    return refuse(stats_.refused_no_valid_points, r.error, stamp);
   }
   if (r.filter.non_finite > 0)
     ROS_WARN_THROTTLE(warn_period_, "octomap_fusion: %zu NaN/inf points filtered out (%lu so far)", r.filter.non_finite,

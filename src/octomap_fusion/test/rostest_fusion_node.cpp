@@ -240,11 +240,27 @@ TEST(FusionNode, UnknownFrameIsRefused) {
                    &retrieval_msgs::FusionStats::refused_unknown_frame);
 }
 
+TEST(FusionNode, ACloudWaitingForItsTransformIsReportedThenRefusedWithTheFramesNamed) {
+  g->setUp();
+  // Held by the tf filter (nothing knows the frame): ~stats says which transform it waits for.
+  const sensor_msgs::PointCloud2 held = g->cloud(octomap_fusion_test::render(g->scene, g->camera), "camera_nowhere");
+  g->cloud_pub.publish(held);
+  EXPECT_TRUE(g->waitFor([&] { return g->stats->waiting_for.find("tf camera_nowhere -> cabinet") == 0; }, 10.0))
+      << "~stats waiting_for: '" << g->stats->waiting_for << "'";
+  // The next cloud pushes it out of the filter's queue (size 1 here): refused, frames and stamp named.
+  g->expectRefused(g->cloud(octomap_fusion_test::render(g->scene, g->camera), "camera_nowhere"),
+                   &retrieval_msgs::FusionStats::refused_unknown_frame);
+  EXPECT_NE(g->stats->last_refusal.find("'camera_nowhere' to 'cabinet'"), std::string::npos) << g->stats->last_refusal;
+  EXPECT_EQ(g->stats->last_refusal_stamp, held.header.stamp);
+}
+
 TEST(FusionNode, StaleStampIsRefused) {
   g->setUp();
   sensor_msgs::PointCloud2 c = g->goodCloud();
   c.header.stamp = ros::Time::now() - ros::Duration(60.0);  // max_cloud_age is 10 s
   g->expectRefused(c, &retrieval_msgs::FusionStats::refused_stale);
+  EXPECT_NE(g->stats->last_refusal.find("max_cloud_age"), std::string::npos) << g->stats->last_refusal;
+  EXPECT_EQ(g->stats->last_refusal_stamp, c.header.stamp);
 }
 
 TEST(FusionNode, PickAndPlaceServices) {

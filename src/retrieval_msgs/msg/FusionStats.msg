@@ -14,3 +14,6 @@ uint64 refused_no_valid_points   # every point non-finite, out of range or away 
 uint64 points_non_finite         # NaN/inf points filtered out of accepted clouds
 float64 coverage                 # of the whole cabinet after the last update
 uint32 objects                   # objects reported
+string last_refusal              # why the last refused cloud was refused (frames, stamps, limits named)
+time last_refusal_stamp          # that cloud's stamp
+string waiting_for               # while tf2's filter holds a cloud: the transform it waits for ("" when none)

@@ -35,6 +35,12 @@ class OctomapFusionServer {
   void readParameters();
   void cloudCallback(const sensor_msgs::PointCloud2::ConstPtr& msg);
   void cloudDropped(const sensor_msgs::PointCloud2::ConstPtr& msg, tf2_ros::FilterFailureReason reason);
+  // Every cloud as it arrives, before tf2's filter decides on it: held clouds are tracked so that
+  // what they wait for can be logged and reported (stats waiting_for).
+  void cloudArrived(const sensor_msgs::PointCloud2::ConstPtr& msg);
+  void decided(const sensor_msgs::PointCloud2& msg);  // the filter passed or dropped it; mutex_ held
+  // Logs (throttled) what fusion waits for: /cabinet, or the transform of a cloud held > 0.5 s.
+  void waitTimer(const ros::WallTimerEvent& event);
   void cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg);
   void labelTableCallback(const retrieval_msgs::LabelTable::ConstPtr& msg);
   bool resetService(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
@@ -44,8 +50,9 @@ class OctomapFusionServer {
   bool targetService(retrieval_msgs::SetFusionTarget::Request& req, retrieval_msgs::SetFusionTarget::Response& res);
   void markerTimer(const ros::TimerEvent& event);
 
-  // Counts a refused cloud under `counter` and warns (throttled); the map is not touched.
-  void refuse(uint64_t& counter, const std::string& why);
+  // Counts a refused cloud under `counter`, keeps `why` as the last refusal and warns (throttled);
+  // the map is not touched.
+  void refuse(uint64_t& counter, const std::string& why, const ros::Time& stamp);
   void publishAll(const ros::Time& stamp);  // map, objects and stats
   void publishStats();
 
@@ -64,6 +71,14 @@ class OctomapFusionServer {
   std::map<uint32_t, LabelInfo> label_table_;
   retrieval_msgs::FusionStats stats_;
   std::map<const uint64_t*, ros::WallTime> last_warn_;  // one warning throttle per refusal counter
+  // Clouds the tf filter may hold, by (stamp, frame): arrivals minus verdicts (a verdict may be
+  // handled before its arrival on another thread), and when the first of them arrived.
+  struct Held {
+    int count = 0;
+    ros::WallTime since;
+  };
+  std::map<std::pair<ros::Time, std::string>, Held> held_;
+  ros::WallTimer wait_timer_;
 
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_;
