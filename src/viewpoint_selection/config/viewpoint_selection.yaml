@@ -9,4 +9,5 @@ threads: 2
 collision_margin: 0.01       # m, clearance of every link shape from walls and non-free cells
 min_frontier_cluster: 5      # cells; smaller frontier clusters are not used as foci
 resolution: 0.01             # m, grid the /octomap_binary tree is sampled into
+map_wait: 5.0                # s a request naming a map (map_stamp) waits for it
 world_frame: world

@@ -31,6 +31,11 @@ ViewpointSelector::ViewpointSelector(const retrieval_core::UR5eModel& model,
       scorer_(intrinsics, params.ray_cols, params.ray_rows),
       rng_(params.seed) {}
 
+void ViewpointSelector::reseed(uint64_t seed) {
+  params_.seed = seed;
+  rng_ = retrieval_core::Random(seed);
+}
+
 Selection ViewpointSelector::selectCoverage(const WorldModel& map, const JointVector& current) {
   Selection result;
   if (map.count(CellState::kUnobserved) == 0) {

@@ -39,6 +39,10 @@ class ViewpointSelector : public ViewpointSource {
   Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
                          const retrieval_core::JointVector& current) override;
 
+  // Restarts the random stream at `seed`: the selections that follow are those of a selector
+  // constructed with that seed.
+  void reseed(uint64_t seed);
+
   const RayScorer& scorer() const { return scorer_; }
   const CandidateSampler& sampler() const { return sampler_; }
   const SelectorParams& params() const { return params_; }

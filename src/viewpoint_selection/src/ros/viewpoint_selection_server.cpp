@@ -2,7 +2,9 @@
 
 #include <visualization_msgs/MarkerArray.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 
 #include "retrieval_msgs/cabinet_conversion.h"
@@ -48,6 +50,7 @@ ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::Node
   p.seed = static_cast<uint64_t>(seed);
   p.min_frontier_cluster = static_cast<size_t>(min_cluster);
   resolution_ = positive(pnh_, "resolution", resolution_);
+  map_wait_ = positive(pnh_, "map_wait", map_wait_);
   const double scale = positive(pnh_, "camera_resolution_scale", 0.25);
   pnh_.param("world_frame", world_frame_, world_frame_);
   // Throws with the offending parameter named (SelectorParams::validate).
@@ -58,8 +61,27 @@ ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::Node
   joint_sub_ = nh_.subscribe("joint_states", 10, &ViewpointSelectionServer::jointStateCallback, this);
   marker_pub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 1, true);
   select_srv_ = pnh_.advertiseService("select_viewpoint", &ViewpointSelectionServer::selectService, this);
-  ROS_INFO("viewpoint_selection: %d candidates, %dx%d rays, seed %d; waiting for /cabinet and /octomap_binary",
+  ROS_INFO("viewpoint_selection: %s ready: %d candidates, %dx%d rays, seed %d", select_srv_.getService().c_str(),
            p.sampler.candidates, p.ray_cols, p.ray_rows, seed);
+  wait_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &ViewpointSelectionServer::waitTimer, this);
+}
+
+void ViewpointSelectionServer::waitTimer(const ros::WallTimerEvent&) {
+  std::string missing;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!have_cabinet_) missing += cabinet_sub_.getTopic() + " (the driver: rosrun ur5e_bullet_sim ur5e_bullet_sim_node)";
+    if (!octomap_)
+      missing += (missing.empty() ? "" : ", ") + octomap_sub_.getTopic() +
+                 " (map fusion: rosrun octomap_fusion octomap_fusion_node)";
+    if (!have_joints_) missing += (missing.empty() ? "" : ", ") + joint_sub_.getTopic() + " (the driver)";
+  }
+  if (missing.empty()) {
+    ROS_INFO("viewpoint_selection: have the cabinet, a map and joint states");
+    wait_timer_.stop();
+    return;
+  }
+  ROS_INFO_THROTTLE(5.0, "viewpoint_selection: waiting for %s", missing.c_str());
 }
 
 void ViewpointSelectionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
@@ -73,14 +95,40 @@ void ViewpointSelectionServer::cabinetCallback(const retrieval_msgs::Cabinet::Co
   cabinet_ = c;
   cabinet_frame_ = msg->header.frame_id.empty() ? "cabinet" : msg->header.frame_id;
   have_cabinet_ = true;
+  ++cabinets_;
   map_dirty_ = octomap_ != nullptr;
 }
 
 void ViewpointSelectionServer::octomapCallback(const retrieval_msgs::Octomap::ConstPtr& msg) {
-  // Conversion is deferred to the next request: maps may arrive faster than views are asked for.
-  std::lock_guard<std::mutex> lock(mutex_);
-  octomap_ = msg;
-  map_dirty_ = true;
+  retrieval_core::Cabinet cabinet;
+  std::string cabinet_frame;
+  uint64_t cabinets = 0;
+  bool convert = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    octomap_ = msg;
+    map_dirty_ = true;
+    convert = converting_ = have_cabinet_;
+    cabinet = cabinet_;
+    cabinet_frame = cabinet_frame_;
+    cabinets = cabinets_;
+  }
+  // Converted on arrival, outside the lock (a request may be served meanwhile): a client that
+  // decides on this map (the retrieval server) reads it at the same time, so its request finds the
+  // map ready. Without a cabinet yet, or on a conversion error, the next request converts (and
+  // reports the error).
+  std::unique_ptr<retrieval_core::WorldModel> map;
+  std::string error;
+  if (convert) map = convertMap(*msg, cabinet, cabinet_frame, &error);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    converting_ = false;
+    if (map && octomap_ == msg && cabinets == cabinets_) {
+      map_ = std::move(map);
+      map_dirty_ = false;
+    }
+  }
+  map_cv_.notify_all();
 }
 
 void ViewpointSelectionServer::jointStateCallback(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -89,6 +137,24 @@ void ViewpointSelectionServer::jointStateCallback(const sensor_msgs::JointState:
   std::lock_guard<std::mutex> lock(mutex_);
   joints_ = q;
   have_joints_ = true;
+}
+
+bool ViewpointSelectionServer::waitForMap(std::unique_lock<std::mutex>& lock, const ros::Time& stamp,
+                                          std::string* error) {
+  const auto newest = [&] { return octomap_ ? octomap_->header.stamp : ros::Time(); };
+  const bool arrived = map_cv_.wait_for(lock, std::chrono::duration<double>(map_wait_), [&] {
+    return !ros::ok() || (newest() >= stamp && !converting_);
+  });
+  if (arrived && newest() == stamp) return true;
+  char buf[160];
+  if (newest() > stamp)
+    std::snprintf(buf, sizeof(buf), "the map stamped %.6f was replaced by a newer one (%.6f)", stamp.toSec(),
+                  newest().toSec());
+  else
+    std::snprintf(buf, sizeof(buf), "no map stamped %.6f on %s within %.1f s (newest: %.6f)", stamp.toSec(),
+                  octomap_sub_.getTopic().c_str(), map_wait_, newest().toSec());
+  *error = buf;
+  return false;
 }
 
 bool ViewpointSelectionServer::refreshMap(std::string* error) {
@@ -101,24 +167,33 @@ bool ViewpointSelectionServer::refreshMap(std::string* error) {
     return false;
   }
   if (!map_dirty_) return true;
-  Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
-  const std::string& frame = octomap_->header.frame_id;
-  if (frame == world_frame_ || frame == "base_link") {
-    tree_in_cabinet = cabinet_.pose().inverse();
-  } else if (!frame.empty() && frame != cabinet_frame_) {
-    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame_ + "' nor '" + world_frame_ + "'";
-    return false;
-  }
-  if (!octomap_->binary || (octomap_->id != "OcTree" && !octomap_->id.empty())) {
-    *error = "octomap must be a binary OcTree (got id '" + octomap_->id + "', binary " + (octomap_->binary ? "true" : "false") + ")";
-    return false;
-  }
-  const std::string bytes(octomap_->data.begin(), octomap_->data.end());
-  const auto tree = readBinaryTree(bytes, octomap_->resolution, error);
-  if (!tree) return false;
-  map_ = std::make_unique<retrieval_core::WorldModel>(worldModelFromOcTree(*tree, cabinet_, tree_in_cabinet, resolution_));
+  auto map = convertMap(*octomap_, cabinet_, cabinet_frame_, error);
+  if (!map) return false;
+  map_ = std::move(map);
   map_dirty_ = false;
   return true;
+}
+
+std::unique_ptr<retrieval_core::WorldModel> ViewpointSelectionServer::convertMap(const retrieval_msgs::Octomap& msg,
+                                                                                 const retrieval_core::Cabinet& cabinet,
+                                                                                 const std::string& cabinet_frame,
+                                                                                 std::string* error) const {
+  Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
+  const std::string& frame = msg.header.frame_id;
+  if (frame == world_frame_ || frame == "base_link") {
+    tree_in_cabinet = cabinet.pose().inverse();
+  } else if (!frame.empty() && frame != cabinet_frame) {
+    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame + "' nor '" + world_frame_ + "'";
+    return nullptr;
+  }
+  if (!msg.binary || (msg.id != "OcTree" && !msg.id.empty())) {
+    *error = "octomap must be a binary OcTree (got id '" + msg.id + "', binary " + (msg.binary ? "true" : "false") + ")";
+    return nullptr;
+  }
+  const std::string bytes(msg.data.begin(), msg.data.end());
+  const auto tree = readBinaryTree(bytes, msg.resolution, error);
+  if (!tree) return nullptr;
+  return std::make_unique<retrieval_core::WorldModel>(worldModelFromOcTree(*tree, cabinet, tree_in_cabinet, resolution_));
 }
 
 bool ViewpointSelectionServer::buildRegion(const retrieval_msgs::SelectViewpoint::Request& req, VoxelSet* region,
@@ -165,14 +240,22 @@ bool ViewpointSelectionServer::buildRegion(const retrieval_msgs::SelectViewpoint
 
 bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Request& req,
                                              retrieval_msgs::SelectViewpoint::Response& res) {
-  std::lock_guard<std::mutex> lock(mutex_);
+  std::unique_lock<std::mutex> lock(mutex_);
   res.success = false;
   if (req.mode != "coverage" && req.mode != "region") {
     res.message = "mode must be 'coverage' or 'region' (got '" + req.mode + "')";
     return true;
   }
+  retrieval_core::JointVector seed = have_joints_ ? joints_ : model_.homeConfiguration();
+  const bool given_joints = !req.current_joints.name.empty();
+  if (given_joints &&
+      !retrieval_core::UR5eModel::jointsFromNamed(req.current_joints.name, req.current_joints.position, &seed)) {
+    res.message = "current_joints must hold a finite position for each UR5e joint by name";
+    return true;
+  }
+  if (!req.map_stamp.isZero() && !waitForMap(lock, req.map_stamp, &res.message)) return true;
   if (!refreshMap(&res.message)) return true;
-  const retrieval_core::JointVector seed = have_joints_ ? joints_ : model_.homeConfiguration();
+  if (req.seed > 0) selector_->reseed(req.seed);
   Selection s;
   if (req.mode == "coverage") {
     s = selector_->selectCoverage(*map_, seed);
@@ -183,7 +266,7 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
   }
   publishMarkers(s, req.mode);
   res.candidates = static_cast<uint32_t>(s.candidates.size());
-  res.message = s.message + (have_joints_ ? "" : " (no /joint_states yet: IK seeded at the home configuration)");
+  res.message = s.message + (have_joints_ || given_joints ? "" : " (no /joint_states yet: IK seeded at the home configuration)");
   if (!s.ok) return true;
   res.success = true;
   res.predicted_gain = s.best.gain;
@@ -196,6 +279,12 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
   res.camera_pose.pose.orientation.y = q.y();
   res.camera_pose.pose.orientation.z = q.z();
   res.camera_pose.pose.orientation.w = q.w();
+  res.camera_in_cabinet.position = toPoint(s.best.camera_in_cabinet.translation());
+  const Eigen::Quaterniond qc(s.best.camera_in_cabinet.linear());
+  res.camera_in_cabinet.orientation.x = qc.x();
+  res.camera_in_cabinet.orientation.y = qc.y();
+  res.camera_in_cabinet.orientation.z = qc.z();
+  res.camera_in_cabinet.orientation.w = qc.w();
   res.joint_solution.header.stamp = res.camera_pose.header.stamp;
   for (int j = 0; j < retrieval_core::kNumJoints; ++j) {
     res.joint_solution.name.push_back(retrieval_core::UR5eModel::jointNames()[j]);

@@ -6,13 +6,16 @@
 
 #include <mutex>
 #include <sstream>
+#include <thread>
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/ur5e_model.h"
 #include "retrieval_msgs/Cabinet.h"
 #include "retrieval_msgs/Octomap.h"
 #include "retrieval_msgs/SelectViewpoint.h"
+#include "retrieval_msgs/cabinet_conversion.h"
 #include "viewpoint_selection/octree_conversion.h"
+#include "viewpoint_selection/viewpoint_selector.h"
 
 using retrieval_core::CellState;
 using retrieval_msgs::SelectViewpoint;
@@ -178,6 +181,89 @@ TEST_F(NodeletTest, SelectsReachableViewsOnAPublishedMap) {
     seen = frontier;
   }
   EXPECT_TRUE(seen);
+}
+
+// What the retrieval server relies on: a request naming a map (by stamp), the arm's joints and a
+// seed is answered on that map, waiting for it, exactly as the in-process selector with the
+// nodelet's parameters answers on the same map; a map that never comes or was replaced is named.
+TEST_F(NodeletTest, ARequestNamingItsMapJointsAndSeedAnswersAsTheInProcessSelector) {
+  ros::NodeHandle nh;
+  ros::Publisher cab_pub = nh.advertise<retrieval_msgs::Cabinet>("/cabinet", 1, true);
+  ros::Publisher map_pub = nh.advertise<retrieval_msgs::Octomap>("/octomap_binary", 1, true);
+  const retrieval_core::Cabinet c = cabinet();
+  const retrieval_msgs::Cabinet cab = retrieval_msgs::toCabinetMsg(c, ros::Time::now());
+  cab_pub.publish(cab);
+  retrieval_core::WorldModel truth(c, 0.02);  // the front third known free
+  for (uint32_t i = 0; i < truth.grid().size(); ++i)
+    if (truth.grid().centre(i).x() < 0.25) truth.setState(i, CellState::kFree);
+  const auto tree = viewpoint_selection::ocTreeFromWorldModel(truth);
+  std::ostringstream data;
+  tree->writeBinaryData(data);
+  retrieval_msgs::Octomap octo;
+  octo.header.frame_id = "cabinet";
+  octo.binary = true;
+  octo.id = "OcTree";
+  octo.resolution = 0.02;
+  const std::string bytes = data.str();
+  octo.data.assign(bytes.begin(), bytes.end());
+  // The map as the nodelet reads it, and the selector with the nodelet's parameters (nodelet.test).
+  const retrieval_core::WorldModel map = viewpoint_selection::worldModelFromOcTree(
+      *tree, retrieval_msgs::fromCabinetMsg(cab), Eigen::Isometry3d::Identity(), 0.02);
+  const retrieval_core::UR5eModel model;
+  viewpoint_selection::SelectorParams params;
+  params.sampler.candidates = 40;
+  params.seed = 7;
+  viewpoint_selection::ViewpointSelector local(model, retrieval_core::CameraIntrinsics::wristCamera(0.25), params);
+  retrieval_core::JointVector q = model.homeConfiguration();
+  q[0] += 0.1;  // not the joints on /joint_states (none are published here)
+
+  SelectViewpoint srv;
+  srv.request.mode = "coverage";
+  for (int j = 0; j < 6; ++j) {
+    srv.request.current_joints.name.push_back(retrieval_core::UR5eModel::jointNames()[j]);
+    srv.request.current_joints.position.push_back(q[j]);
+  }
+  srv.request.seed = 7;
+  octo.header.stamp = srv.request.map_stamp = ros::Time::now();
+  // Asked before the map is published: the request waits for it.
+  SelectViewpoint waited = srv;
+  std::thread asker([&] { EXPECT_TRUE(call(waited)); });
+  ros::WallDuration(0.5).sleep();
+  map_pub.publish(octo);
+  asker.join();
+  ASSERT_TRUE(waited.response.success) << waited.response.message;
+  const viewpoint_selection::Selection expected = local.selectCoverage(map, q);
+  ASSERT_TRUE(expected.ok) << expected.message;
+  retrieval_core::JointVector got;
+  ASSERT_TRUE(retrieval_core::UR5eModel::jointsFromNamed(waited.response.joint_solution.name,
+                                                        waited.response.joint_solution.position, &got));
+  EXPECT_EQ(got, expected.best.joints);
+  EXPECT_EQ(waited.response.predicted_gain, expected.best.gain);
+  const auto& pc = waited.response.camera_in_cabinet.position;
+  EXPECT_LT((Eigen::Vector3d(pc.x, pc.y, pc.z) - expected.best.camera_in_cabinet.translation()).norm(), 1e-9);
+
+  // The same seed restarts the stream: the same answer again.
+  SelectViewpoint again = srv;
+  ASSERT_TRUE(call(again));
+  ASSERT_TRUE(again.response.success) << again.response.message;
+  EXPECT_EQ(again.response.joint_solution.position, waited.response.joint_solution.position);
+
+  // A map that never comes, and one that was replaced, are named; bad joints are refused.
+  SelectViewpoint future = srv;
+  future.request.map_stamp = octo.header.stamp + ros::Duration(100.0);
+  ASSERT_TRUE(call(future));
+  EXPECT_FALSE(future.response.success);
+  EXPECT_NE(future.response.message.find("no map stamped"), std::string::npos) << future.response.message;
+  SelectViewpoint old = srv;
+  old.request.map_stamp = octo.header.stamp - ros::Duration(1.0);
+  ASSERT_TRUE(call(old));
+  EXPECT_FALSE(old.response.success);
+  EXPECT_NE(old.response.message.find("was replaced"), std::string::npos) << old.response.message;
+  SelectViewpoint bad_joints = srv;
+  bad_joints.request.current_joints.position.pop_back();
+  ASSERT_TRUE(call(bad_joints));
+  EXPECT_FALSE(bad_joints.response.success);
+  EXPECT_NE(bad_joints.response.message.find("current_joints"), std::string::npos) << bad_joints.response.message;
 }
 
 }  // namespace
