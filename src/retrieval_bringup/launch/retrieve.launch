@@ -1,6 +1,6 @@
-<!-- The whole robot side of a retrieval: simulator (driver + robot_state_publisher), map fusion and
-     viewpoint selection (a nodelet in its own manager), and (planner:=true) the /retrieve_object action
-     server. Used by launch_scripts/retrieve.sh.
+<!-- The whole robot side of a retrieval: simulator (the driver, which publishes the arm's tf), map
+     fusion and viewpoint selection (a nodelet in its own manager: the server asks it for every view),
+     and (planner:=true) the /retrieve_object action server. Used by launch_scripts/retrieve.sh.
      roslaunch retrieval_bringup retrieve.launch [scene_file:=...] [size:=small|large seed:=N] [rviz:=true] [planner:=false]
      then: rosrun retrieval_bringup retrieve_client.py TARGET (see the script for options) -->
 <launch>
@@ -25,6 +25,5 @@
   <include file="$(find viewpoint_selection)/launch/viewpoint_selection.launch"/>
   <node if="$(arg planner)" pkg="retrieval_planner" type="retrieval_server" name="retrieval_server" output="screen">
     <rosparam command="load" file="$(find retrieval_planner)/config/retrieval_server.yaml"/>
-    <rosparam command="load" ns="viewpoints" file="$(find viewpoint_selection)/config/viewpoint_selection.yaml"/>
   </node>
 </launch>

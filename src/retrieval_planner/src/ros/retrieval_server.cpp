@@ -1,11 +1,12 @@
 #include "retrieval_server.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "retrieval_core/camera_model.h"
 #include "plan_runner.h"
 #include "retrieval_markers.h"
+#include "ros_viewpoint_source.h"
 
 namespace retrieval_planner {
 
@@ -59,21 +60,8 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
   pnh_.param("start_from_home", start_from_home_, start_from_home_);
 
-  // The viewpoint selector with the viewpoint_selection nodelet's parameters (its config file is
-  // loaded into ~viewpoints by the launch file).
-  auto& sp = selector_params_;
-  sp.sampler.candidates = positive(pnh_, "viewpoints/candidates", sp.sampler.candidates);
-  sp.sampler.max_attempts = positive(pnh_, "viewpoints/max_attempts", sp.sampler.max_attempts);
-  sp.sampler.threads = positive(pnh_, "viewpoints/threads", sp.sampler.threads);
-  pnh_.param("viewpoints/collision_margin", sp.sampler.collision_margin, sp.sampler.collision_margin);
-  sp.ray_cols = positive(pnh_, "viewpoints/ray_cols", sp.ray_cols);
-  sp.ray_rows = positive(pnh_, "viewpoints/ray_rows", sp.ray_rows);
-  int min_cluster = static_cast<int>(sp.min_frontier_cluster);
-  pnh_.param("viewpoints/min_frontier_cluster", min_cluster, min_cluster);
-  if (min_cluster < 1) throw std::invalid_argument("~viewpoints/min_frontier_cluster must be >= 1");
-  sp.min_frontier_cluster = static_cast<size_t>(min_cluster);
-  if (const std::string e = sp.validate(); !e.empty()) throw std::invalid_argument("~viewpoints: " + e);
-  camera_scale_ = positive(pnh_, "viewpoints/camera_resolution_scale", camera_scale_);
+  // Views come from the viewpoint_selection nodelet, with its own parameters (RosViewpointSource).
+  pnh_.param("viewpoint_service", link_params_.viewpoint_service, link_params_.viewpoint_service);
   if (const std::string e = defaults_.validate(); !e.empty()) throw std::invalid_argument(e);
 
   link_ = std::make_unique<SystemLink>(nh_, link_params_);
@@ -81,6 +69,16 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   server_ = std::make_unique<Server>(nh_, "retrieve_object", [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) { execute(goal); }, false);
   server_->registerPreemptCallback([this] { preempt(); });
   server_->start();
+  // Until the system is complete once, say what is missing (a goal waits for it too).
+  system_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+    const std::string missing = link_->missing();
+    if (missing.empty()) {
+      ROS_INFO("retrieval_server: driver, fusion and viewpoint selection are up");
+      system_timer_.stop();
+    } else {
+      ROS_INFO_THROTTLE(5.0, "retrieval_server: waiting for %s", missing.c_str());
+    }
+  });
   ROS_INFO("retrieval_server: /retrieve_object ready (call budget %.0f s, time limit %.0f s, speed scale %.2f)",
            defaults_.call_budget, defaults_.time_limit, link_params_.speed_scale);
 }
@@ -193,7 +191,8 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   PipelineOptions options;
   if (const std::string bad = checkGoal(*goal, &options); !bad.empty()) return finish(result, false, "invalid_goal", bad);
   std::string error;
-  if (!link_->waitForSystem(system_timeout_, &error)) return finish(result, false, "system", error);
+  if (!link_->waitForSystem(std::min(system_timeout_, options.time_limit), &error))
+    return finish(result, false, "system", error);
   if (const std::string bad = checkTarget(goal->target); !bad.empty()) return finish(result, false, "invalid_goal", bad);
 
   // Every run starts from the start configuration: the views chosen (IK seeded at the arm's joints)
@@ -215,9 +214,7 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   if (!link_->waitForMapAfter(generation, link_params_.fusion_timeout))
     return finish(result, false, "system", "octomap_fusion published no map after ~set_target");
   if (!backend.refresh(&error)) return finish(result, false, "system", error);
-  viewpoint_selection::SelectorParams sp = selector_params_;
-  sp.seed = options.seed;
-  viewpoint_selection::ViewpointSelector selector(robot_, retrieval_core::CameraIntrinsics::wristCamera(camera_scale_), sp);
+  RosViewpointSource selector(link_params_.viewpoint_service, options.seed, [&backend] { return backend.mapStamp(); });
 
   retrieval_msgs::RetrieveObjectFeedback feedback;
   const auto progress = [&](const PipelineProgress& p) {
@@ -238,7 +235,10 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
                               std::to_string(r.sas_views) + " SAS, " + std::to_string(r.fas_views) + " FAS), " +
                               std::to_string(r.attempts) + " planner calls, " + std::to_string(r.objects_moved) +
                               " objects to move";
-  if (!r.success) return finish(result, false, pipelineFailureName(r.reason), r.message + " [" + summary + "]");
+  if (!r.success)
+    return finish(result, false, pipelineFailureName(r.reason),
+                  r.message + " [" + summary + "]" +
+                      (selector.unavailable().empty() ? "" : " (viewpoint selection: " + selector.unavailable() + ")"));
   if (!goal->execute) return finish(result, true, "", "planned: " + summary);
 
   result.executed = true;

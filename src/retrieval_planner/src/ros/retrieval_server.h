@@ -1,5 +1,6 @@
 // The actionlib server /retrieve_object: per goal, Algorithm 1 (RetrievalPipeline) on the running
-// system through RosSensingBackend, then (execute) the plan through RosArmBackend; feedback from
+// system through RosSensingBackend, its views chosen by the viewpoint_selection nodelet
+// (RosViewpointSource), then (execute) the plan through RosArmBackend; feedback from
 // the pipeline's and the execution's progress, preemption through a CancelToken, markers of the
 // run on /retrieval/markers. The action callback blocks: run the node with an AsyncSpinner of at
 // least two threads so that the subscriptions keep flowing during a goal.
@@ -18,7 +19,6 @@
 #include "retrieval_planner/pipeline.h"
 #include "ros_sensing_backend.h"
 #include "system_link.h"
-#include "viewpoint_selection/viewpoint_selector.h"
 
 namespace retrieval_planner {
 
@@ -48,13 +48,12 @@ class RetrievalServer {
   std::unique_ptr<SystemLink> link_;
   RosSensingOptions sensing_options_;
   PipelineOptions defaults_;
-  viewpoint_selection::SelectorParams selector_params_;
-  double camera_scale_ = 0.25;
   double system_timeout_ = 30.0;
   double transit_time_ = 5.0;
   bool start_from_home_ = true;
   CancelToken cancel_;
   ros::Publisher marker_pub_;
+  ros::WallTimer system_timer_;
   std::unique_ptr<Server> server_;
 };
 

@@ -3,6 +3,8 @@
 #include <std_srvs/Trigger.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "retrieval_core/ur5e_model.h"
 #include "retrieval_msgs/Capture.h"
@@ -13,6 +15,7 @@
 #include "retrieval_msgs/SetFusionTarget.h"
 #include "retrieval_msgs/cabinet_conversion.h"
 #include "retrieval_planner/plan_execution.h"
+#include "start_hints.h"
 #include "viewpoint_selection/octree_conversion.h"
 
 namespace retrieval_planner {
@@ -33,13 +36,13 @@ std::string refusalReason(const retrieval_msgs::FusionStats& before, const retri
   std::string out;
   for (size_t i = 0; i < sizeof(b) / sizeof(b[0]); ++i)
     if (n[i] > b[i]) out += (out.empty() ? "" : ", ") + std::string(kRefusals[i]);
-  return out.empty() ? "refused (unknown reason)" : out;
+  return out.empty() ? "unknown counter" : out;
 }
 
 template <class Srv>
-bool callService(const std::string& name, Srv& srv, std::string* error) {
+bool callService(const std::string& name, const char* provider, Srv& srv, std::string* error) {
   if (!ros::service::call(name, srv)) {
-    *error = "service " + name + " unavailable";
+    *error = "service " + name + " unavailable: is " + provider + " running?";
     return false;
   }
   if (!srv.response.success) {
@@ -137,33 +140,47 @@ bool SystemLink::pairReady() const {
   return octomap_ && objects_ && octomap_->header.stamp == objects_->header.stamp;
 }
 
+std::string SystemLink::missing() const {
+  std::map<std::string, std::vector<std::string>> by_node;  // provider -> what of it is missing
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!cabinet_) by_node[kDriverHint].push_back(cabinet_sub_.getTopic());
+    if (!labels_) by_node[kDriverHint].push_back(labels_sub_.getTopic());
+    if (!have_joints_) by_node[kDriverHint].push_back(joint_sub_.getTopic() + " with the arm's joints");
+    if (!pairReady()) by_node[kFusionHint].push_back("a map on " + octomap_sub_.getTopic() + " + " + objects_sub_.getTopic());
+    if (!stats_) by_node[kFusionHint].push_back(stats_sub_.getTopic());
+  }
+  if (!arm_->isServerConnected()) by_node[kDriverHint].push_back("action " + params_.arm_action);
+  const std::pair<std::string, const char*> services[] = {
+      {params_.sim_ns + "/capture", kDriverHint},           {params_.sim_ns + "/grasp", kDriverHint},
+      {params_.sim_ns + "/release", kDriverHint},           {params_.fusion_ns + "/set_target", kFusionHint},
+      {params_.fusion_ns + "/object_picked", kFusionHint},  {params_.fusion_ns + "/object_placed", kFusionHint},
+      {params_.fusion_ns + "/reset", kFusionHint},          {params_.viewpoint_service, kViewpointHint}};
+  for (const auto& [name, node] : services)
+    if (!ros::service::exists(name, false)) by_node[node].push_back("service " + name);
+  std::string out;
+  for (const auto& [node, parts] : by_node) {
+    std::string list;
+    for (const std::string& p : parts) list += (list.empty() ? "" : ", ") + p;
+    out += (out.empty() ? "" : "; ") + node + ": " + list;
+  }
+  return out;
+}
+
 bool SystemLink::waitForSystem(double timeout, std::string* error) {
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(timeout);
-  const auto left = [&] { return std::max(0.0, (end - ros::WallTime::now()).toSec()); };
-  if (!waitUntil([&] { return cabinet_ && labels_; }, left())) {
-    *error = "no /cabinet or /label_table from the driver";
-    return false;
-  }
-  if (!waitUntil([&] { return have_joints_; }, left())) {
-    *error = "no /joint_states with the arm's joints";
-    return false;
-  }
-  if (!waitUntil([&] { return pairReady() && stats_; }, left())) {
-    *error = "no map from octomap_fusion (/octomap_binary, /detected_objects, " + params_.fusion_ns + "/stats)";
-    return false;
-  }
-  if (!arm_->waitForServer(ros::Duration(std::max(0.01, left())))) {
-    *error = "trajectory action " + params_.arm_action + " not available";
-    return false;
-  }
-  for (const std::string& s : {params_.sim_ns + "/capture", params_.sim_ns + "/grasp", params_.sim_ns + "/release",
-                               params_.fusion_ns + "/set_target", params_.fusion_ns + "/object_picked",
-                               params_.fusion_ns + "/object_placed", params_.fusion_ns + "/reset"})
-    if (!ros::service::waitForService(s, ros::Duration(std::max(0.01, left())))) {
-      *error = "service " + s + " not available";
+  while (ros::ok()) {
+    const std::string left = missing();
+    if (left.empty()) return true;
+    if (ros::WallTime::now() >= end) {
+      *error = "after " + std::to_string(static_cast<int>(timeout)) + " s still waiting for " + left;
       return false;
     }
-  return true;
+    ROS_INFO_THROTTLE(5.0, "retrieval_server: waiting for %s", left.c_str());
+    ros::WallDuration(0.25).sleep();
+  }
+  *error = "shutting down";
+  return false;
 }
 
 bool SystemLink::joints(JointVector* q) const {
@@ -199,7 +216,7 @@ bool SystemLink::waitForMapAfter(uint64_t after, double timeout) {
   return waitUntil([&] { return octomaps_ > after && pairReady(); }, timeout);
 }
 
-bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error) const {
+bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error, ros::Time* stamp) const {
   retrieval_msgs::Octomap::ConstPtr octo;
   retrieval_msgs::DetectedObjectArray::ConstPtr objs;
   retrieval_msgs::Cabinet::ConstPtr cab;
@@ -213,6 +230,7 @@ bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error) 
     objs = objects_;
     cab = cabinet_;
   }
+  if (stamp != nullptr) *stamp = octo->header.stamp;
   const retrieval_core::Cabinet cabinet = retrieval_msgs::fromCabinetMsg(*cab);
   const std::string cabinet_frame = cab->header.frame_id.empty() ? "cabinet" : cab->header.frame_id;
   Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
@@ -286,7 +304,7 @@ bool SystemLink::captureAndFuse(std::string* error) {
     }
     retrieval_msgs::Capture cap;
     if (!ros::service::call(service, cap)) {
-      *error = "service " + service + " unavailable";
+      *error = "service " + service + " unavailable: is " + kDriverHint + " running?";
       return false;
     }
     if (!cap.response.success) {
@@ -304,12 +322,16 @@ bool SystemLink::captureAndFuse(std::string* error) {
         params_.fusion_timeout);
     std::string why;
     if (!answered) {
-      why = "no verdict from octomap_fusion within " + std::to_string(params_.fusion_timeout) + " s";
+      std::lock_guard<std::mutex> lock(mutex_);
+      why = "no verdict from octomap_fusion within " + std::to_string(static_cast<int>(params_.fusion_timeout)) + " s";
+      if (stats_ && !stats_->waiting_for.empty())
+        why += ": it holds the cloud, waiting for " + stats_->waiting_for +
+               " (is the arm's tf published? the driver does with ~publish_tf, or robot_state_publisher)";
     } else if (verdict->clouds_inserted > before->clouds_inserted) {
       if (waitUntil([&] { return octomaps_ > generation && pairReady(); }, params_.fusion_timeout)) return true;
       why = "fusion inserted the cloud but published no new map";
     } else {
-      why = refusalReason(*before, *verdict);
+      why = "refused (" + refusalReason(*before, *verdict) + "): " + verdict->last_refusal;
     }
     *error = "octomap_fusion did not insert capture " + std::to_string(attempt) + ": " + why;
     ROS_WARN("retrieval_server: %s%s", error->c_str(), attempt < params_.capture_attempts ? "; retrying" : "");
@@ -380,12 +402,12 @@ bool SystemLink::runPath(const JointPath& path, const CancelToken* cancel, traje
 bool SystemLink::simGrasp(int label, std::string* error) {
   retrieval_msgs::Grasp srv;
   srv.request.label = static_cast<uint32_t>(label);
-  return callService(params_.sim_ns + "/grasp", srv, error);
+  return callService(params_.sim_ns + "/grasp", kDriverHint, srv, error);
 }
 
 bool SystemLink::simRelease(geometry_msgs::Pose2D* placed, std::string* error) {
   retrieval_msgs::Release srv;
-  if (!callService(params_.sim_ns + "/release", srv, error)) return false;
+  if (!callService(params_.sim_ns + "/release", kDriverHint, srv, error)) return false;
   *placed = srv.response.placed_pose;
   return true;
 }
@@ -393,25 +415,25 @@ bool SystemLink::simRelease(geometry_msgs::Pose2D* placed, std::string* error) {
 bool SystemLink::fusionPicked(int label, std::string* error) {
   retrieval_msgs::ObjectPicked srv;
   srv.request.label = static_cast<uint32_t>(label);
-  return callService(params_.fusion_ns + "/object_picked", srv, error);
+  return callService(params_.fusion_ns + "/object_picked", kFusionHint, srv, error);
 }
 
 bool SystemLink::fusionPlaced(int label, const geometry_msgs::Pose2D& pose, std::string* error) {
   retrieval_msgs::ObjectPlaced srv;
   srv.request.label = static_cast<uint32_t>(label);
   srv.request.pose = pose;
-  return callService(params_.fusion_ns + "/object_placed", srv, error);
+  return callService(params_.fusion_ns + "/object_placed", kFusionHint, srv, error);
 }
 
 bool SystemLink::fusionSetTarget(const std::string& target, std::string* error) {
   retrieval_msgs::SetFusionTarget srv;
   srv.request.name_or_class = target;
-  return callService(params_.fusion_ns + "/set_target", srv, error);
+  return callService(params_.fusion_ns + "/set_target", kFusionHint, srv, error);
 }
 
 bool SystemLink::fusionReset(std::string* error) {
   std_srvs::Trigger srv;
-  return callService(params_.fusion_ns + "/reset", srv, error);
+  return callService(params_.fusion_ns + "/reset", kFusionHint, srv, error);
 }
 
 }  // namespace retrieval_planner

@@ -35,6 +35,7 @@ struct SystemLinkParams {
   std::string sim_ns = "/sim";                  // driver services: <sim_ns>/capture, grasp, release
   std::string fusion_ns = "/octomap_fusion";    // fusion services and ~stats
   std::string arm_action = "/arm/follow_joint_trajectory";
+  std::string viewpoint_service = "/viewpoint_selection/select_viewpoint";  // the viewpoint nodelet
   double resolution = 0.01;                     // m, grid the /octomap_binary tree is sampled into
   double fusion_timeout = 10.0;                 // s to wait for fusion's verdict on a capture
   int capture_attempts = 3;                     // captures tried until fusion inserts one
@@ -46,8 +47,12 @@ class SystemLink {
  public:
   SystemLink(ros::NodeHandle nh, const SystemLinkParams& params);
 
-  // Waits (wall clock) for the latched topics, a joint state, the action server and the services.
+  // Waits (wall clock) for the latched topics, a joint state, a map, the action server and the
+  // services, logging (throttled) what is still missing; on timeout `error` names each missing
+  // part, its node and how to start it.
   bool waitForSystem(double timeout, std::string* error);
+  // What waitForSystem still waits for, by node ("" when the system is complete).
+  std::string missing() const;
 
   bool joints(JointVector* q) const;
   bool cabinet(retrieval_core::Cabinet* cabinet, std::string* frame) const;
@@ -55,8 +60,8 @@ class SystemLink {
   retrieval_msgs::DetectedObjectArray::ConstPtr objects() const;
 
   // The latest map fusion published (tree and objects of one update) as a WorldModel with its
-  // objects; false with a reason when there is none or it cannot be read.
-  bool latestMap(retrieval_core::WorldModel* map, std::string* error) const;
+  // objects, and (optional) its stamp; false with a reason when there is none or it cannot be read.
+  bool latestMap(retrieval_core::WorldModel* map, std::string* error, ros::Time* stamp = nullptr) const;
   // Blocks until fusion has published a map pair newer than the one current at `after` (a value
   // of mapGeneration()), or timeout.
   uint64_t mapGeneration() const;
