@@ -214,7 +214,7 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   if (!link_->waitForMapAfter(generation, link_params_.fusion_timeout))
     return finish(result, false, "system", "octomap_fusion published no map after ~set_target");
   if (!backend.refresh(&error)) return finish(result, false, "system", error);
-  RosViewpointSource selector(link_params_.viewpoint_service, options.seed, [&backend] { return backend.mapStamp(); });
+  RosViewpointSource selector(link_params_.viewpoint_service, options.seed, [this] { return link_->lastMapStamp(); });
 
   retrieval_msgs::RetrieveObjectFeedback feedback;
   const auto progress = [&](const PipelineProgress& p) {

@@ -10,7 +10,7 @@ RosSensingBackend::RosSensingBackend(SystemLink& link, const retrieval_core::UR5
                                      const RosSensingOptions& options, const CancelToken* cancel)
     : link_(link), robot_(robot), options_(options), cancel_(cancel) {}
 
-bool RosSensingBackend::refresh(std::string* error) { return link_.latestMap(&map_, error, &map_stamp_); }
+bool RosSensingBackend::refresh(std::string* error) { return link_.latestMap(&map_, error); }
 
 retrieval_core::JointVector RosSensingBackend::currentJoints() const {
   JointVector q;

@@ -32,8 +32,6 @@ class RosSensingBackend : public viewpoint_selection::SensingBackend {
 
   // Reads fusion's latest map; false with a reason when there is none.
   bool refresh(std::string* error);
-  // The stamp of the /octomap_binary map() was read from (the viewpoint nodelet selects on it).
-  ros::Time mapStamp() const { return map_stamp_; }
 
   // Moves the arm to `goal` along a route planned on map() (via the start configuration when the
   // direct route fails); false with why.
@@ -55,7 +53,6 @@ class RosSensingBackend : public viewpoint_selection::SensingBackend {
   RosSensingOptions options_;
   const CancelToken* cancel_;
   retrieval_core::WorldModel map_;
-  ros::Time map_stamp_;
   int refused_ = 0;
 };
 

@@ -216,7 +216,12 @@ bool SystemLink::waitForMapAfter(uint64_t after, double timeout) {
   return waitUntil([&] { return octomaps_ > after && pairReady(); }, timeout);
 }
 
-bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error, ros::Time* stamp) const {
+ros::Time SystemLink::lastMapStamp() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return last_map_stamp_;
+}
+
+bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error) const {
   retrieval_msgs::Octomap::ConstPtr octo;
   retrieval_msgs::DetectedObjectArray::ConstPtr objs;
   retrieval_msgs::Cabinet::ConstPtr cab;
@@ -229,8 +234,8 @@ bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error, 
     octo = octomap_;
     objs = objects_;
     cab = cabinet_;
+    last_map_stamp_ = octo->header.stamp;
   }
-  if (stamp != nullptr) *stamp = octo->header.stamp;
   const retrieval_core::Cabinet cabinet = retrieval_msgs::fromCabinetMsg(*cab);
   const std::string cabinet_frame = cab->header.frame_id.empty() ? "cabinet" : cab->header.frame_id;
   Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();

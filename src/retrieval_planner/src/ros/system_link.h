@@ -60,8 +60,11 @@ class SystemLink {
   retrieval_msgs::DetectedObjectArray::ConstPtr objects() const;
 
   // The latest map fusion published (tree and objects of one update) as a WorldModel with its
-  // objects, and (optional) its stamp; false with a reason when there is none or it cannot be read.
-  bool latestMap(retrieval_core::WorldModel* map, std::string* error, ros::Time* stamp = nullptr) const;
+  // objects; false with a reason when there is none or it cannot be read.
+  bool latestMap(retrieval_core::WorldModel* map, std::string* error) const;
+  // The /octomap_binary stamp of the map latestMap last returned: the map the server decides on
+  // (the viewpoint nodelet is asked to select on it).
+  ros::Time lastMapStamp() const;
   // Blocks until fusion has published a map pair newer than the one current at `after` (a value
   // of mapGeneration()), or timeout.
   uint64_t mapGeneration() const;
@@ -117,6 +120,7 @@ class SystemLink {
   retrieval_msgs::FusionStats::ConstPtr stats_;
   retrieval_msgs::Cabinet::ConstPtr cabinet_;
   retrieval_msgs::LabelTable::ConstPtr labels_;
+  mutable ros::Time last_map_stamp_;  // of the map latestMap last returned
 };
 
 }  // namespace retrieval_planner
