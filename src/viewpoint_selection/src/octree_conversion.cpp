@@ -1,5 +1,7 @@
 #include "viewpoint_selection/octree_conversion.h"
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace viewpoint_selection {
@@ -7,9 +9,45 @@ namespace viewpoint_selection {
 using retrieval_core::CellState;
 using retrieval_core::WorldModel;
 
+namespace {
+
+// The tree in the cabinet frame at the grid's resolution (as fusion publishes it): each leaf covers
+// a cube of octree cells, and grid cell (i, j, k) is octree cell shift + (i, j, k) (see
+// CabinetGrid::octreeCellCentre), so the leaves are written into the grid directly, cube by cube.
+// The same states as searching the tree at every cell's octree centre (search finds the leaf that
+// holds it), in time proportional to the leaves and observed cells instead of every cell times the
+// tree's depth.
+void copyLeaves(const octomap::OcTree& tree, WorldModel* map) {
+  const retrieval_core::CabinetGrid& g = map->grid();
+  const Eigen::Vector3i shift = (g.origin / g.resolution).array().round().cast<int>();
+  const Eigen::Vector3i n(g.nx, g.ny, g.nz);
+  const int centre_key = 1 << (tree.getTreeDepth() - 1);  // the key of coordinate 0 (octomap's tree_max_val)
+  for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+    const octomap::OcTreeKey low = it.getIndexKey();
+    const int side = 1 << (tree.getTreeDepth() - it.getDepth());
+    Eigen::Vector3i from, to;  // grid cells [from, to) the leaf covers
+    for (int a = 0; a < 3; ++a) {
+      from[a] = std::max(0, static_cast<int>(low[a]) - centre_key - shift[a]);
+      to[a] = std::min(n[a], static_cast<int>(low[a]) - centre_key - shift[a] + side);
+    }
+    if ((from.array() >= to.array()).any()) continue;
+    const CellState state = tree.isNodeOccupied(*it) ? CellState::kOccupied : CellState::kFree;
+    for (int k = from.z(); k < to.z(); ++k)
+      for (int j = from.y(); j < to.y(); ++j)
+        for (int i = from.x(); i < to.x(); ++i) map->setState(g.linear(i, j, k), state);
+  }
+}
+
+}  // namespace
+
 WorldModel worldModelFromOcTree(const octomap::OcTree& tree, const retrieval_core::Cabinet& cabinet,
                                 const Eigen::Isometry3d& tree_in_cabinet, double resolution) {
   WorldModel map(cabinet, resolution);
+  if (tree_in_cabinet.isApprox(Eigen::Isometry3d::Identity(), 1e-12) &&
+      std::abs(tree.getResolution() - resolution) < 1e-9 * resolution) {
+    copyLeaves(tree, &map);
+    return map;
+  }
   const Eigen::Isometry3d cabinet_to_tree = tree_in_cabinet.inverse();
   for (uint32_t c = 0; c < map.grid().size(); ++c) {
     const Eigen::Vector3d p = cabinet_to_tree * map.grid().octreeCellCentre(c);

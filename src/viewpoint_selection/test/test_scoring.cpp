@@ -255,6 +255,39 @@ TEST(OctreeConversion, RoundTripHoldsForAnyCabinetWidth) {
   EXPECT_EQ(none.cellsInState(CellState::kUnobserved).size(), none.grid().size());
 }
 
+// The leaf-by-leaf conversion equals searching the tree at every cell's octree centre, also for a
+// pruned tree (large free leaves, as a fused map has) and grids off the octree's lattice.
+TEST(OctreeConversion, LeafCopyEqualsSearchingEveryCell) {
+  retrieval_core::Random rng(11);
+  for (const double width : {0.50, 0.51, 0.515}) {
+    Cabinet cabinet = testCabinet();
+    cabinet.width = width;
+    WorldModel map(cabinet, 0.02);
+    for (uint32_t c = 0; c < map.grid().size(); ++c) {
+      const Eigen::Vector3d p = map.grid().centre(c);
+      // Free blocks in front, a few occupied cells, unobserved at the back: prunes into big leaves.
+      if (p.x() < 0.3) map.setState(c, rng.uniform() < 0.02 ? CellState::kOccupied : CellState::kFree);
+    }
+    const auto tree = ocTreeFromWorldModel(map);
+    tree->prune();
+    size_t big_leaves = 0;
+    for (auto it = tree->begin_leafs(), end = tree->end_leafs(); it != end; ++it) big_leaves += it.getDepth() < 16;
+    EXPECT_GT(big_leaves, 0u) << "the tree was not pruned: no leaf larger than a cell";
+    WorldModel searched(cabinet, 0.02);
+    for (uint32_t c = 0; c < searched.grid().size(); ++c) {
+      const Eigen::Vector3d p = searched.grid().octreeCellCentre(c);
+      if (const octomap::OcTreeNode* node = tree->search(p.x(), p.y(), p.z()))
+        searched.setState(c, tree->isNodeOccupied(node) ? CellState::kOccupied : CellState::kFree);
+    }
+    const WorldModel copied = worldModelFromOcTree(*tree, cabinet, Eigen::Isometry3d::Identity(), 0.02);
+    size_t differ = 0;
+    for (uint32_t c = 0; c < map.grid().size(); ++c) differ += copied.state(c) != searched.state(c);
+    EXPECT_EQ(differ, 0u) << "width " << width;
+    EXPECT_EQ(copied.cellsInState(CellState::kOccupied), map.cellsInState(CellState::kOccupied));
+    EXPECT_GT(copied.cellsInState(CellState::kFree).size(), 0u);
+  }
+}
+
 TEST(OctreeConversion, GarbageBytesNeverCrashAndAWrongHeaderIsRefused) {
   retrieval_core::Random rng(5);
   for (size_t n : {1u, 7u, 100u, 5000u}) {
