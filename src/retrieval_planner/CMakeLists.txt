@@ -67,6 +67,17 @@ target_include_directories(retrieval_server PRIVATE ${ROS_SHELL_INCLUDE_DIRS})
 target_link_libraries(retrieval_server retrieval_planner_core ${catkin_LIBRARIES} ${ROS_SHELL_LIBRARIES})
 add_dependencies(retrieval_server ${retrieval_msgs_EXPORTED_TARGETS})
 install(TARGETS retrieval_server RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+# The per-view cost of asking the viewpoint nodelet (the server's adapter) against the in-process
+# selector; plays fusion with the simulator and fusion cores (bench only, DESIGN.md §3).
+if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
+  add_executable(viewpoint_service_bench tools/viewpoint_service_bench.cpp src/ros/ros_viewpoint_source.cpp)
+  target_include_directories(viewpoint_service_bench PRIVATE ${ROS_SHELL_INCLUDE_DIRS} ${ur5e_bullet_sim_INCLUDE_DIRS}
+                             ${octomap_fusion_INCLUDE_DIRS})
+  target_link_libraries(viewpoint_service_bench ${catkin_LIBRARIES} ${ROS_SHELL_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES}
+                        ${octomap_fusion_LIBRARIES})
+  add_dependencies(viewpoint_service_bench ${retrieval_msgs_EXPORTED_TARGETS})
+  install(TARGETS viewpoint_service_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+endif()
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -67,6 +67,7 @@ Selection RosViewpointSource::call(retrieval_msgs::SelectViewpoint& srv, const r
     return s;
   }
   seed_ = 0;
+  last_selection_time_ = srv.response.selection_time;
   s.message = srv.response.message;
   if (!srv.response.success) return s;
   if (!retrieval_core::UR5eModel::jointsFromNamed(srv.response.joint_solution.name, srv.response.joint_solution.position,

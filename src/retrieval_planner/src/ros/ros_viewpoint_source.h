@@ -18,8 +18,8 @@ namespace retrieval_planner {
 
 class RosViewpointSource : public viewpoint_selection::ViewpointSource {
  public:
-  // `map_stamp` gives the stamp of the map the pipeline holds; `seed` (> 0) restarts the nodelet's
-  // stream with the first request.
+  // `map_stamp` gives the stamp of the map the pipeline holds (SystemLink::lastMapStamp); `seed`
+  // (> 0) restarts the nodelet's stream with the first request.
   RosViewpointSource(const std::string& service, uint64_t seed, std::function<ros::Time()> map_stamp);
 
   viewpoint_selection::Selection selectCoverage(const retrieval_core::WorldModel& map,
@@ -31,6 +31,8 @@ class RosViewpointSource : public viewpoint_selection::ViewpointSource {
   // Why the nodelet last could not be asked (it is not running, or stopped answering), with how to
   // start it; "" when every request got an answer.
   const std::string& unavailable() const { return unavailable_; }
+  // s the nodelet spent on the last selection itself (the rest of a call is transport and waiting).
+  double lastSelectionTime() const { return last_selection_time_; }
 
  private:
   viewpoint_selection::Selection call(retrieval_msgs::SelectViewpoint& srv, const retrieval_core::JointVector& current);
@@ -40,6 +42,7 @@ class RosViewpointSource : public viewpoint_selection::ViewpointSource {
   std::function<ros::Time()> map_stamp_;
   ros::ServiceClient client_;
   std::string unavailable_;
+  double last_selection_time_ = 0.0;
 };
 
 }  // namespace retrieval_planner

@@ -256,14 +256,12 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
   if (!req.map_stamp.isZero() && !waitForMap(lock, req.map_stamp, &res.message)) return true;
   if (!refreshMap(&res.message)) return true;
   if (req.seed > 0) selector_->reseed(req.seed);
-  Selection s;
-  if (req.mode == "coverage") {
-    s = selector_->selectCoverage(*map_, seed);
-  } else {
-    VoxelSet region;
-    if (!buildRegion(req, &region, &res.message)) return true;
-    s = selector_->selectRegion(*map_, region, seed);
-  }
+  VoxelSet region;
+  if (req.mode == "region" && !buildRegion(req, &region, &res.message)) return true;
+  const ros::WallTime start = ros::WallTime::now();
+  const Selection s =
+      req.mode == "coverage" ? selector_->selectCoverage(*map_, seed) : selector_->selectRegion(*map_, region, seed);
+  res.selection_time = (ros::WallTime::now() - start).toSec();
   publishMarkers(s, req.mode);
   res.candidates = static_cast<uint32_t>(s.candidates.size());
   res.message = s.message + (have_joints_ || given_joints ? "" : " (no /joint_states yet: IK seeded at the home configuration)");
