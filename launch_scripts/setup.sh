@@ -40,7 +40,7 @@ packages=(
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools libtf2-ros-dev libtf2-eigen-dev libtf2-sensor-msgs-dev
   librobot-state-publisher-dev ros-robot-state-publisher liburdf-dev libkdl-parser-dev
   libsensor-msgs-dev libgeometry-msgs-dev libtrajectory-msgs-dev libvisualization-msgs-dev
-  libstd-srvs-dev rosbash python3-rosnode python3-rostopic python3-rosservice
+  libstd-srvs-dev python3-std-srvs rosbash python3-rosnode python3-rostopic python3-rosservice
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-trajectory-msgs python3-actionlib-msgs
   python3-visualization-msgs
   liboctomap-dev libpcl-dev libpcl-conversions-dev libompl-dev libfcl-dev libbullet-dev

@@ -19,8 +19,10 @@
 //   --scenes N   generated scenes, alternately small and large, seeds 1..N (default 4)
 //   --views K    views per scene (default 6: the first K/2 coverage, the rest region)
 // RESULT: per-view medians in ms: service (the adapter's whole call), inprocess (selectCoverage /
-// selectRegion), their ratio; the overhead (median, mean, worst, region views only); how many views
-// agreed; the server-side map conversion (not overhead: the server reads every map anyway).
+// selectRegion), their ratio; the overhead (median, mean, worst, region views only); the bare ROS
+// round trip of a request the nodelet refuses at once (roundtrip, the floor of any service call on
+// this machine now); how many views agreed; the server-side map conversion (not overhead: the server
+// reads every map anyway).
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -107,7 +109,8 @@ int main(int argc, char** argv) {
     ros::WallDuration(0.05).sleep();
 
   const retrieval_core::UR5eModel robot;
-  std::vector<double> service_ms, inprocess_ms, overhead_ms, conversion_ms, region_overhead_ms;
+  ros::ServiceClient probe_client = nh.serviceClient<retrieval_msgs::SelectViewpoint>(service, true);
+  std::vector<double> service_ms, inprocess_ms, overhead_ms, conversion_ms, region_overhead_ms, roundtrip_ms;
   int agree = 0, total = 0;
   std::printf("%-5s %-4s %-8s %8s %11s %13s %11s %5s\n", "scene", "view", "mode", "region", "service ms",
               "in-process ms", "overhead ms", "same");  // overhead: the call less the nodelet's own selection
@@ -154,6 +157,11 @@ int main(int argc, char** argv) {
       t = Clock::now();
       const Selection in_process = coverage ? local.selectCoverage(map, q) : local.selectRegion(map, region, q);
       const double t_local = ms(t);
+      // The bare ROS round trip on the same connection kind: a request the nodelet refuses at once.
+      retrieval_msgs::SelectViewpoint probe;
+      t = Clock::now();
+      if (!probe_client.call(probe)) return usage("the probe request got no answer");
+      roundtrip_ms.push_back(ms(t));
       const bool agreed = same(over_ros, in_process);
       ++total;
       agree += agreed ? 1 : 0;
@@ -175,9 +183,9 @@ int main(int argc, char** argv) {
   std::printf("\n%d views on %d scenes; server-side map conversion (not counted: the server reads the map anyway) "
               "median %.1f ms\n", total, scenes, median(conversion_ms));
   std::printf("RESULT views=%d agree=%d service_ms=%.2f inprocess_ms=%.2f overhead_ms=%.2f overhead_mean_ms=%.2f "
-              "overhead_max_ms=%.2f region_overhead_ms=%.2f ratio=%.3f conversion_ms=%.2f\n",
+              "overhead_max_ms=%.2f region_overhead_ms=%.2f roundtrip_ms=%.2f ratio=%.3f conversion_ms=%.2f\n",
               total, agree, s, l, median(overhead_ms), mean(overhead_ms),
-              *std::max_element(overhead_ms.begin(), overhead_ms.end()), median(region_overhead_ms), l > 0 ? s / l : 0.0,
-              median(conversion_ms));
+              *std::max_element(overhead_ms.begin(), overhead_ms.end()), median(region_overhead_ms), median(roundtrip_ms),
+              l > 0 ? s / l : 0.0, median(conversion_ms));
   return agree == total ? 0 : 1;
 }
