@@ -148,9 +148,9 @@ void OctomapFusionServer::waitTimer(const ros::WallTimerEvent&) {
     tf_buffer_.canTransform(cabinet_frame_, oldest->second, oldest->first, &tf_error);
     char stamp[32];
     std::snprintf(stamp, sizeof(stamp), "%.6f", oldest->first.toSec());
-    waiting = "tf " + oldest->second + " -> " + cabinet_frame_ + " at the cloud's stamp " + stamp + " (held " +
-              std::to_string(static_cast<int>((now - since).toSec())) + " s" + (tf_error.empty() ? "" : ": " + tf_error) +
-              ")";
+    const std::string held = std::to_string(static_cast<int>((now - since).toSec())) + " s";
+    waiting = "tf " + oldest->second + " -> " + cabinet_frame_ + " at the cloud's stamp " + stamp + " (held " + held +
+              (tf_error.empty() ? "" : ": " + tf_error) + ")";
     ROS_WARN_THROTTLE(warn_period_, "octomap_fusion: waiting for %s", waiting.c_str());
   }
   if (waiting != stats_.waiting_for) {

@@ -105,7 +105,8 @@ int main(int argc, char** argv) {
   ros::Publisher cabinet_pub = nh.advertise<retrieval_msgs::Cabinet>("/cabinet", 1, true);
   ros::Publisher map_pub = nh.advertise<retrieval_msgs::Octomap>("/octomap_binary", 1, true);
   const ros::WallTime connect_end = ros::WallTime::now() + ros::WallDuration(10.0);
-  while ((cabinet_pub.getNumSubscribers() == 0 || map_pub.getNumSubscribers() == 0) && ros::WallTime::now() < connect_end)
+  while ((cabinet_pub.getNumSubscribers() == 0 || map_pub.getNumSubscribers() == 0) &&
+         ros::WallTime::now() < connect_end)
     ros::WallDuration(0.05).sleep();
 
   const retrieval_core::UR5eModel robot;
@@ -140,8 +141,8 @@ int main(int argc, char** argv) {
       const auto tree =
           viewpoint_selection::readBinaryTree(std::string(msg->data.begin(), msg->data.end()), msg->resolution, &error);
       if (!tree) return usage(error.c_str());
-      const WorldModel map = viewpoint_selection::worldModelFromOcTree(*tree, scene.cabinet, Eigen::Isometry3d::Identity(),
-                                                                       backend.map().grid().resolution);
+      const WorldModel map = viewpoint_selection::worldModelFromOcTree(
+          *tree, scene.cabinet, Eigen::Isometry3d::Identity(), backend.map().grid().resolution);
       conversion_ms.push_back(ms(c0));
 
       const bool coverage = k < (views + 1) / 2;
@@ -180,12 +181,15 @@ int main(int argc, char** argv) {
   }
   if (total == 0) return usage("no view was selected");
   const double s = median(service_ms), l = median(inprocess_ms);
-  std::printf("\n%d views on %d scenes; server-side map conversion (not counted: the server reads the map anyway) "
-              "median %.1f ms\n", total, scenes, median(conversion_ms));
-  std::printf("RESULT views=%d agree=%d service_ms=%.2f inprocess_ms=%.2f overhead_ms=%.2f overhead_mean_ms=%.2f "
-              "overhead_max_ms=%.2f region_overhead_ms=%.2f roundtrip_ms=%.2f ratio=%.3f conversion_ms=%.2f\n",
-              total, agree, s, l, median(overhead_ms), mean(overhead_ms),
-              *std::max_element(overhead_ms.begin(), overhead_ms.end()), median(region_overhead_ms), median(roundtrip_ms),
-              l > 0 ? s / l : 0.0, median(conversion_ms));
+  std::printf(
+      "\n%d views on %d scenes; server-side map conversion (not counted: the server reads the map anyway) "
+      "median %.1f ms\n",
+      total, scenes, median(conversion_ms));
+  std::printf(
+      "RESULT views=%d agree=%d service_ms=%.2f inprocess_ms=%.2f overhead_ms=%.2f overhead_mean_ms=%.2f "
+      "overhead_max_ms=%.2f region_overhead_ms=%.2f roundtrip_ms=%.2f ratio=%.3f conversion_ms=%.2f\n",
+      total, agree, s, l, median(overhead_ms), mean(overhead_ms),
+      *std::max_element(overhead_ms.begin(), overhead_ms.end()), median(region_overhead_ms), median(roundtrip_ms),
+      l > 0 ? s / l : 0.0, median(conversion_ms));
   return agree == total ? 0 : 1;
 }

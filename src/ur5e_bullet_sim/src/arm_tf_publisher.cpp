@@ -61,8 +61,8 @@ void ArmTfPublisher::onTf(const ros::MessageEvent<tf2_msgs::TFMessage const>& ev
   const std::string& publisher = event.getPublisherName();
   if (publisher == ros::this_node::getName()) return;
   for (const auto& t : event.getMessage()->transforms) {
-    const std::string& child = !t.child_frame_id.empty() && t.child_frame_id[0] == '/' ? t.child_frame_id.substr(1)
-                                                                                       : t.child_frame_id;
+    const std::string& child =
+        !t.child_frame_id.empty() && t.child_frame_id[0] == '/' ? t.child_frame_id.substr(1) : t.child_frame_id;
     if (!tree_->movingChild(child)) continue;
     std::lock_guard<std::mutex> lock(mutex_);
     last_foreign_ = ros::WallTime::now();
@@ -81,7 +81,8 @@ bool ArmTfPublisher::active() {
   bool now_active = mode_ == Mode::kOn;
   if (mode_ == Mode::kAuto) {
     const ros::WallTime now = ros::WallTime::now();
-    now_active = (now - started_).toSec() >= kYieldTime && (foreign_.empty() || (now - last_foreign_).toSec() >= kYieldTime);
+    now_active =
+        (now - started_).toSec() >= kYieldTime && (foreign_.empty() || (now - last_foreign_).toSec() >= kYieldTime);
     if (now_active && !publishing_)
       ROS_INFO("sim: publishing the arm's tf (no other node publishes it; ~publish_tf auto)");
     else if (!now_active && publishing_)

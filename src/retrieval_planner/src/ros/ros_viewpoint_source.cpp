@@ -31,13 +31,15 @@ geometry_msgs::Point toPoint(const Eigen::Vector3d& v) {
 RosViewpointSource::RosViewpointSource(const std::string& service, uint64_t seed, std::function<ros::Time()> map_stamp)
     : service_(service), seed_(seed), map_stamp_(std::move(map_stamp)) {}
 
-Selection RosViewpointSource::selectCoverage(const retrieval_core::WorldModel&, const retrieval_core::JointVector& current) {
+Selection RosViewpointSource::selectCoverage(const retrieval_core::WorldModel&,
+                                             const retrieval_core::JointVector& current) {
   retrieval_msgs::SelectViewpoint srv;
   srv.request.mode = "coverage";
   return call(srv, current);
 }
 
-Selection RosViewpointSource::selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
+Selection RosViewpointSource::selectRegion(const retrieval_core::WorldModel& map,
+                                           const retrieval_core::VoxelSet& region,
                                            const retrieval_core::JointVector& current) {
   if (region.empty()) {
     Selection none;
@@ -70,8 +72,8 @@ Selection RosViewpointSource::call(retrieval_msgs::SelectViewpoint& srv, const r
   last_selection_time_ = srv.response.selection_time;
   s.message = srv.response.message;
   if (!srv.response.success) return s;
-  if (!retrieval_core::UR5eModel::jointsFromNamed(srv.response.joint_solution.name, srv.response.joint_solution.position,
-                                                  &s.best.joints)) {
+  if (!retrieval_core::UR5eModel::jointsFromNamed(srv.response.joint_solution.name,
+                                                  srv.response.joint_solution.position, &s.best.joints)) {
     s.message = service_ + " answered without a joint solution for the UR5e's joints";
     return s;
   }

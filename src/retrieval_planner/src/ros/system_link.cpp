@@ -147,7 +147,8 @@ std::string SystemLink::missing() const {
     if (!cabinet_) by_node[kDriverHint].push_back(cabinet_sub_.getTopic());
     if (!labels_) by_node[kDriverHint].push_back(labels_sub_.getTopic());
     if (!have_joints_) by_node[kDriverHint].push_back(joint_sub_.getTopic() + " with the arm's joints");
-    if (!pairReady()) by_node[kFusionHint].push_back("a map on " + octomap_sub_.getTopic() + " + " + objects_sub_.getTopic());
+    if (!pairReady())
+      by_node[kFusionHint].push_back("a map on " + octomap_sub_.getTopic() + " + " + objects_sub_.getTopic());
     if (!stats_) by_node[kFusionHint].push_back(stats_sub_.getTopic());
   }
   if (!arm_->isServerConnected()) by_node[kDriverHint].push_back("action " + params_.arm_action);

@@ -17,17 +17,18 @@ namespace viewpoint_selection {
 
 struct Selection {
   bool ok = false;
-  Viewpoint best;                       // valid when ok
-  std::vector<Viewpoint> candidates;    // every feasible candidate with its gain, sampling order
-  std::vector<CellCluster> frontiers;   // coverage mode: the frontier clusters used as foci
-  std::string message;                  // why not ok, or a one-line summary
+  Viewpoint best;                      // valid when ok
+  std::vector<Viewpoint> candidates;   // every feasible candidate with its gain, sampling order
+  std::vector<CellCluster> frontiers;  // coverage mode: the frontier clusters used as foci
+  std::string message;                 // why not ok, or a one-line summary
 };
 
 class ViewpointSource {
  public:
   virtual ~ViewpointSource() = default;
   // Coverage mode: the view reaching most unobserved cells of the whole cabinet.
-  virtual Selection selectCoverage(const retrieval_core::WorldModel& map, const retrieval_core::JointVector& current) = 0;
+  virtual Selection selectCoverage(const retrieval_core::WorldModel& map,
+                                   const retrieval_core::JointVector& current) = 0;
   // Region mode: the view reaching most unobserved cells of `region` (cells of map's grid).
   virtual Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
                                  const retrieval_core::JointVector& current) = 0;

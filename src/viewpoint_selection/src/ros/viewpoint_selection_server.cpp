@@ -70,7 +70,8 @@ void ViewpointSelectionServer::waitTimer(const ros::WallTimerEvent&) {
   std::string missing;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!have_cabinet_) missing += cabinet_sub_.getTopic() + " (the driver: rosrun ur5e_bullet_sim ur5e_bullet_sim_node)";
+    if (!have_cabinet_)
+      missing += cabinet_sub_.getTopic() + " (the driver: rosrun ur5e_bullet_sim ur5e_bullet_sim_node)";
     if (!octomap_)
       missing += (missing.empty() ? "" : ", ") + octomap_sub_.getTopic() +
                  " (map fusion: rosrun octomap_fusion octomap_fusion_node)";
@@ -183,17 +184,20 @@ std::unique_ptr<retrieval_core::WorldModel> ViewpointSelectionServer::convertMap
   if (frame == world_frame_ || frame == "base_link") {
     tree_in_cabinet = cabinet.pose().inverse();
   } else if (!frame.empty() && frame != cabinet_frame) {
-    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame + "' nor '" + world_frame_ + "'";
+    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame + "' nor '" + world_frame_ +
+             "'";
     return nullptr;
   }
   if (!msg.binary || (msg.id != "OcTree" && !msg.id.empty())) {
-    *error = "octomap must be a binary OcTree (got id '" + msg.id + "', binary " + (msg.binary ? "true" : "false") + ")";
+    *error = "octomap must be a binary OcTree (got id '" + msg.id + "', binary " + (msg.binary ? "true" : "false") +
+             ")";
     return nullptr;
   }
   const std::string bytes(msg.data.begin(), msg.data.end());
   const auto tree = readBinaryTree(bytes, msg.resolution, error);
   if (!tree) return nullptr;
-  return std::make_unique<retrieval_core::WorldModel>(worldModelFromOcTree(*tree, cabinet, tree_in_cabinet, resolution_));
+  return std::make_unique<retrieval_core::WorldModel>(
+      worldModelFromOcTree(*tree, cabinet, tree_in_cabinet, resolution_));
 }
 
 bool ViewpointSelectionServer::buildRegion(const retrieval_msgs::SelectViewpoint::Request& req, VoxelSet* region,
@@ -264,7 +268,8 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
   res.selection_time = (ros::WallTime::now() - start).toSec();
   publishMarkers(s, req.mode);
   res.candidates = static_cast<uint32_t>(s.candidates.size());
-  res.message = s.message + (have_joints_ || given_joints ? "" : " (no /joint_states yet: IK seeded at the home configuration)");
+  res.message =
+      s.message + (have_joints_ || given_joints ? "" : " (no /joint_states yet: IK seeded at the home configuration)");
   if (!s.ok) return true;
   res.success = true;
   res.predicted_gain = s.best.gain;
