@@ -43,7 +43,12 @@ geometry_msgs::TransformStamped toMsg(const LinkTransform& t, const ros::Time& s
 ArmTfPublisher::ArmTfPublisher(ros::NodeHandle nh, ros::NodeHandle pnh, const std::string& urdf_xml,
                                const std::vector<std::string>& driven, tf2_ros::StaticTransformBroadcaster& static_tf)
     : mode_(readMode(pnh)), static_tf_(static_tf), started_(ros::WallTime::now()) {
-  if (mode_ == Mode::kOff) return;
+  if (mode_ == Mode::kOff) {
+    // A private parameter outlives the node in the master: say so, or a later start looks broken.
+    ROS_WARN("sim: ~publish_tf is false: the driver does not publish the arm's tf (another node must, or fusion "
+             "cannot place the clouds; rosparam delete %s for the default)", pnh.resolveName("publish_tf").c_str());
+    return;
+  }
   try {
     tree_ = std::make_unique<RobotTfTree>(urdf_xml);
   } catch (const std::invalid_argument& e) {
