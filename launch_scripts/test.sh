@@ -8,7 +8,7 @@ Usage: launch_scripts/test.sh [--no-install] [--package NAME] [--help]
 
 Runs setup.sh (install when missing + Release build), then `catkin_make run_tests` (all gtests and
 rostests of the packages), then the system rostests of test/ (the whole robot side brought up
-together), then counts the JUnit results of every test. Tests start their own ROS master on
+together), then the layering check (launch_scripts/check_layering.py), then counts the JUnit results of every test. Tests start their own ROS master on
 localhost:11322 (never a user's roscore on 11311). Exits non-zero on any failure or error.
 
   --no-install    skip the Debian package check
@@ -58,6 +58,9 @@ if [ "$target" = run_tests ] || [ "$target" = run_tests_retrieval_system_tests ]
       retrieval_system_tests "$(basename "$launch")" >> "$log" 2>&1 || make_status=$?
   done
 fi
+# The layering rule of DESIGN.md §3 on the sources (one JUnit case per rule).
+/usr/bin/python3 "$root/launch_scripts/check_layering.py" "$root" --junit "$results/layering/layering.xml" \
+  | tee -a "$log" || make_status=1
 grep -E '^\[ *(RUN|  OK|  FAILED|  PASSED) *\]|\[ROSTEST\]|FAILURE|ERROR:|\]\[(passed|FAILURE|ERROR)\]' "$log" | tail -n 200
 
 /usr/bin/python3 "$root/launch_scripts/count_test_results.py" "$results"

@@ -16,26 +16,29 @@ find_package(octomap REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters search kdtree segmentation)
 find_package(Threads REQUIRED)
 
+# Exported: the ROS-free core only (the shell's headers are private, in src/).
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES octomap_fusion_core octomap_fusion_server
-  CATKIN_DEPENDS retrieval_core retrieval_msgs roscpp sensor_msgs
+  LIBRARIES octomap_fusion_core
+  CATKIN_DEPENDS retrieval_core
   DEPENDS EIGEN3 OCTOMAP
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
-
-# ROS-free core: every src/core/*.cpp (no ros/ include allowed there). PCL stays in cloud_filter.cpp
-# and segmentation.cpp only: its headers dominate compile time.
+# ROS-free core: every src/core/*.cpp; sees and links the retrieval_core core only (retrieval_ros_free).
+# PCL stays in cloud_filter.cpp and segmentation.cpp only: its headers dominate compile time.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(octomap_fusion_core ${CORE_SOURCES})
+target_include_directories(octomap_fusion_core PUBLIC include ${retrieval_core_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
+                           ${OCTOMAP_INCLUDE_DIRS})
 target_include_directories(octomap_fusion_core SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(octomap_fusion_core PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(octomap_fusion_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES} Threads::Threads)
+target_link_libraries(octomap_fusion_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES} ${PCL_LIBRARIES} Threads::Threads)
+retrieval_ros_free(octomap_fusion_core)
 
 # ROS shell: one server class, used by the node and by the nodelet.
 add_library(octomap_fusion_server src/octomap_fusion_server.cpp src/cloud_conversion.cpp src/marker_builder.cpp)
 add_dependencies(octomap_fusion_server ${catkin_EXPORTED_TARGETS})
+target_include_directories(octomap_fusion_server PUBLIC src ${catkin_INCLUDE_DIRS})
 target_link_libraries(octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
 
 add_executable(octomap_fusion_node src/octomap_fusion_node.cpp)
@@ -76,7 +79,7 @@ if(CATKIN_ENABLE_TESTING)
   # rostests: the node and the nodelet against good and bad clouds (own main: needs ros::init).
   find_package(rostest REQUIRED)
   add_rostest_gtest(rostest_fusion_node test/fusion_node.test test/rostest_fusion_node.cpp test/synthetic_camera.cpp)
-  target_include_directories(rostest_fusion_node PRIVATE test)
+  target_include_directories(rostest_fusion_node PRIVATE test ${catkin_INCLUDE_DIRS})
   target_link_libraries(rostest_fusion_node octomap_fusion_core ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
   add_dependencies(rostest_fusion_node octomap_fusion_node octomap_fusion_nodelet)
   add_rostest(test/fusion_nodelet.test DEPENDENCIES rostest_fusion_node)
@@ -84,7 +87,7 @@ if(CATKIN_ENABLE_TESTING)
   if(TARGET ur5e_bullet_sim_core)
     find_package(actionlib REQUIRED)
     add_rostest_gtest(rostest_fusion_sim test/fusion_sim.test test/rostest_fusion_sim.cpp)
-    target_include_directories(rostest_fusion_sim PRIVATE ${actionlib_INCLUDE_DIRS})
+    target_include_directories(rostest_fusion_sim PRIVATE ${catkin_INCLUDE_DIRS} ${actionlib_INCLUDE_DIRS})
     target_link_libraries(rostest_fusion_sim retrieval_core_core ${catkin_LIBRARIES} ${actionlib_LIBRARIES} ${GTEST_LIBRARIES})
     add_dependencies(rostest_fusion_sim octomap_fusion_node)
   endif()

@@ -14,11 +14,14 @@ find_package(yaml-cpp REQUIRED)
 find_package(urdfdom REQUIRED)
 find_package(orocos_kdl REQUIRED)
 
+# cmake/retrieval_ros_free.cmake: every package's core target calls retrieval_ros_free() (DESIGN.md §3).
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES retrieval_core_core
   DEPENDS EIGEN3
+  CFG_EXTRAS retrieval_ros_free.cmake
 )
+include(cmake/retrieval_ros_free.cmake)
 
 include_directories(include ${EIGEN3_INCLUDE_DIR})
 
@@ -26,6 +29,7 @@ include_directories(include ${EIGEN3_INCLUDE_DIR})
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(retrieval_core_core ${CORE_SOURCES})
 target_link_libraries(retrieval_core_core yaml-cpp)
+retrieval_ros_free(retrieval_core_core)
 
 # Tools (no ROS): the URDF writer and the reachability / cabinet placement survey.
 add_executable(retrieval_core_write_urdf tools/write_urdf.cpp)

@@ -22,36 +22,23 @@ catkin_package(
   DEPENDS EIGEN3
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OMPL_INCLUDE_DIRS}
-                    ${FCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
-
-# Every src/*.cpp is part of the ROS-free core (no ros/ include allowed here).
+# Every src/*.cpp is part of the ROS-free core: it sees and links the other cores only.
+set(CORE_INCLUDE_DIRS include ${retrieval_core_INCLUDE_DIRS} ${viewpoint_selection_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
+    ${OMPL_INCLUDE_DIRS} ${FCL_INCLUDE_DIRS} ${OCTOMAP_INCLUDE_DIRS})
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(retrieval_planner_core ${CORE_SOURCES})
-target_link_libraries(retrieval_planner_core ${catkin_LIBRARIES} ${OMPL_LIBRARIES} fcl ${OCTOMAP_LIBRARIES})
+target_include_directories(retrieval_planner_core PUBLIC ${CORE_INCLUDE_DIRS})
+target_link_libraries(retrieval_planner_core ${viewpoint_selection_LIBRARIES} ${retrieval_core_LIBRARIES} ${OMPL_LIBRARIES}
+                      fcl ${OCTOMAP_LIBRARIES})
+retrieval_ros_free(retrieval_planner_core)
 
 add_executable(retrieval_planner_bench tools/retrieval_planner_bench.cpp)
-target_link_libraries(retrieval_planner_bench retrieval_planner_core ${catkin_LIBRARIES})
-# `--observation front` needs the simulator camera and the fusion core (bench only, never the core).
-find_package(ur5e_bullet_sim QUIET)
-find_package(octomap_fusion QUIET)
-if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
-  target_compile_definitions(retrieval_planner_bench PRIVATE RETRIEVAL_BENCH_FRONT=1)
-  target_include_directories(retrieval_planner_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
-  target_link_libraries(retrieval_planner_bench ${ur5e_bullet_sim_LIBRARIES} ${octomap_fusion_LIBRARIES})
-  find_package(viewpoint_selection QUIET)
-  if(viewpoint_selection_FOUND)
-    target_compile_definitions(retrieval_planner_bench PRIVATE RETRIEVAL_BENCH_SENSED=1)
-    target_include_directories(retrieval_planner_bench PRIVATE ${viewpoint_selection_INCLUDE_DIRS})
-    target_link_libraries(retrieval_planner_bench ${viewpoint_selection_LIBRARIES})
-  endif()
-  # Paper Tables I and II: the whole pipeline with the simulator + fusion sensing backend.
-  add_executable(retrieval_pipeline_bench tools/retrieval_pipeline_bench.cpp)
-  target_include_directories(retrieval_pipeline_bench PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
-  target_link_libraries(retrieval_pipeline_bench retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES}
-                        ${octomap_fusion_LIBRARIES})
-  install(TARGETS retrieval_pipeline_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-endif()
+target_link_libraries(retrieval_planner_bench retrieval_planner_core)
+# `--observation front|sensed` runs the simulator camera and the fusion core through the in-process
+# adapters (bench only, never the core).
+find_package(retrieval_sim_adapters REQUIRED)
+target_include_directories(retrieval_planner_bench PRIVATE ${retrieval_sim_adapters_INCLUDE_DIRS})
+target_link_libraries(retrieval_planner_bench ${retrieval_sim_adapters_LIBRARIES})
 
 # The ROS shell (src/ros/, not globbed into the core): the /retrieve_object action server. Only
 # this target links ROS.
@@ -64,7 +51,7 @@ endforeach()
 file(GLOB ROS_SHELL_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 add_executable(retrieval_server ${ROS_SHELL_SOURCES})
 target_include_directories(retrieval_server PRIVATE ${ROS_SHELL_INCLUDE_DIRS})
-target_link_libraries(retrieval_server retrieval_planner_core ${catkin_LIBRARIES} ${ROS_SHELL_LIBRARIES})
+target_link_libraries(retrieval_server retrieval_planner_core ${ROS_SHELL_LIBRARIES})
 add_dependencies(retrieval_server ${retrieval_msgs_EXPORTED_TARGETS})
 install(TARGETS retrieval_server RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
@@ -74,20 +61,16 @@ install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATI
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
-  # Tests replay plans in the simulator core (never the planner library itself: DESIGN.md §3).
-  find_package(ur5e_bullet_sim REQUIRED)
+  # Tests replay plans and run sessions on the simulator and fusion cores through the in-process
+  # adapters (never the planner library itself: DESIGN.md §3).
   # One gtest binary per test/test_*.cpp.
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS test/test_*.cpp)
   foreach(test_source ${TEST_SOURCES})
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source} test/hand_scenes.cpp)
-    target_include_directories(${test_name} PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
-    target_link_libraries(${test_name} gtest_main retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES})
+    target_include_directories(${test_name} PRIVATE ${retrieval_sim_adapters_INCLUDE_DIRS})
+    target_link_libraries(${test_name} gtest_main retrieval_planner_core ${retrieval_sim_adapters_LIBRARIES})
   endforeach()
-  # The pipeline test senses through viewpoint_selection's simulator + fusion backend.
-  find_package(octomap_fusion REQUIRED)
-  target_include_directories(test_pipeline PRIVATE ${octomap_fusion_INCLUDE_DIRS})
-  target_link_libraries(test_pipeline ${octomap_fusion_LIBRARIES})
   # The action server on the running system (retrieve.launch): goals, bad goals, execution.
   find_package(rostest REQUIRED)
   add_rostest(test/rostest/retrieval_server.test DEPENDENCIES retrieval_server)

@@ -23,7 +23,7 @@
   <depend>trajectory_msgs</depend>
   <depend>visualization_msgs</depend>
   <test_depend>rostest</test_depend>
-  <test_depend>ur5e_bullet_sim</test_depend>
-  <build_depend>ur5e_bullet_sim</build_depend>
-  <build_depend>octomap_fusion</build_depend>
+  <!-- retrieval_planner_bench and the tests only: the simulator and fusion cores behind the robot ports -->
+  <build_depend>retrieval_sim_adapters</build_depend>
+  <test_depend>retrieval_sim_adapters</test_depend>
 </package>

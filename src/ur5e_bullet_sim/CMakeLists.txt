@@ -16,29 +16,31 @@ find_package(Threads REQUIRED)
 # Debian's BulletConfig gives its include dir relative to the root.
 set(BULLET_INCLUDE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
 
+# Exported: the ROS-free core only (the driver's headers are private, in src/).
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ur5e_bullet_sim_core
-  CATKIN_DEPENDS retrieval_core retrieval_msgs
+  CATKIN_DEPENDS retrieval_core
   DEPENDS EIGEN3
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-
-# ROS-free core: no ros/ include in these files.
+# ROS-free core: sees and links the retrieval_core core only (retrieval_ros_free).
 add_library(ur5e_bullet_sim_core
   src/sim_world.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
   src/image_comparison.cpp src/mesh_ray_reference.cpp)
-target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE})
-target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads)
+target_include_directories(ur5e_bullet_sim_core PUBLIC include ${retrieval_core_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
+                           PRIVATE ${BULLET_INCLUDE})
+target_link_libraries(ur5e_bullet_sim_core ${retrieval_core_LIBRARIES} BulletCollision LinearMath Threads::Threads)
+retrieval_ros_free(ur5e_bullet_sim_core)
 
 # The driver node: a thin ROS shell.
 add_executable(ur5e_bullet_sim_node src/sim_node.cpp src/sim_driver.cpp src/ros_conversions.cpp)
 add_dependencies(ur5e_bullet_sim_node ${catkin_EXPORTED_TARGETS})
+target_include_directories(ur5e_bullet_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${catkin_LIBRARIES})
 
 add_executable(ur5e_bullet_sim_bench src/bench.cpp)
-target_link_libraries(ur5e_bullet_sim_bench ur5e_bullet_sim_core ${catkin_LIBRARIES})
+target_link_libraries(ur5e_bullet_sim_bench ur5e_bullet_sim_core)
 
 install(TARGETS ur5e_bullet_sim_core ur5e_bullet_sim_node ur5e_bullet_sim_bench
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -61,7 +63,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   find_package(tf2_sensor_msgs REQUIRED)
   add_rostest_gtest(sim_driver_rostest test/sim_driver.test test/driver_rostest.cpp)
-  target_include_directories(sim_driver_rostest PRIVATE ${tf2_sensor_msgs_INCLUDE_DIRS})
+  target_include_directories(sim_driver_rostest PRIVATE ${catkin_INCLUDE_DIRS} ${tf2_sensor_msgs_INCLUDE_DIRS})
   target_link_libraries(sim_driver_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES} ${tf2_sensor_msgs_LIBRARIES})
   add_dependencies(sim_driver_rostest ur5e_bullet_sim_node)
   add_rostest(test/sim_hz.test DEPENDENCIES ur5e_bullet_sim_node)

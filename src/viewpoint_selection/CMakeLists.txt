@@ -14,19 +14,22 @@ find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
 
+# Exported: the ROS-free core only (the shell's headers are private, in src/ros/).
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES viewpoint_selection_core
-  CATKIN_DEPENDS retrieval_core retrieval_msgs
+  CATKIN_DEPENDS retrieval_core
   DEPENDS EIGEN3 OCTOMAP
 )
 
-include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS})
-
-# The ROS-free core: every src/*.cpp except the ROS shell (src/ros/).
+# The ROS-free core: every src/*.cpp except the ROS shell (src/ros/); sees and links the
+# retrieval_core core only (retrieval_ros_free).
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(viewpoint_selection_core ${CORE_SOURCES})
+target_include_directories(viewpoint_selection_core PUBLIC include ${retrieval_core_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
+                           ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(viewpoint_selection_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES} Threads::Threads)
+retrieval_ros_free(viewpoint_selection_core)
 
 # Benchmark (DESIGN.md §8): rosrun viewpoint_selection viewpoint_selection_bench
 # It (and test/test_sim_*.cpp) binds the sensing loops to the simulator and fusion cores; the core
@@ -41,9 +44,11 @@ target_link_libraries(viewpoint_selection_bench viewpoint_selection_core ${SIM_F
 
 # The ROS shell: one server class, a nodelet and a node around it.
 add_library(viewpoint_selection_nodelet src/ros/viewpoint_selection_server.cpp src/ros/viewpoint_selection_nodelet.cpp)
+target_include_directories(viewpoint_selection_nodelet PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(viewpoint_selection_nodelet viewpoint_selection_core ${catkin_LIBRARIES})
 add_dependencies(viewpoint_selection_nodelet ${catkin_EXPORTED_TARGETS})
 add_executable(viewpoint_selection_node src/ros/viewpoint_selection_node.cpp src/ros/viewpoint_selection_server.cpp)
+target_include_directories(viewpoint_selection_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(viewpoint_selection_node viewpoint_selection_core ${catkin_LIBRARIES})
 add_dependencies(viewpoint_selection_node ${catkin_EXPORTED_TARGETS})
 
@@ -67,12 +72,13 @@ if(CATKIN_ENABLE_TESTING)
   # rostests: the nodelet's service contract on its own.
   find_package(rostest REQUIRED)
   add_rostest_gtest(vs_nodelet_rostest test/rostest/nodelet.test test/rostest/test_nodelet.cpp)
+  target_include_directories(vs_nodelet_rostest PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(vs_nodelet_rostest viewpoint_selection_core ${catkin_LIBRARIES} gtest)
   add_dependencies(vs_nodelet_rostest viewpoint_selection_nodelet)
   # With the simulator and fusion in one manager: select, move, capture, coverage grows.
   find_package(actionlib REQUIRED)
   add_rostest_gtest(vs_pipeline_rostest test/rostest/pipeline.test test/rostest/test_pipeline.cpp)
-  target_include_directories(vs_pipeline_rostest PRIVATE ${actionlib_INCLUDE_DIRS})
+  target_include_directories(vs_pipeline_rostest PRIVATE ${catkin_INCLUDE_DIRS} ${actionlib_INCLUDE_DIRS})
   target_link_libraries(vs_pipeline_rostest ${catkin_LIBRARIES} ${actionlib_LIBRARIES} gtest)
   add_dependencies(vs_pipeline_rostest viewpoint_selection_nodelet ${catkin_EXPORTED_TARGETS})
 endif()

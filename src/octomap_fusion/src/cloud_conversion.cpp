@@ -1,4 +1,4 @@
-#include "octomap_fusion/cloud_conversion.h"
+#include "cloud_conversion.h"
 
 #include <cstring>
 

@@ -1,4 +1,4 @@
-#include "octomap_fusion/marker_builder.h"
+#include "marker_builder.h"
 
 #include <tf2/LinearMath/Quaternion.h>
 

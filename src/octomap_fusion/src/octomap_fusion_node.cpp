@@ -3,7 +3,7 @@
 
 #include <stdexcept>
 
-#include "octomap_fusion/octomap_fusion_server.h"
+#include "octomap_fusion_server.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "octomap_fusion");

@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "octomap_fusion/octomap_fusion_server.h"
+#include "octomap_fusion_server.h"
 
 namespace octomap_fusion {
 

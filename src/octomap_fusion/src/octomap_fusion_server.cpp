@@ -1,4 +1,4 @@
-#include "octomap_fusion/octomap_fusion_server.h"
+#include "octomap_fusion_server.h"
 
 #include <octomap/OcTree.h>
 #include <tf2_eigen/tf2_eigen.h>
@@ -6,8 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "octomap_fusion/cloud_conversion.h"
-#include "octomap_fusion/marker_builder.h"
+#include "cloud_conversion.h"
+#include "marker_builder.h"
 #include "octomap_fusion/octree_export.h"
 #include "retrieval_msgs/DetectedObjectArray.h"
 #include "retrieval_msgs/cabinet_conversion.h"

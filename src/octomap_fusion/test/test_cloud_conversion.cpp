@@ -5,7 +5,7 @@
 #include <cstring>
 #include <limits>
 
-#include "octomap_fusion/cloud_conversion.h"
+#include "cloud_conversion.h"
 
 using namespace octomap_fusion;
 using sensor_msgs::PointField;

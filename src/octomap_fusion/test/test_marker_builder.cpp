@@ -1,7 +1,7 @@
 // The shell's RViz markers: every occupied cell, unobserved blocks, one primitive and one label per object.
 #include <gtest/gtest.h>
 
-#include "octomap_fusion/marker_builder.h"
+#include "marker_builder.h"
 
 using retrieval_core::CellState;
 using visualization_msgs::Marker;

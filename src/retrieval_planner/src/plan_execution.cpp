@@ -8,12 +8,6 @@ namespace retrieval_planner {
 
 namespace {
 
-bool finite(const JointPath& path) {
-  for (const JointVector& q : path)
-    if (!q.allFinite()) return false;
-  return true;
-}
-
 std::string stepTag(int step) { return step < 0 ? std::string() : "step " + std::to_string(step) + " "; }
 
 // One path of the plan in execution order, with what it is called in messages.
@@ -39,23 +33,6 @@ std::vector<PlanPath> planPaths(const PlanResult& plan) {
 std::string pathName(const PlanPath& p) { return stepTag(p.step) + stageName(p.stage) + " path"; }
 
 }  // namespace
-
-TimedTrajectory timeParameterize(const JointPath& path, const JointVector& max_velocity, double speed_scale) {
-  TimedTrajectory out;
-  if (path.empty() || !finite(path) || !(speed_scale > 0.0 && speed_scale <= 1.0) ||
-      !(max_velocity.array() > 0.0).all() || !max_velocity.allFinite())
-    return out;
-  const JointVector speed = speed_scale * max_velocity;
-  out.times.push_back(0.0);
-  out.points.push_back(path.front());
-  for (size_t i = 1; i < path.size(); ++i) {
-    const double dt = ((path[i] - out.points.back()).cwiseAbs().array() / speed.array()).maxCoeff();
-    if (!(dt > 0.0)) continue;  // no motion: a repeated waypoint
-    out.times.push_back(out.times.back() + dt);
-    out.points.push_back(path[i]);
-  }
-  return out;
-}
 
 double pathLength(const JointPath& path) {
   double length = 0.0;
@@ -163,7 +140,7 @@ ExecutionResult executePlan(const PlanResult& plan, ArmBackend& arm, const Execu
     if (cancelled(stage, step)) return false;
     report(stage, step, false);
     std::string error;
-    const bool ok = stage == ExecutionStage::kRelease ? arm.release(&error) : arm.grasp(label, &error);
+    const bool ok = stage == ExecutionStage::kRelease ? arm.release(nullptr, &error) : arm.grasp(label, &error);
     if (!ok) {
       fail(stage, step,
            stepTag(step) + stageName(stage) + (label > 0 ? " of label " + std::to_string(label) : std::string()) +

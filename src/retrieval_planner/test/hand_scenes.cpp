@@ -90,11 +90,13 @@ WorldModel restrictFree(const WorldModel& map, const std::vector<uint8_t>& keep,
 #include <cmath>
 
 #include "retrieval_planner/plan_execution.h"
-#include "sim_arm.h"
+#include "retrieval_sim_adapters/sim_arm.h"
 #include "ur5e_bullet_sim/sim_world.h"
 #include "ur5e_bullet_sim/ur5e_arm.h"
 
 namespace retrieval_planner_test {
+
+using retrieval_sim_adapters::SimArm;
 
 std::string replayInSimulator(const Scene& truth, const PlanResult& plan, const SearchProblem& problem) {
   ur5e_bullet_sim::SimWorld sim(truth, std::make_shared<ur5e_bullet_sim::UR5eArm>());

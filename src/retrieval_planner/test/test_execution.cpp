@@ -12,11 +12,12 @@
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/plan_execution.h"
-#include "sim_arm.h"
+#include "retrieval_sim_adapters/sim_arm.h"
 #include "ur5e_bullet_sim/trajectory_check.h"
 #include "ur5e_bullet_sim/ur5e_arm.h"
 
 using namespace retrieval_planner_test;
+using retrieval_sim_adapters::SimArm;
 using ur5e_bullet_sim::SimWorld;
 
 namespace {
@@ -35,7 +36,7 @@ class FakeArm : public ArmBackend {
     return true;
   }
   bool grasp(int label, std::string* error) override { return !refused("grasp " + std::to_string(label), error); }
-  bool release(std::string* error) override { return !refused("release", error); }
+  bool release(retrieval_core::Pose2D*, std::string* error) override { return !refused("release", error); }
 
  private:
   bool refused(const std::string& call, std::string* error) {
@@ -101,7 +102,7 @@ TEST(TimeParameterize, FastestJointAtTheScaledLimitAndTheDriverAcceptsIt) {
       points[i].positions.assign(full.points[i].data(), full.points[i].data() + 6);
     }
     return ur5e_bullet_sim::checkTrajectory(std::vector<std::string>(names.begin(), names.end()), points, a,
-                                            SimArm::model().limits());
+                                            robot().limits());
   };
   EXPECT_TRUE(check(1.0).ok()) << check(1.0).message;
   EXPECT_FALSE(check(0.99).ok());
@@ -439,7 +440,7 @@ TEST(ExecuteInSimulator, GraspOfAnObjectOutOfReachFailsWithTheReason) {
   EXPECT_FALSE(arm.grasp(99, &error));
   EXPECT_FALSE(error.empty());
   EXPECT_FALSE(arm.grasp(0, &error));
-  EXPECT_FALSE(arm.release(&error)) << "nothing is held";
+  EXPECT_FALSE(arm.release(nullptr, &error)) << "nothing is held";
   EXPECT_FALSE(error.empty());
 }
 

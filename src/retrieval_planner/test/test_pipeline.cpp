@@ -1,5 +1,6 @@
-// RetrievalPipeline (Algorithm 1) on generated scenes, sensing through the simulator camera and the
-// fusion core (viewpoint_selection's SimFusionSensing). Only the test knows the true scene.
+// RetrievalPipeline (Algorithm 1) on generated scenes, sensing through the view-motion policy
+// (RoutedSensing: routes planned on the map) over the simulator and fusion cores
+// (retrieval_sim_adapters). Only the test knows the true scene.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -7,7 +8,8 @@
 
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/pipeline.h"
-#include "../../viewpoint_selection/test/sim_fusion_sensing.h"
+#include "retrieval_planner/routed_sensing.h"
+#include "retrieval_sim_adapters/sim_robot.h"
 #include "hand_scenes.h"
 
 namespace {
@@ -16,7 +18,6 @@ using namespace retrieval_planner;
 using retrieval_core::Scene;
 using retrieval_core::SceneSize;
 using retrieval_planner_test::robot;
-using viewpoint_selection::SimFusionSensing;
 using viewpoint_selection::ViewpointSelector;
 
 // The planner's own grasps, as the bench (hand_scenes' grasps() are the hand-built scenes' narrower cone).
@@ -33,8 +34,12 @@ constexpr uint64_t kFasSeed = 4;
 struct SensedScene {
   explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall)
       : scene(retrieval_core::generateScene(seed, size)),
-        backend(scene, robot()),
-        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {}
+        sim(scene, robot()),
+        backend(robot(), sim.arm(), sim.perception(), RouteOptions{}, nullptr),
+        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {
+    std::string error;
+    EXPECT_TRUE(sim.perception().setTarget(scene.target()->name, &error)) << error;
+  }
   static viewpoint_selection::SelectorParams params(uint64_t seed) {
     viewpoint_selection::SelectorParams p;
     p.seed = seed;
@@ -44,7 +49,8 @@ struct SensedScene {
     return RetrievalPipeline(robot(), grasps()).run(o, backend, selector, cancel, cb);
   }
   Scene scene;
-  SimFusionSensing backend;
+  retrieval_sim_adapters::SimRobot sim;
+  RoutedSensing backend;
   ViewpointSelector selector;
 };
 

@@ -25,15 +25,9 @@
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/pipeline.h"
-#ifdef RETRIEVAL_BENCH_FRONT
-#include "octomap_fusion/fusion.h"
-#include "ur5e_bullet_sim/sim_world.h"
-#include "ur5e_bullet_sim/ur5e_arm.h"
-#endif
-#ifdef RETRIEVAL_BENCH_SENSED
-// The simulator + fusion sensing backend of viewpoint_selection's tests (bench-only, DESIGN §3).
-#include "../../viewpoint_selection/test/sim_fusion_sensing.h"
-#endif
+#include "retrieval_planner/routed_sensing.h"
+// The simulator and fusion cores behind the robot ports (bench only, never the core: DESIGN §3).
+#include "retrieval_sim_adapters/sim_robot.h"
 
 using namespace retrieval_core;
 using namespace retrieval_planner;
@@ -66,22 +60,16 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// The map the planners get: the true scene, or one fused front view of it.
-WorldModel observe(const Scene& scene, const std::string& observation) {
+// The map the planners get: the true scene, or one fused view of it from the start configuration.
+WorldModel observe(const Scene& scene, const UR5eModel& robot, const std::string& observation) {
   if (observation == "true") return WorldModel::fromScene(scene, 0.01);
-#ifdef RETRIEVAL_BENCH_FRONT
-  ur5e_bullet_sim::SimWorld sim(scene, std::make_shared<ur5e_bullet_sim::UR5eArm>());
-  octomap_fusion::Fusion fusion(scene.cabinet, octomap_fusion::FusionParams{});
-  std::map<uint32_t, octomap_fusion::LabelInfo> labels;  // the segmentation network's class output
-  for (size_t i = 0; i < scene.objects.size(); ++i)
-    labels[static_cast<uint32_t>(Scene::labelOf(i))] = {scene.objects[i].name, scene.objects[i].cls};
-  fusion.setLabelTable(labels);
-  fusion.setTarget(scene.target()->name);
-  fusion.insert(sim.capture(CameraIntrinsics{}));
-  return fusion.map();
-#else
-  return WorldModel::fromScene(scene, 0.01);
-#endif
+  retrieval_sim_adapters::SimRobotOptions options;
+  options.perception.camera_scale = 1.0;
+  retrieval_sim_adapters::SimRobot sim(scene, robot, options);
+  std::string error;
+  sim.perception().setTarget(scene.target()->name, &error);
+  sim.perception().capture(&error);
+  return sim.perception().map();
 }
 
 // What the sensed observation cost: views by stage.
@@ -90,11 +78,14 @@ struct SensingCost {
   bool target_found = true;
 };
 
-#ifdef RETRIEVAL_BENCH_SENSED
+// IAS then SAS through the session's view-motion policy (routes planned on the map).
 WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerator& grasps, uint64_t seed,
                  double budget, SensingCost* cost) {
   using namespace viewpoint_selection;
-  SimFusionSensing backend(scene, robot);
+  retrieval_sim_adapters::SimRobot sim(scene, robot);
+  std::string error;
+  sim.perception().setTarget(scene.target()->name, &error);
+  RoutedSensing backend(robot, sim.arm(), sim.perception(), RouteOptions{}, nullptr);
   SelectorParams sp;
   sp.seed = seed;
   ViewpointSelector selector(robot, CameraIntrinsics::wristCamera(), sp);
@@ -109,7 +100,6 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
                      &cost->sas_views);
   return backend.map();
 }
-#endif
 
 int usage(const char* why) {
   std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front|sensed]\n", why);
@@ -142,12 +132,6 @@ int main(int argc, char** argv) {
       observation = v;
       if (observation != "true" && observation != "front" && observation != "sensed")
         return usage("--observation must be true, front or sensed");
-#ifndef RETRIEVAL_BENCH_FRONT
-      if (observation == "front") return usage("--observation front: built without ur5e_bullet_sim / octomap_fusion");
-#endif
-#ifndef RETRIEVAL_BENCH_SENSED
-      if (observation == "sensed") return usage("--observation sensed: built without viewpoint_selection");
-#endif
     } else {
       return usage(("unknown option " + a).c_str());
     }
@@ -166,11 +150,8 @@ int main(int argc, char** argv) {
     const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
     const Scene scene = generateScene(s, size);
     SensingCost cost;
-#ifdef RETRIEVAL_BENCH_SENSED
-    const WorldModel map = observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, observation);
-#else
-    const WorldModel map = observe(scene, observation);
-#endif
+    const WorldModel map =
+        observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, robot, observation);
     ias_views.push_back(cost.ias_views);
     sas_views.push_back(cost.sas_views);
     targets_found += cost.target_found;

@@ -1,4 +1,4 @@
-#include "ur5e_bullet_sim/ros_conversions.h"
+#include "ros_conversions.h"
 
 #include <sensor_msgs/point_cloud2_iterator.h>
 

@@ -1,4 +1,4 @@
-#include "ur5e_bullet_sim/sim_driver.h"
+#include "sim_driver.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/package.h>
@@ -10,7 +10,7 @@
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_msgs/cabinet_conversion.h"
-#include "ur5e_bullet_sim/ros_conversions.h"
+#include "ros_conversions.h"
 
 namespace ur5e_bullet_sim {
 

@@ -1,7 +1,7 @@
 // ur5e_bullet_sim_node (run as `sim`): the simulated UR5e, camera and cabinet. See sim_driver.h.
 #include <ros/ros.h>
 
-#include "ur5e_bullet_sim/sim_driver.h"
+#include "sim_driver.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "sim");

@@ -1,5 +1,4 @@
-// Executing a retrieval plan on an arm, ROS-free: the `Arm` port of DESIGN.md §3 (ArmBackend), the
-// time parametrisation of joint paths the trajectory driver takes, and executePlan, which runs a
+// Executing a retrieval plan on an arm, ROS-free: executePlan runs a
 // PlanResult action by action, validates the whole plan before anything moves and stops at the
 // first refusal with a message naming the stage, the step, the path and the backend's reason.
 //
@@ -12,39 +11,17 @@
 #include <string>
 #include <vector>
 
+#include "retrieval_core/robot_ports.h"
+#include "retrieval_core/trajectory_timing.h"
 #include "retrieval_planner/motion_planner.h"
 #include "retrieval_planner/planner.h"
 
 namespace retrieval_planner {
 
-// The arm as plan execution needs it. Every call either does all of its job or (returning false,
-// `error` set) nothing at all.
-class ArmBackend {
- public:
-  virtual ~ArmBackend() = default;
-  virtual JointVector joints() const = 0;
-  // Moves along `path` (straight joint segments between waypoints; the first waypoint is where
-  // the arm is). The whole path is checked before the arm moves; a refused path moves nothing.
-  virtual bool executePath(const JointPath& path, std::string* error) = 0;
-  // Closes the gripper on object `label` (perception label, > 0).
-  virtual bool grasp(int label, std::string* error) = 0;
-  // Opens the gripper, leaving the held object where it is.
-  virtual bool release(std::string* error) = 0;
-};
-
-// A joint path with a time_from_start per waypoint (FollowJointTrajectory points: positions only,
-// linear interpolation between points, as the simulator driver and ros_control do for them).
-struct TimedTrajectory {
-  std::vector<double> times;  // seconds; times[0] == 0, strictly increasing
-  JointPath points;
-  double duration() const { return times.empty() ? 0.0 : times.back(); }
-};
-
-// Each segment at constant speed, as short as the velocity limits scaled by `speed_scale` allow:
-// the joint with the most to do moves at speed_scale * its limit. Repeated waypoints (no motion)
-// are dropped, so times strictly increase. Empty when the path is empty or not finite, or when
-// speed_scale is not in (0, 1] or a limit is not > 0.
-TimedTrajectory timeParameterize(const JointPath& path, const JointVector& max_velocity, double speed_scale = 1.0);
+// The arm (retrieval_core's port) and the driver's time parametrisation, as plan execution uses them.
+using retrieval_core::ArmBackend;
+using retrieval_core::TimedTrajectory;
+using retrieval_core::timeParameterize;
 
 // Sum of the Euclidean joint-space lengths of the segments (rad).
 double pathLength(const JointPath& path);

@@ -1,11 +1,12 @@
 #include "retrieval_server.h"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 #include "retrieval_core/camera_model.h"
-#include "plan_runner.h"
 #include "retrieval_markers.h"
+#include "ros_arm.h"
 
 namespace retrieval_planner {
 
@@ -51,11 +52,12 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("sim_ns", link_params_.sim_ns, link_params_.sim_ns);
   pnh_.param("fusion_ns", link_params_.fusion_ns, link_params_.fusion_ns);
   pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
-  sensing_options_.plan_time = positive(pnh_, "view_plan_time", sensing_options_.plan_time);
-  pnh_.param("settle_time", sensing_options_.settle_time, sensing_options_.settle_time);
-  if (!(sensing_options_.settle_time >= 0.0 && sensing_options_.settle_time <= 10.0))
+  session_options_.routes.plan_time = positive(pnh_, "view_plan_time", session_options_.routes.plan_time);
+  session_options_.transit_time = positive(pnh_, "transit_time", session_options_.transit_time);
+  session_options_.speed_scale = link_params_.speed_scale;
+  pnh_.param("settle_time", perception_options_.settle_time, perception_options_.settle_time);
+  if (!(perception_options_.settle_time >= 0.0 && perception_options_.settle_time <= 10.0))
     throw std::invalid_argument("~settle_time must be in [0, 10] s");
-  transit_time_ = positive(pnh_, "transit_time", transit_time_);
   system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
   pnh_.param("start_from_home", start_from_home_, start_from_home_);
 
@@ -196,31 +198,15 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   if (!link_->waitForSystem(system_timeout_, &error)) return finish(result, false, "system", error);
   if (const std::string bad = checkTarget(goal->target); !bad.empty()) return finish(result, false, "invalid_goal", bad);
 
-  // Every run starts from the start configuration: the views chosen (IK seeded at the arm's joints)
-  // and so the run do not depend on where the last goal left the arm. The route is planned on the
-  // map as it is (before any ~reset: on an empty map everything in the cabinet is an obstacle).
-  RosSensingBackend backend(*link_, robot_, sensing_options_, &cancel_);
-  if (!backend.refresh(&error)) return finish(result, false, "system", error);
-  if (start_from_home_ && !backend.moveTo(robot_.homeConfiguration(), &error))
-    return finish(result, false, "system", "moving to the start configuration failed: " + error);
-  if (goal->reset_map) {
-    const uint64_t generation = link_->mapGeneration();
-    if (!link_->fusionReset(&error)) return finish(result, false, "system", error);
-    if (!link_->waitForMapAfter(generation, link_params_.fusion_timeout))
-      return finish(result, false, "system", "octomap_fusion published no map after ~reset");
-  }
-  // Fusion flags the target on /detected_objects; wait for the map it republishes.
-  const uint64_t generation = link_->mapGeneration();
-  if (!link_->fusionSetTarget(goal->target, &error)) return finish(result, false, "system", error);
-  if (!link_->waitForMapAfter(generation, link_params_.fusion_timeout))
-    return finish(result, false, "system", "octomap_fusion published no map after ~set_target");
-  if (!backend.refresh(&error)) return finish(result, false, "system", error);
+  RosArm arm(*link_, &cancel_);
+  RosPerception perception(*link_, perception_options_);
   viewpoint_selection::SelectorParams sp = selector_params_;
   sp.seed = options.seed;
   viewpoint_selection::ViewpointSelector selector(robot_, retrieval_core::CameraIntrinsics::wristCamera(camera_scale_), sp);
 
   retrieval_msgs::RetrieveObjectFeedback feedback;
-  const auto progress = [&](const PipelineProgress& p) {
+  SessionCallbacks callbacks;
+  callbacks.pipeline = [&](const PipelineProgress& p) {
     feedback.stage = stageName(p.stage);
     feedback.views = static_cast<uint32_t>(p.views);
     feedback.coverage = p.coverage;
@@ -228,37 +214,40 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
     feedback.elapsed = since_accept.elapsed();
     server_->publishFeedback(feedback);
   };
-  const PipelineResult r = RetrievalPipeline(robot_, grasps_).run(options, backend, selector, &cancel_, progress);
-  fillPlanResult(r, &result);
-  std::string cabinet_frame = "cabinet";
-  retrieval_core::Cabinet cabinet;
-  link_->cabinet(&cabinet, &cabinet_frame);
-  marker_pub_.publish(buildRetrievalMarkers(r, cabinet_frame, ros::Time::now()));
-  const std::string summary = std::to_string(r.totalViews()) + " views (" + std::to_string(r.ias_views) + " IAS, " +
-                              std::to_string(r.sas_views) + " SAS, " + std::to_string(r.fas_views) + " FAS), " +
-                              std::to_string(r.attempts) + " planner calls, " + std::to_string(r.objects_moved) +
-                              " objects to move";
-  if (!r.success) return finish(result, false, pipelineFailureName(r.reason), r.message + " [" + summary + "]");
-  if (!goal->execute) return finish(result, true, "", "planned: " + summary);
-
-  result.executed = true;
-  PlanRunOptions run_options;
-  run_options.transit_time = transit_time_;
-  run_options.cancel = &cancel_;
-  const PlanRunOutcome ex = runPlan(r.plan, r.map, robot_, *link_, run_options, [&](const std::string& stage) {
+  size_t first_executed = SIZE_MAX;  // the arm's trajectories from here on are the plan's execution
+  callbacks.execution = [&](const std::string& stage) {
+    if (first_executed == SIZE_MAX) first_executed = arm.executed().size();
     feedback.stage = "execute: " + stage;
     feedback.elapsed = since_accept.elapsed();
     server_->publishFeedback(feedback);
-  });
-  result.execution_success = ex.success;
-  result.execution_message = ex.message;
-  result.execution_steps_done = static_cast<uint32_t>(ex.steps_done);
-  result.execution_time = ex.execution_time;
-  result.executed_trajectories = ex.executed;
-  if (ex.cancelled) return finish(result, false, "cancelled", "execution cancelled: " + ex.message);
-  if (!ex.success) return finish(result, false, "execution_failed", "planned (" + summary + "), execution failed: " + ex.message);
-  return finish(result, true, "", "retrieved: " + summary + ", executed in " + std::to_string(ex.steps_done) +
-                                      " relocations; the gripper holds label " + std::to_string(r.plan.target_label));
+  };
+  callbacks.log = [](const std::string& message) { ROS_WARN("retrieval_server: %s", message.c_str()); };
+  SessionRequest request;
+  request.target = goal->target;
+  request.pipeline = options;
+  request.reset_map = goal->reset_map;
+  request.execute = goal->execute;
+  request.start_from_home = start_from_home_;
+  const SessionResult s =
+      RetrievalSession(robot_, grasps_, arm, perception, session_options_).run(request, selector, &cancel_, callbacks);
+  if (s.pipeline_ran) {
+    fillPlanResult(s.pipeline, &result);
+    std::string cabinet_frame = "cabinet";
+    retrieval_core::Cabinet cabinet;
+    link_->cabinet(&cabinet, &cabinet_frame);
+    marker_pub_.publish(buildRetrievalMarkers(s.pipeline, cabinet_frame, ros::Time::now()));
+  }
+  if (s.executed) {
+    const ExecutionResult& ex = s.execution;
+    result.executed = true;
+    result.execution_success = ex.success;
+    result.execution_message = ex.message;
+    result.execution_steps_done = static_cast<uint32_t>(ex.steps_done);
+    result.execution_time = ex.execution_time;
+    if (first_executed < arm.executed().size())
+      result.executed_trajectories.assign(arm.executed().begin() + first_executed, arm.executed().end());
+  }
+  finish(result, s.success, s.failure_reason, s.message);
 }
 
 }  // namespace retrieval_planner

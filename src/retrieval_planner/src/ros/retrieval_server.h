@@ -1,7 +1,7 @@
-// The actionlib server /retrieve_object: per goal, Algorithm 1 (RetrievalPipeline) on the running
-// system through RosSensingBackend, then (execute) the plan through RosArmBackend; feedback from
-// the pipeline's and the execution's progress, preemption through a CancelToken, markers of the
-// run on /retrieval/markers. The action callback blocks: run the node with an AsyncSpinner of at
+// The actionlib server /retrieve_object: per goal, one RetrievalSession (home, reset, target,
+// Algorithm 1, execution with the map updates) over the ROS bindings of the robot ports (RosArm,
+// RosPerception); the goal checked against the driver's label table, feedback from the session's
+// progress, preemption through a CancelToken, markers of the run on /retrieval/markers. The action callback blocks: run the node with an AsyncSpinner of at
 // least two threads so that the subscriptions keep flowing during a goal.
 #pragma once
 
@@ -16,7 +16,8 @@
 #include "retrieval_planner/cancel.h"
 #include "retrieval_planner/grasp_generator.h"
 #include "retrieval_planner/pipeline.h"
-#include "ros_sensing_backend.h"
+#include "retrieval_planner/retrieval_session.h"
+#include "ros_perception.h"
 #include "system_link.h"
 #include "viewpoint_selection/viewpoint_selector.h"
 
@@ -46,12 +47,12 @@ class RetrievalServer {
   SideGraspGenerator grasps_;
   SystemLinkParams link_params_;
   std::unique_ptr<SystemLink> link_;
-  RosSensingOptions sensing_options_;
+  RosPerceptionOptions perception_options_;
+  SessionOptions session_options_;
   PipelineOptions defaults_;
   viewpoint_selection::SelectorParams selector_params_;
   double camera_scale_ = 0.25;
   double system_timeout_ = 30.0;
-  double transit_time_ = 5.0;
   bool start_from_home_ = true;
   CancelToken cancel_;
   ros::Publisher marker_pub_;

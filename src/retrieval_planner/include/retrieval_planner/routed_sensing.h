@@ -1,0 +1,58 @@
+// The view-motion policy (DESIGN.md §3): the sensing port the pipeline takes
+// (viewpoint_selection::SensingBackend) over the robot ports. A view is reached along a route
+// planned on the current map (MotionPlanner::connect with the map's objects, unobserved space an
+// obstacle); when that route is refused, via the start configuration outside the cabinet (planned,
+// or the straight joint move out, which the arm checks); then captured and fused. ROS-free: the
+// action server and the benchmark both sense through it.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "retrieval_core/robot_ports.h"
+#include "retrieval_core/ur5e_model.h"
+#include "retrieval_planner/cancel.h"
+#include "retrieval_planner/motion_planner.h"
+#include "viewpoint_selection/sensing.h"
+
+namespace retrieval_planner {
+
+struct RouteOptions {
+  double plan_time = 5.0;  // s of motion planning per route
+  MotionPlannerOptions motion;
+};
+
+class RoutedSensing : public viewpoint_selection::SensingBackend {
+ public:
+  // Everything given must outlive the object; `cancel` may be null, `log` empty.
+  RoutedSensing(const retrieval_core::UR5eModel& robot, retrieval_core::ArmBackend& arm,
+                retrieval_core::PerceptionBackend& perception, const RouteOptions& options,
+                const CancelToken* cancel, std::function<void(const std::string&)> log = {});
+
+  // Moves the arm to `goal` along a route planned on map() (via the start configuration when the
+  // direct route fails); false with why.
+  bool moveTo(const JointVector& goal, std::string* error);
+
+  bool moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) override;
+  const retrieval_core::WorldModel& map() const override { return perception_.map(); }
+  retrieval_core::JointVector currentJoints() const override { return arm_.joints(); }
+  bool targetDetected() const override;
+
+  int fallbacks() const { return fallbacks_; }                // routes that went via the start configuration
+  double routePlanningSeconds() const { return planning_; }  // wall clock spent planning routes
+
+ private:
+  // Plans on map() from the arm's joints to `goal` and runs it; false with why.
+  bool moveAlongPlan(const JointVector& goal, std::string* error);
+
+  const retrieval_core::UR5eModel& robot_;
+  retrieval_core::ArmBackend& arm_;
+  retrieval_core::PerceptionBackend& perception_;
+  RouteOptions options_;
+  const CancelToken* cancel_;
+  std::function<void(const std::string&)> log_;
+  int fallbacks_ = 0;
+  double planning_ = 0.0;
+};
+
+}  // namespace retrieval_planner
