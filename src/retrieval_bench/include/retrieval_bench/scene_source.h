@@ -1,0 +1,21 @@
+// Where a benchmark scene comes from, written as one string (the CSV's `scene` column):
+//   gen:<style>:<small|large>:<seed>   the seeded generator (style "benchmark": generateScene)
+//   file:<path>                        a scene file in the documented format (retrieval_core/scene_file.h)
+// ROS-free.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "retrieval_core/scene.h"
+
+namespace retrieval_bench {
+
+// The generator styles a spec may name; "benchmark" is retrieval_core::generateScene.
+const std::vector<std::string>& generatorStyles();
+
+// The scene of `spec`; throws std::invalid_argument naming what is wrong (unknown style or size,
+// bad seed, unreadable or invalid file).
+retrieval_core::Scene loadScene(const std::string& spec);
+
+}  // namespace retrieval_bench

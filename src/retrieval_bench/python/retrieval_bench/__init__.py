@@ -1,0 +1,1 @@
+"""The benchmark front: runs (runner), the tables (tables), the plots (plots), over ROS (ros_runner)."""

@@ -1,0 +1,104 @@
+#!/usr/bin/env python3
+"""The bench front on real runs (retrieval_bench_run, in-process sessions): a 3-scene run produces
+every output file; a second start resumes (runs only what runs.csv lacks, keeps its rows); two
+shards merged equal the single run. Short budgets keep it to a few minutes."""
+import csv
+import json
+import os
+import pathlib
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = pathlib.Path(__file__).resolve().parent
+BENCH = HERE.parent / "scripts" / "bench"
+METHODS = "ias_sas/or_mcts,oracle"
+COMMON = ["--seed", "1", "--methods", METHODS, "--budget", "5", "--time-limit", "40"]
+# What a run decides (its times are wall clock and differ between runs).
+DECIDED = ["plan_success", "success", "failure_reason", "viewpoints", "ias_views", "sas_views", "fas_views",
+           "attempts", "objects_moved", "relocation_distance_cm"]
+
+
+def bench(*args):
+    env = dict(os.environ, PYTHONPATH=str(HERE.parent / "python") + os.pathsep + os.environ.get("PYTHONPATH", ""))
+    return subprocess.run([sys.executable, str(BENCH), *args], capture_output=True, text=True, env=env, check=False)
+
+
+def rows(folder):
+    with open(pathlib.Path(folder) / "runs.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def decided(table):
+    return {(r["scene"], r["method"]): [r[k] for k in DECIDED] for r in table}
+
+
+class BenchRun(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.single = pathlib.Path(cls.tmp.name) / "single"
+        # Two scenes first, then three: the second start must resume.
+        cls.first = bench("--n", "2", "--out", str(cls.single), "--jobs", "2", *COMMON)
+        cls.first_rows = rows(cls.single) if (cls.single / "runs.csv").exists() else []
+        cls.second = bench("--n", "3", "--out", str(cls.single), "--jobs", "2", *COMMON)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_a_run_produces_every_output(self):
+        self.assertEqual(self.first.returncode, 0, self.first.stderr[-2000:])
+        self.assertEqual(self.second.returncode, 0, self.second.stderr[-2000:])
+        for name in ["runs.csv", "summary.json", "tables.md", "success.png", "time_boxplot.png",
+                     "viewpoints_hist.png", "attempts_hist.png", "objects_vs_oracle.png"]:
+            path = self.single / name
+            self.assertTrue(path.is_file() and path.stat().st_size > 0, name)
+        table = rows(self.single)
+        self.assertEqual(sorted((r["scene"], r["method"]) for r in table),
+                         sorted((f"gen:benchmark:{size}:{seed}", m) for seed, size in ((1, "small"), (2, "large"), (3, "small"))
+                                for m in METHODS.split(",")))
+        for r in table:
+            self.assertNotEqual(r["failure_reason"], "crashed", r["message"])
+            self.assertEqual(r["budget"], "5.0")
+        summary = json.loads((self.single / "summary.json").read_text())
+        self.assertEqual(sorted(summary), sorted(METHODS.split(",")))
+        self.assertEqual(summary["oracle"]["n"], 3)
+        self.assertIn("Table I", (self.single / "tables.md").read_text())
+        self.assertIn("RESULT mas_sr=", self.second.stdout)
+        self.assertIn("[2/2]", self.second.stderr, "progress lines")
+        self.assertIn("ETA", self.second.stderr)
+
+    def test_resume_runs_only_what_is_missing(self):
+        self.assertIn("4 runs to do (0 already", self.first.stderr)
+        self.assertIn("2 runs to do (4 already", self.second.stderr)
+        table = rows(self.single)
+        self.assertEqual(table[:4], self.first_rows, "the first start's rows are kept as they were")
+
+    def test_shards_merged_equal_the_single_run(self):
+        shards = [pathlib.Path(self.tmp.name) / f"shard{i}" for i in range(2)]
+        for i, folder in enumerate(shards):
+            r = bench("--n", "3", "--out", str(folder), "--shard", f"{i}/2", *COMMON)
+            self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        self.assertEqual({r["scene"] for r in rows(shards[0])}, {"gen:benchmark:small:1", "gen:benchmark:small:3"})
+        self.assertEqual({r["scene"] for r in rows(shards[1])}, {"gen:benchmark:large:2"})
+        merged = pathlib.Path(self.tmp.name) / "merged"
+        m = bench("merge", "--out", str(merged), *map(str, shards))
+        self.assertEqual(m.returncode, 0, m.stderr[-2000:])
+        self.assertEqual(decided(rows(merged)), decided(rows(self.single)))
+        self.assertEqual(json.loads((merged / "summary.json").read_text())["oracle"],
+                         json.loads((self.single / "summary.json").read_text())["oracle"])
+
+    def test_bad_arguments_are_refused_with_the_reason(self):
+        r = bench("--n", "1", "--shard", "2/2", "--out", str(pathlib.Path(self.tmp.name) / "bad"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--shard must be i/n", r.stderr)
+        r = bench("--n", "1", "--methods", "mas/astar", "--out", str(pathlib.Path(self.tmp.name) / "bad2"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("astar", r.stderr)
+
+
+if __name__ == "__main__":
+    import rosunit
+    rosunit.unitrun("retrieval_bench", "test_bench_run", BenchRun)
