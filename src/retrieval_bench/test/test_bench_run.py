@@ -42,6 +42,15 @@ class BenchRun(unittest.TestCase):
         # Two scenes first, then three: the second start must resume.
         cls.first = bench("--n", "2", "--out", str(cls.single), "--jobs", "2", *COMMON)
         cls.first_rows = rows(cls.single) if (cls.single / "runs.csv").exists() else []
+        # A run whose process crashed (the tool's failure, not the method's) is run again on resume.
+        if cls.first_rows:
+            lines = (cls.single / "runs.csv").read_text().splitlines()
+            header = lines[0].split(",")
+            last = next(csv.reader([lines[-1]]))
+            last[header.index("failure_reason")] = "crashed"
+            with open(cls.single / "runs.csv", "w", newline="") as f:
+                f.write("\n".join(lines[:-1]) + "\n")
+                csv.writer(f).writerow(last)
         cls.second = bench("--n", "3", "--out", str(cls.single), "--jobs", "2", *COMMON)
 
     @classmethod
@@ -72,9 +81,11 @@ class BenchRun(unittest.TestCase):
 
     def test_resume_runs_only_what_is_missing(self):
         self.assertIn("4 runs to do (0 already", self.first.stderr)
-        self.assertIn("2 runs to do (4 already", self.second.stderr)
+        self.assertIn("3 runs to do (3 already", self.second.stderr, "the third scene's two runs and the crashed one")
         table = rows(self.single)
-        self.assertEqual(table[:4], self.first_rows, "the first start's rows are kept as they were")
+        self.assertEqual(table[:3], self.first_rows[:3], "the first start's rows are kept as they were")
+        self.assertEqual(len(table), 6)
+        self.assertNotIn("crashed", [r["failure_reason"] for r in table])
 
     def test_shards_merged_equal_the_single_run(self):
         shards = [pathlib.Path(self.tmp.name) / f"shard{i}" for i in range(2)]

@@ -8,7 +8,7 @@
 //   --method M       <sensing>/<planner> (e.g. mas/or_mcts) or oracle (required)
 //   --seed S         planner, viewpoint and OMPL seed (default 1)
 //   --budget B       s per planner call (default 30)
-//   --time-limit T   s per run (default 120)
+//   --time-limit T   s per run (default 300, the action server's)
 //   --no-execute     plan only (executed success is then never claimed)
 //   --check          only check the scene and the method (exit 0, or 2 with the reason)
 #include <ompl/util/RandomNumbers.h>

@@ -24,7 +24,7 @@ bool parseMethod(const std::string& name, Method* method, std::string* error);
 
 struct RunOptions {
   double budget = 30.0;       // s per planner call and f_orp (the paper's 30 s)
-  double time_limit = 120.0;  // s of a whole pipeline run
+  double time_limit = 300.0;  // s of a whole pipeline run (the action server's default)
   uint64_t seed = 1;          // planner and viewpoint seed
   bool execute = true;        // run the plan in the simulator (executed success)
   int camera_threads = 1;     // ray-casting threads per capture (the bench runs jobs side by side)

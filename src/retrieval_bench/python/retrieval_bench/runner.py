@@ -100,28 +100,42 @@ def run_one(binary, spec, seed, method, budget, time_limit, execute):
     """One run in a process of its own; a crash becomes a failed row that says so."""
     cmd = [binary, "--scene", spec, "--method", method, "--seed", str(seed), "--budget", str(budget),
            "--time-limit", str(time_limit)] + ([] if execute else ["--no-execute"])
-    proc = subprocess.run(cmd, capture_output=True, text=True)
+    # wait4 gives this child's own CPU time (the runs are side by side: no process-wide counter will do).
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    stdout = proc.stdout.read()  # one JSON line; stderr holds at most a usage line
+    stderr = proc.stderr.read()
+    proc.stdout.close()
+    proc.stderr.close()
+    _, status, usage = os.wait4(proc.pid, 0)
+    proc.returncode = os.waitstatus_to_exitcode(status)
     row = None
     if proc.returncode == 0:
         try:
-            row = json.loads(proc.stdout.strip().splitlines()[-1])
+            row = json.loads(stdout.strip().splitlines()[-1])
         except (ValueError, IndexError):
             row = None
     if row is None:
-        tail = (proc.stderr.strip().splitlines() or ["no output"])[-1]
+        tail = (stderr.strip().splitlines() or ["no output"])[-1]
         row = {c: 0 for c in tables.COLUMNS}
         row.update(scene=spec, method=method, seed=seed, failure_reason="crashed",
                    message=f"retrieval_bench_run exit {proc.returncode}: {tail}")
     row["budget"], row["time_limit"] = budget, time_limit
+    row["cpu_time"] = round(usage.ru_utime + usage.ru_stime, 3)
     return {k: row.get(k, "") for k in tables.COLUMNS}
 
 
 def done_runs(csv_path):
-    """(scene, method) of the rows already in runs.csv (resume skips them)."""
+    """(scene, method) of the rows already in runs.csv (resume skips them). Rows of runs whose
+    process crashed (the tool's failure, e.g. a binary replaced by a rebuild mid-run, not the
+    method's) are dropped from the file first, so that they run again."""
     if not os.path.exists(csv_path):
         return set()
     with open(csv_path, newline="") as f:
-        return {(r["scene"], r["method"]) for r in csv.DictReader(f)}
+        rows = list(csv.DictReader(f))
+    kept = [r for r in rows if r["failure_reason"] != "crashed"]
+    if len(kept) < len(rows):
+        tables.write_runs(csv_path, kept)
+    return {(r["scene"], r["method"]) for r in kept}
 
 
 def run_all(jobs, csv_path, workers, run, methods):

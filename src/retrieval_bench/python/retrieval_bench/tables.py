@@ -14,7 +14,7 @@ from . import paper
 COLUMNS = ["scene", "method", "seed", "objects", "cabinet_width", "cabinet_depth", "plan_success", "success",
            "failure_reason", "time", "planner_time", "total_time", "viewpoints", "ias_views", "sas_views",
            "fas_views", "attempts", "objects_moved", "relocation_distance_cm", "coverage", "route_fallbacks",
-           "max_rss_mb", "budget", "time_limit", "message"]
+           "max_rss_mb", "cpu_time", "budget", "time_limit", "message"]
 SUMMARY_KEYS = ["n", "success_rate", "plan_success_rate", "time_mean", "time_sd", "time_median", "viewpoints_mean",
                 "viewpoints_sd", "attempts_mean", "attempts_sd", "objects_moved_mean", "relocation_distance_cm_mean",
                 "oracle_objects_ratio"]
@@ -177,3 +177,35 @@ def result_line(summary):
         parts.append(f"{name}_sr={rate(method):.3f}")
     parts.append(f"mas_oracle_ratio={val('mas/or_mcts', 'oracle_objects_ratio'):.3f}")
     return "RESULT " + " ".join(parts)
+
+
+def scale_markdown(rows):
+    """Scale and cost: how a run's time and memory grow with the number of objects and the cabinet's
+    floor area (every method but the oracle), from the runs.csv columns objects, cabinet_* and max_rss_mb."""
+    runs = [r for r in rows if r["method"] != "oracle"]
+    if not runs:
+        return ""
+    lines = ["", "Scale and cost (all methods but the oracle; time over the runs that found a plan, total, CPU "
+             "(the run's process, user + system) and memory over all runs; max RSS is the run's process)", "",
+             "| objects | runs | SR % | time s | total s | CPU s | max RSS MB (mean / max) |", "|---|---|---|---|---|---|---|"]
+
+    def row(label, group):
+        ok = [r for r in group if int(r["plan_success"])]
+        t = mean_sd([_num(r, "time") for r in ok])
+        total = mean_sd([_num(r, "total_time") for r in group])
+        cpu = mean_sd([float(r.get("cpu_time") or 0.0) for r in group])
+        rss = [_num(r, "max_rss_mb") for r in group]
+        return (f"| {label} | {len(group)} | {100 * len(ok) / len(group):.0f} | {_pm(*t)} | {_pm(*total, 1)} | "
+                f"{_pm(*cpu, 1)} | {statistics.fmean(rss):.0f} / {max(rss):.0f} |")
+
+    for n in sorted({int(r["objects"]) for r in runs}):
+        lines.append(row(str(n), [r for r in runs if int(r["objects"]) == n]))
+    lines += ["", "| cabinet floor m² | runs | SR % | time s | total s | CPU s | max RSS MB (mean / max) |",
+              "|---|---|---|---|---|---|---|"]
+    area = lambda r: _num(r, "cabinet_width") * _num(r, "cabinet_depth")  # noqa: E731
+    edges = [0.0, 0.5, 0.7, 0.9, 1.1, 99.0]
+    for lo, hi in zip(edges, edges[1:]):
+        group = [r for r in runs if lo <= area(r) < hi]
+        if group:
+            lines.append(row(f"{lo:.1f}–{hi:.1f}" if hi < 99 else f"≥ {lo:.1f}", group))
+    return "\n".join(lines) + "\n"
