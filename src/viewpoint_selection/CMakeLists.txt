@@ -34,10 +34,9 @@ retrieval_ros_free(viewpoint_selection_core)
 # Benchmark (DESIGN.md §8): rosrun viewpoint_selection viewpoint_selection_bench
 # It (and test/test_sim_*.cpp) binds the sensing loops to the simulator and fusion cores; the core
 # library itself links neither.
-find_package(ur5e_bullet_sim REQUIRED)
-find_package(octomap_fusion REQUIRED)
-set(SIM_FUSION_INCLUDE_DIRS ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INCLUDE_DIRS})
-set(SIM_FUSION_LIBRARIES ${ur5e_bullet_sim_LIBRARIES} ${octomap_fusion_LIBRARIES})
+find_package(retrieval_sim_adapters REQUIRED)
+set(SIM_FUSION_INCLUDE_DIRS ${retrieval_sim_adapters_INCLUDE_DIRS})
+set(SIM_FUSION_LIBRARIES ${retrieval_sim_adapters_LIBRARIES})
 add_executable(viewpoint_selection_bench bench/viewpoint_selection_bench.cpp)
 target_include_directories(viewpoint_selection_bench PRIVATE ${SIM_FUSION_INCLUDE_DIRS})
 target_link_libraries(viewpoint_selection_bench viewpoint_selection_core ${SIM_FUSION_LIBRARIES})

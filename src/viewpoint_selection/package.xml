@@ -19,12 +19,11 @@
   <depend>geometry_msgs</depend>
   <depend>visualization_msgs</depend>
   <!-- The benchmark and tests bind the sensing loops to the simulator and fusion cores. -->
-  <build_depend>ur5e_bullet_sim</build_depend>
-  <build_depend>octomap_fusion</build_depend>
+  <!-- viewpoint_selection_bench and the tests only: the simulator and fusion cores behind the robot ports -->
+  <build_depend>retrieval_sim_adapters</build_depend>
   <test_depend>rostest</test_depend>
   <test_depend>actionlib</test_depend>
-  <test_depend>ur5e_bullet_sim</test_depend>
-  <test_depend>octomap_fusion</test_depend>
+  <test_depend>retrieval_sim_adapters</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>
