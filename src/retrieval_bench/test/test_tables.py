@@ -10,14 +10,14 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "python"))
 from retrieval_bench import tables  # noqa: E402
 
-CSV = """scene,method,seed,objects,cabinet_width,cabinet_depth,plan_success,success,failure_reason,time,planner_time,total_time,viewpoints,ias_views,sas_views,fas_views,attempts,objects_moved,relocation_distance_cm,coverage,route_fallbacks,max_rss_mb,budget,time_limit,message
-gen:benchmark:small:1,mas/or_mcts,1,7,0.9,0.6,1,1,,2.0,1.0,10,4,1,3,0,1,2,40,0.5,0,100,30,120,ok
-gen:benchmark:large:2,mas/or_mcts,2,8,1.1,0.8,1,0,execution_failed,4.0,3.0,20,6,1,4,1,2,3,60,0.6,1,110,30,120,"planned, execution failed: x"
-gen:benchmark:small:3,mas/or_mcts,3,7,0.9,0.6,0,0,scene_exhausted,9.0,5.0,30,9,1,4,4,3,0,0,0.7,0,120,30,120,no
-gen:benchmark:small:1,oracle,1,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,30,0,0,90,30,120,
-gen:benchmark:large:2,oracle,2,8,1.1,0.8,1,1,,0.5,0.5,1,0,0,0,0,0,2,50,0,0,90,30,120,
-gen:benchmark:small:3,oracle,3,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,20,0,0,90,30,120,
-gen:benchmark:small:1,mas/or_mcts,1,7,0.9,0.6,0,0,duplicate,0,0,0,0,0,0,0,0,0,0,0,0,0,30,120,a repeated row is ignored
+CSV = """scene,method,seed,objects,cabinet_width,cabinet_depth,plan_success,success,failure_reason,time,planner_time,total_time,viewpoints,ias_views,sas_views,fas_views,attempts,objects_moved,relocation_distance_cm,coverage,route_fallbacks,max_rss_mb,cpu_time,budget,time_limit,message
+gen:benchmark:small:1,mas/or_mcts,1,7,0.9,0.6,1,1,,2.0,1.0,10,4,1,3,0,1,2,40,0.5,0,100,1.5,30,120,ok
+gen:benchmark:large:2,mas/or_mcts,2,8,1.1,0.8,1,0,execution_failed,4.0,3.0,20,6,1,4,1,2,3,60,0.6,1,110,1.5,30,120,"planned, execution failed: x"
+gen:benchmark:small:3,mas/or_mcts,3,7,0.9,0.6,0,0,scene_exhausted,9.0,5.0,30,9,1,4,4,3,0,0,0.7,0,120,1.5,30,120,no
+gen:benchmark:small:1,oracle,1,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,30,0,0,90,1.5,30,120,
+gen:benchmark:large:2,oracle,2,8,1.1,0.8,1,1,,0.5,0.5,1,0,0,0,0,0,2,50,0,0,90,1.5,30,120,
+gen:benchmark:small:3,oracle,3,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,20,0,0,90,1.5,30,120,
+gen:benchmark:small:1,mas/or_mcts,1,7,0.9,0.6,0,0,duplicate,0,0,0,0,0,0,0,0,0,0,0,0,0,1.5,30,120,a repeated row is ignored
 """
 
 
@@ -76,6 +76,14 @@ class Tables(unittest.TestCase):
         self.assertTrue(line.startswith("RESULT mas_sr=0.667 mas_exec_sr=0.333 mas_time=3.000"), line)
         self.assertIn("ias_fas_sr=-1.000", line)
         self.assertIn("mas_oracle_ratio=1.750", line)
+
+    def test_scale_section_groups_by_objects_and_floor_area(self):
+        md = tables.scale_markdown(self.rows)
+        # 7 objects: scenes 1 (plan, 2 s, 10 s total) and 3 (no plan, 30 s total); the oracle left out.
+        self.assertIn("| 7 | 2 | 50 | 2.00 ± 0.00 | 20.0 ± 10.0 | 1.5 ± 0.0 | 110 / 120 |", md)
+        self.assertIn("| 8 | 1 | 100 | 4.00 ± 0.00 | 20.0 ± 0.0 | 1.5 ± 0.0 | 110 / 110 |", md)
+        self.assertIn("| 0.5–0.7 | 2 |", md)  # 0.9 x 0.6 = 0.54 m²
+        self.assertIn("| 0.7–0.9 | 1 |", md)  # 1.1 x 0.8 = 0.88 m²
 
     def test_write_and_read_back(self):
         out = io.StringIO()
