@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The bench front on real runs (retrieval_bench_run, in-process sessions): a 3-scene run produces
 every output file; a second start resumes (runs only what runs.csv lacks, keeps its rows); two
-shards merged equal the single run. Short budgets keep it to a few minutes."""
+shards merged equal the single run. Two cheap methods keep it to a few minutes."""
 import csv
 import json
 import os
@@ -13,8 +13,10 @@ import unittest
 
 HERE = pathlib.Path(__file__).resolve().parent
 BENCH = HERE.parent / "scripts" / "bench"
-METHODS = "ias_sas/or_mcts,oracle"
-COMMON = ["--seed", "1", "--methods", METHODS, "--budget", "5", "--time-limit", "40"]
+# One planner call each and no FAS: short runs whose decisions no wall-clock budget cuts, even on a
+# loaded machine (a run that hits a budget may decide differently when run again).
+METHODS = "ias/or_mcts,dias/or_mcts"
+COMMON = ["--seed", "1", "--methods", METHODS, "--budget", "30", "--time-limit", "300"]
 # What a run decides (its times are wall clock and differ between runs).
 DECIDED = ["plan_success", "success", "failure_reason", "viewpoints", "ias_views", "sas_views", "fas_views",
            "attempts", "objects_moved", "relocation_distance_cm"]
@@ -70,13 +72,13 @@ class BenchRun(unittest.TestCase):
                                 for m in METHODS.split(",")))
         for r in table:
             self.assertNotEqual(r["failure_reason"], "crashed", r["message"])
-            self.assertEqual(r["budget"], "5.0")
+            self.assertEqual(r["budget"], "30.0")
         summary = json.loads((self.single / "summary.json").read_text())
         self.assertEqual(sorted(summary), sorted(METHODS.split(",")))
-        self.assertEqual(summary["oracle"]["n"], 3)
+        self.assertEqual(summary["dias/or_mcts"]["n"], 3)
         self.assertIn("Table I", (self.single / "tables.md").read_text())
         self.assertIn("RESULT mas_sr=", self.second.stdout)
-        self.assertIn("[2/2]", self.second.stderr, "progress lines")
+        self.assertIn("[3/3]", self.second.stderr, "progress lines")
         self.assertIn("ETA", self.second.stderr)
 
     def test_resume_runs_only_what_is_missing(self):
@@ -98,8 +100,12 @@ class BenchRun(unittest.TestCase):
         m = bench("merge", "--out", str(merged), *map(str, shards))
         self.assertEqual(m.returncode, 0, m.stderr[-2000:])
         self.assertEqual(decided(rows(merged)), decided(rows(self.single)))
-        self.assertEqual(json.loads((merged / "summary.json").read_text())["oracle"],
-                         json.loads((self.single / "summary.json").read_text())["oracle"])
+        # The summaries agree in everything but the wall-clock times.
+        for method in METHODS.split(","):
+            a = json.loads((merged / "summary.json").read_text())[method]
+            b = json.loads((self.single / "summary.json").read_text())[method]
+            self.assertEqual({k: v for k, v in a.items() if not k.startswith("time_")},
+                             {k: v for k, v in b.items() if not k.startswith("time_")}, method)
 
     def test_bad_arguments_are_refused_with_the_reason(self):
         r = bench("--n", "1", "--shard", "2/2", "--out", str(pathlib.Path(self.tmp.name) / "bad"))
