@@ -8,8 +8,9 @@ Usage: launch_scripts/test.sh [--no-install] [--package NAME] [--help]
 
 Runs setup.sh (install when missing + Release build), then `catkin_make run_tests` (all gtests and
 rostests of the packages), then the system rostests of test/ (the whole robot side brought up
-together), then the layering check (launch_scripts/check_layering.py), then counts the JUnit results of every test. Tests start their own ROS master on
-localhost:11322 (never a user's roscore on 11311). Exits non-zero on any failure or error.
+together), then the layering check (launch_scripts/check_layering.py), then counts the JUnit
+results of every test. Tests start their own ROS master on localhost:11322 (never a user's roscore
+on 11311). Exits non-zero on any failure or error.
 
   --no-install    skip the Debian package check
   --package NAME  run only the tests of one package (run_tests_NAME; retrieval_system_tests: test/)

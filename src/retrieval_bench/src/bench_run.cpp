@@ -37,7 +37,8 @@ double maxRssMb() {
 void runOracle(const retrieval_core::Scene& scene, const RunOptions& options, RunRecord* r) {
   const Clock::time_point start = Clock::now();
   const retrieval_core::WorldModel truth = retrieval_core::WorldModel::fromScene(scene, 0.01);
-  const ReachabilityResult reach = planReachability(robot(), truth, grasps(), ReachabilityOptions{}, Budget(options.budget));
+  const ReachabilityResult reach =
+      planReachability(robot(), truth, grasps(), ReachabilityOptions{}, Budget(options.budget));
   const SearchProblem problem(robot(), truth, reach, grasps());
   const PlanResult plan = makePlanner("oracle")->plan(problem, Budget(options.budget), options.seed);
   r->plan_success = plan.success;
@@ -160,7 +161,9 @@ std::string toJson(const RunRecord& r) {
     return std::string(buf);
   };
   std::string j = "{";
-  auto add = [&](const char* key, const std::string& value) { j += (j.size() > 1 ? ", " : "") + str(key) + ": " + value; };
+  auto add = [&](const char* key, const std::string& value) {
+    j += (j.size() > 1 ? ", " : "") + str(key) + ": " + value;
+  };
   add("scene", str(r.scene));
   add("method", str(r.method));
   add("seed", std::to_string(r.seed));

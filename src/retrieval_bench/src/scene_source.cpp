@@ -34,8 +34,8 @@ retrieval_core::Scene loadScene(const std::string& spec) {
   char* end = nullptr;
   const unsigned long long seed = std::strtoull(parts[2].c_str(), &end, 10);
   if (parts[2].empty() || *end != '\0') throw std::invalid_argument("scene '" + spec + "': seed must be an integer");
-  return retrieval_core::generateScene(seed, parts[1] == "large" ? retrieval_core::SceneSize::kLarge
-                                                                 : retrieval_core::SceneSize::kSmall);
+  return retrieval_core::generateScene(
+      seed, parts[1] == "large" ? retrieval_core::SceneSize::kLarge : retrieval_core::SceneSize::kSmall);
 }
 
 }  // namespace retrieval_bench

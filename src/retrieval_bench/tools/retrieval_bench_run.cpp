@@ -24,10 +24,11 @@
 namespace {
 
 int usage(const std::string& why) {
-  std::fprintf(stderr,
-               "retrieval_bench_run: %s\nusage: retrieval_bench_run --scene SPEC --method M [--seed S] [--budget SECONDS] "
-               "[--time-limit SECONDS] [--no-execute] [--check]\n",
-               why.c_str());
+  std::fprintf(
+      stderr,
+      "retrieval_bench_run: %s\nusage: retrieval_bench_run --scene SPEC --method M [--seed S] [--budget SECONDS] "
+      "[--time-limit SECONDS] [--no-execute] [--check]\n",
+      why.c_str());
   return 2;
 }
 

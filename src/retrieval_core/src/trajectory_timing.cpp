@@ -6,8 +6,8 @@ TimedTrajectory timeParameterize(const JointPath& path, const JointVector& max_v
   TimedTrajectory out;
   bool finite = true;
   for (const JointVector& q : path) finite = finite && q.allFinite();
-  if (path.empty() || !finite || !(speed_scale > 0.0 && speed_scale <= 1.0) ||
-      !(max_velocity.array() > 0.0).all() || !max_velocity.allFinite())
+  if (path.empty() || !finite || !(speed_scale > 0.0 && speed_scale <= 1.0) || !(max_velocity.array() > 0.0).all() ||
+      !max_velocity.allFinite())
     return out;
   const JointVector speed = speed_scale * max_velocity;
   out.times.push_back(0.0);

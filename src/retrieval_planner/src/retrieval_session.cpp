@@ -60,8 +60,8 @@ class MappedArm : public ArmBackend {
 
 std::string summary(const PipelineResult& r) {
   return std::to_string(r.totalViews()) + " views (" + std::to_string(r.ias_views) + " IAS, " +
-         std::to_string(r.sas_views) + " SAS, " + std::to_string(r.fas_views) + " FAS), " +
-         std::to_string(r.attempts) + " planner calls, " + std::to_string(r.objects_moved) + " objects to move";
+         std::to_string(r.sas_views) + " SAS, " + std::to_string(r.fas_views) + " FAS), " + std::to_string(r.attempts) +
+         " planner calls, " + std::to_string(r.objects_moved) + " objects to move";
 }
 
 }  // namespace
@@ -97,7 +97,8 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
     return finish(false, "system", "setting the target failed: " + error);
 
   res.pipeline_ran = true;
-  res.pipeline = RetrievalPipeline(robot_, grasps_).run(request.pipeline, sensing, selector, cancel, callbacks.pipeline);
+  res.pipeline =
+      RetrievalPipeline(robot_, grasps_).run(request.pipeline, sensing, selector, cancel, callbacks.pipeline);
   const PipelineResult& r = res.pipeline;
   if (!r.success) return finish(false, pipelineFailureName(r.reason), r.message + " [" + summary(r) + "]");
   if (!request.execute) return finish(true, "", "planned: " + summary(r));
@@ -120,9 +121,11 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
   // A cancel during a motion stops the arm: the path fails rather than being skipped.
   if (ex.cancelled || (cancel != nullptr && cancel->cancelled()))
     return finish(false, "cancelled", "execution cancelled: " + ex.message);
-  if (!ex.success) return finish(false, "execution_failed", "planned (" + summary(r) + "), execution failed: " + ex.message);
-  return finish(true, "", "retrieved: " + summary(r) + ", executed in " + std::to_string(ex.steps_done) +
-                              " relocations; the gripper holds label " + std::to_string(r.plan.target_label));
+  if (!ex.success)
+    return finish(false, "execution_failed", "planned (" + summary(r) + "), execution failed: " + ex.message);
+  return finish(true, "",
+                "retrieved: " + summary(r) + ", executed in " + std::to_string(ex.steps_done) +
+                    " relocations; the gripper holds label " + std::to_string(r.plan.target_label));
 }
 
 }  // namespace retrieval_planner

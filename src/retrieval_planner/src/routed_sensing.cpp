@@ -28,9 +28,9 @@ bool RoutedSensing::moveAlongPlan(const JointVector& goal, std::string* error) {
   const auto path = planner.connect(start, goal, nullptr, Budget(options_.plan_time, cancel_));
   planning_ += std::chrono::duration<double>(Clock::now() - t).count();
   if (!path) {
-    *error = "no collision-free route on the map found in " + std::to_string(options_.plan_time) + " s (start: " +
-             (world.valid(start) ? "free" : world.firstCollision(start)) + ", goal: " +
-             (world.valid(goal) ? "free" : world.firstCollision(goal)) + ")";
+    *error = "no collision-free route on the map found in " + std::to_string(options_.plan_time) +
+             " s (start: " + (world.valid(start) ? "free" : world.firstCollision(start)) +
+             ", goal: " + (world.valid(goal) ? "free" : world.firstCollision(goal)) + ")";
     return false;
   }
   return arm_.executePath(*path, error);

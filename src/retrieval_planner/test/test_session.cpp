@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "hand_scenes.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/retrieval_session.h"
 #include "retrieval_sim_adapters/sim_robot.h"
-#include "hand_scenes.h"
 
 namespace {
 

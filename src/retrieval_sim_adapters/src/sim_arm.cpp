@@ -31,7 +31,8 @@ bool SimArm::executePath(const retrieval_core::JointPath& path, std::string* err
                                                       sim_.joints(), limits, start_tolerance_);
   if (!check.ok()) return refuse(error, "trajectory rejected: " + check.message);
   const auto collision = sim_.checkPath(check.path.points, resolution_);
-  if (!collision.ok) return refuse(error, "collision along the path, " + collision.message);  // names the link and what it hits
+  if (!collision.ok)
+    return refuse(error, "collision along the path, " + collision.message);  // names the link and what it hits
   for (const auto& q : check.path.points) sim_.setJoints(q);
   ++paths_;
   duration_ += check.path.duration();

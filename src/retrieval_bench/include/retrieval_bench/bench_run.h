@@ -34,22 +34,22 @@ struct RunOptions {
 struct RunRecord {
   std::string scene, method;
   uint64_t seed = 0;
-  int objects = 0;              // in the scene, target included
+  int objects = 0;  // in the scene, target included
   double cabinet_width = 0.0, cabinet_depth = 0.0;
-  bool plan_success = false;    // the paper's success: a plan found
-  bool success = false;         // ours: executed, the target held out of the cabinet, no collision
-  std::string failure_reason;   // "" on success; the session's reason, or "not_retrieved"
+  bool plan_success = false;   // the paper's success: a plan found
+  bool success = false;        // ours: executed, the target held out of the cabinet, no collision
+  std::string failure_reason;  // "" on success; the session's reason, or "not_retrieved"
   std::string message;
-  double time = 0.0;            // s, the pipeline's planning time (all robot computation but captures)
-  double planner_time = 0.0;    // s, the planner calls alone
-  double total_time = 0.0;      // s, the whole session wall clock (home, sensing, routes, execution)
+  double time = 0.0;          // s, the pipeline's planning time (all robot computation but captures)
+  double planner_time = 0.0;  // s, the planner calls alone
+  double total_time = 0.0;    // s, the whole session wall clock (home, sensing, routes, execution)
   int viewpoints = 0, ias_views = 0, sas_views = 0, fas_views = 0;
   int attempts = 0;
   int objects_moved = 0;
   double relocation_distance_cm = 0.0;
   double coverage = 0.0;
   int route_fallbacks = 0;
-  double max_rss_mb = 0.0;      // of the process after the run (one run per process)
+  double max_rss_mb = 0.0;  // of the process after the run (one run per process)
 };
 
 RunRecord runOne(const std::string& scene_spec, const retrieval_core::Scene& scene, const Method& method,

@@ -31,15 +31,15 @@ struct SessionRequest {
 };
 
 struct SessionOptions {
-  RouteOptions routes;              // the routes to views and to the start configuration
-  double transit_time = 5.0;        // s of motion planning for the transit to the plan's start
-  double speed_scale = 0.5;         // of the velocity limits, for the execution time estimate
+  RouteOptions routes;        // the routes to views and to the start configuration
+  double transit_time = 5.0;  // s of motion planning for the transit to the plan's start
+  double speed_scale = 0.5;   // of the velocity limits, for the execution time estimate
 };
 
 struct SessionCallbacks {
-  ProgressCallback pipeline;                         // at every stage and capture
-  std::function<void(const std::string&)> execution; // "step 0 pick", "step 0 grasp done", ...
-  std::function<void(const std::string&)> log;       // warnings: route fallbacks
+  ProgressCallback pipeline;                          // at every stage and capture
+  std::function<void(const std::string&)> execution;  // "step 0 pick", "step 0 grasp done", ...
+  std::function<void(const std::string&)> log;        // warnings: route fallbacks
 };
 
 struct SessionResult {
@@ -48,9 +48,9 @@ struct SessionResult {
   // (pipelineFailureName), "execution_failed" or "cancelled".
   std::string failure_reason;
   std::string message;
-  bool pipeline_ran = false;   // false when a port failed before (then `pipeline` is empty)
+  bool pipeline_ran = false;  // false when a port failed before (then `pipeline` is empty)
   PipelineResult pipeline;
-  bool executed = false;       // execution was attempted
+  bool executed = false;  // execution was attempted
   ExecutionResult execution;
   int route_fallbacks = 0;         // view routes that went via the start configuration
   double route_planning_time = 0;  // s of motion planning for routes (inside the pipeline's captures)

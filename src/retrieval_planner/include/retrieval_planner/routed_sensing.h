@@ -26,8 +26,8 @@ class RoutedSensing : public viewpoint_selection::SensingBackend {
  public:
   // Everything given must outlive the object; `cancel` may be null, `log` empty.
   RoutedSensing(const retrieval_core::UR5eModel& robot, retrieval_core::ArmBackend& arm,
-                retrieval_core::PerceptionBackend& perception, const RouteOptions& options,
-                const CancelToken* cancel, std::function<void(const std::string&)> log = {});
+                retrieval_core::PerceptionBackend& perception, const RouteOptions& options, const CancelToken* cancel,
+                std::function<void(const std::string&)> log = {});
 
   // Moves the arm to `goal` along a route planned on map() (via the start configuration when the
   // direct route fails); false with why.
@@ -38,7 +38,7 @@ class RoutedSensing : public viewpoint_selection::SensingBackend {
   retrieval_core::JointVector currentJoints() const override { return arm_.joints(); }
   bool targetDetected() const override;
 
-  int fallbacks() const { return fallbacks_; }                // routes that went via the start configuration
+  int fallbacks() const { return fallbacks_; }               // routes that went via the start configuration
   double routePlanningSeconds() const { return planning_; }  // wall clock spent planning routes
 
  private:

@@ -1,8 +1,9 @@
 // The actionlib server /retrieve_object: per goal, one RetrievalSession (home, reset, target,
 // Algorithm 1, execution with the map updates) over the ROS bindings of the robot ports (RosArm,
 // RosPerception); the goal checked against the driver's label table, feedback from the session's
-// progress, preemption through a CancelToken, markers of the run on /retrieval/markers. The action callback blocks: run the node with an AsyncSpinner of at
-// least two threads so that the subscriptions keep flowing during a goal.
+// progress, preemption through a CancelToken, markers of the run on /retrieval/markers. The action
+// callback blocks: run the node with an AsyncSpinner of at least two threads so that the
+// subscriptions keep flowing during a goal.
 #pragma once
 
 #include <actionlib/server/simple_action_server.h>

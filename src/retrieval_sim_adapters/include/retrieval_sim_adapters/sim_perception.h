@@ -16,9 +16,9 @@
 namespace retrieval_sim_adapters {
 
 struct SimPerceptionOptions {
-  double resolution = 0.01;   // m, the fused map's cells
-  double camera_scale = 0.25; // of the wrist camera's full resolution (the ROS system's default)
-  int camera_threads = 2;     // ray-casting threads per capture
+  double resolution = 0.01;    // m, the fused map's cells
+  double camera_scale = 0.25;  // of the wrist camera's full resolution (the ROS system's default)
+  int camera_threads = 2;      // ray-casting threads per capture
 };
 
 class SimFusionPerception : public retrieval_core::PerceptionBackend {
