@@ -45,8 +45,10 @@ ArmTfPublisher::ArmTfPublisher(ros::NodeHandle nh, ros::NodeHandle pnh, const st
     : mode_(readMode(pnh)), static_tf_(static_tf), started_(ros::WallTime::now()) {
   if (mode_ == Mode::kOff) {
     // A private parameter outlives the node in the master: say so, or a later start looks broken.
-    ROS_WARN("sim: ~publish_tf is false: the driver does not publish the arm's tf (another node must, or fusion "
-             "cannot place the clouds; rosparam delete %s for the default)", pnh.resolveName("publish_tf").c_str());
+    ROS_WARN(
+        "sim: ~publish_tf is false: the driver does not publish the arm's tf (another node must, or fusion "
+        "cannot place the clouds; rosparam delete %s for the default)",
+        pnh.resolveName("publish_tf").c_str());
     return;
   }
   try {

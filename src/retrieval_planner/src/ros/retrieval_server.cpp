@@ -246,7 +246,8 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
       result.executed_trajectories.assign(arm.executed().begin() + first_executed, arm.executed().end());
   }
   std::string message = s.message;
-  if (!s.success && !selector.unavailable().empty()) message += " (viewpoint selection: " + selector.unavailable() + ")";
+  if (!s.success && !selector.unavailable().empty())
+    message += " (viewpoint selection: " + selector.unavailable() + ")";
   finish(result, s.success, s.failure_reason, message);
 }
 
