@@ -42,6 +42,20 @@ geometry_msgs::Point point(double x, double y, double z) {
   return p;
 }
 
+// The tree as fusion publishes it on /octomap_binary (cabinet frame, 2 cm).
+retrieval_msgs::Octomap octomapMsg(const octomap::OcTree& tree) {
+  std::ostringstream data;
+  tree.writeBinaryData(data);
+  retrieval_msgs::Octomap octo;
+  octo.header.frame_id = "cabinet";
+  octo.binary = true;
+  octo.id = "OcTree";
+  octo.resolution = 0.02;
+  const std::string bytes = data.str();
+  octo.data.assign(bytes.begin(), bytes.end());
+  return octo;
+}
+
 // Repeats a request until the nodelet has the published inputs (delivery is asynchronous).
 SelectViewpoint callUntilMapped(SelectViewpoint srv) {
   for (int i = 0; i < 100; ++i) {
@@ -102,15 +116,7 @@ TEST_F(NodeletTest, SelectsReachableViewsOnAPublishedMap) {
   for (uint32_t i = 0; i < map.grid().size(); ++i)
     if (map.grid().centre(i).x() < 0.4) map.setState(i, CellState::kFree);
   const auto tree = viewpoint_selection::ocTreeFromWorldModel(map);
-  std::ostringstream data;
-  tree->writeBinaryData(data);
-  retrieval_msgs::Octomap octo;
-  octo.header.frame_id = "cabinet";
-  octo.binary = true;
-  octo.id = "OcTree";
-  octo.resolution = 0.02;
-  const std::string bytes = data.str();
-  octo.data.assign(bytes.begin(), bytes.end());
+  const retrieval_msgs::Octomap octo = octomapMsg(*tree);
   map_pub.publish(octo);
 
   const retrieval_core::UR5eModel model;
@@ -197,15 +203,7 @@ TEST_F(NodeletTest, ARequestNamingItsMapJointsAndSeedAnswersAsTheInProcessSelect
   for (uint32_t i = 0; i < truth.grid().size(); ++i)
     if (truth.grid().centre(i).x() < 0.25) truth.setState(i, CellState::kFree);
   const auto tree = viewpoint_selection::ocTreeFromWorldModel(truth);
-  std::ostringstream data;
-  tree->writeBinaryData(data);
-  retrieval_msgs::Octomap octo;
-  octo.header.frame_id = "cabinet";
-  octo.binary = true;
-  octo.id = "OcTree";
-  octo.resolution = 0.02;
-  const std::string bytes = data.str();
-  octo.data.assign(bytes.begin(), bytes.end());
+  retrieval_msgs::Octomap octo = octomapMsg(*tree);
   // The map as the nodelet reads it, and the selector with the nodelet's parameters (nodelet.test).
   const retrieval_core::WorldModel map = viewpoint_selection::worldModelFromOcTree(
       *tree, retrieval_msgs::fromCabinetMsg(cab), Eigen::Isometry3d::Identity(), 0.02);
