@@ -42,8 +42,10 @@ if(CATKIN_ENABLE_TESTING)
   file(GLOB PY_TESTS CONFIGURE_DEPENDS test/test_*.py)
   foreach(py_test ${PY_TESTS})
     get_filename_component(name ${py_test} NAME_WE)
+    # One string, as catkin's own gtest targets pass it: catkin's run_tests.py would read a separate
+    # --gtest_output argument as an option of its own and refuse it.
     catkin_run_tests_target(python ${name} rosunit-${name}.xml
-      COMMAND /usr/bin/python3 ${py_test} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml
+      COMMAND "/usr/bin/python3 ${py_test} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml"
       DEPENDENCIES retrieval_bench_run)
   endforeach()
 endif()
