@@ -2,6 +2,8 @@
 // gripper/camera links and collision shapes. The URDF mirrors the numbers below.
 #include "retrieval_core/ur5e_model.h"
 
+#include "retrieval_core/gripper.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -102,7 +104,7 @@ UR5eModel::UR5eModel() {
   limits_.max_velocity = JointVector::Constant(M_PI);
 
   // Gripper TCP between the fingertips, 0.15 m along the flange axis; jaws close along tool0 y.
-  tool0_to_grasp_ = makePose(Eigen::Vector3d(0.0, 0.0, 0.15), Eigen::Matrix3d::Identity());
+  tool0_to_grasp_ = makePose(Eigen::Vector3d(0.0, 0.0, Gripper2F85::kTcpFromFlange), Eigen::Matrix3d::Identity());
 
   // Camera above the gripper (tool0 +x), looking along tool0 +z. camera_link: x = tool z,
   // y = -tool y, z = tool x. Optical frame: z = tool z, x = tool y, y = -tool x, so with tool0 x
@@ -128,11 +130,15 @@ UR5eModel::UR5eModel() {
   shapes_.push_back(capsule("wrist_1_link", 4, {0.0, -0.07, 0.0}, 'y', 0.11, 0.045));
   shapes_.push_back(capsule("wrist_2_link", 5, {0.0, 0.05, 0.0}, 'y', 0.09, 0.045));
   shapes_.push_back(capsule("wrist_3_link", 6, {0.0, 0.0, -0.05}, 'z', 0.06, 0.045));
-  // Gripper (2F-85-like) with the jaws fully open: body, then the two fingers either side of the TCP.
-  shapes_.push_back(box("tool0", 6, {0.0, 0.0, 0.05}, {0.075, 0.13, 0.10}));
-  const double finger_y = 0.5 * gripperMaxOpening() + 0.0075;
-  shapes_.push_back(box("tool0", 6, {0.0, finger_y, 0.1325}, {0.022, 0.015, 0.065}));
-  shapes_.push_back(box("tool0", 6, {0.0, -finger_y, 0.1325}, {0.022, 0.015, 0.065}));
+  // The 2F-85 (gripper.h) with the jaws fully open: the body (palm and finger linkages) from the
+  // flange to kPalmBehindTcp behind the TCP, then the two finger pads either side of the TCP.
+  using G = Gripper2F85;
+  const double palm = G::kTcpFromFlange - G::kPalmBehindTcp;
+  shapes_.push_back(box("tool0", 6, {0.0, 0.0, 0.5 * palm}, {0.075, 0.13, palm}));
+  const double finger_y = 0.5 * G::kStroke + 0.5 * G::kPadThickness;
+  const double pad_z = G::kTcpFromFlange + 0.5 * (G::kPadTip - G::kPadBack), pad_length = G::kPadBack + G::kPadTip;
+  shapes_.push_back(box("tool0", 6, {0.0, finger_y, pad_z}, {G::kPadWidth, G::kPadThickness, pad_length}));
+  shapes_.push_back(box("tool0", 6, {0.0, -finger_y, pad_z}, {G::kPadWidth, G::kPadThickness, pad_length}));
   // Camera body (lens plane at the camera_link origin) and its bracket on the gripper body.
   shapes_.push_back(box("camera_link", 6, {0.11, 0.0, 0.0675}, {0.025, 0.09, 0.025}));
   shapes_.push_back(box("camera_link", 6, {0.0725, 0.0, 0.045}, {0.07, 0.03, 0.01}));

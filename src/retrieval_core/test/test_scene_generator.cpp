@@ -1,4 +1,4 @@
-// Seeded scene generator: reproducibility and every constraint over many seeds of both sizes.
+// Seeded scene generator: reproducibility and every constraint over many seeds of both sizes and styles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,6 +6,7 @@
 #include <cmath>
 #include <set>
 
+#include "retrieval_core/gripper.h"
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 
@@ -28,80 +29,161 @@ SceneObject cylinderAt(const std::string& name, double x, double y, double r, do
 }  // namespace
 
 TEST(SceneGenerator, SameSeedSameScene) {
-  for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
-    for (uint64_t seed : {0ull, 1ull, 12345ull}) {
-      const std::string a = sceneToYaml(generateScene(seed, size));
-      EXPECT_EQ(a, sceneToYaml(generateScene(seed, size)));
-      // The YAML round trip keeps the scene (values are rounded to mm / mrad).
-      EXPECT_EQ(a, sceneToYaml(parseScene(a)));
+  for (SceneStyle style : {SceneStyle::kPaper, SceneStyle::kEasy}) {
+    for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
+      for (uint64_t seed : {0ull, 1ull, 12345ull}) {
+        const std::string a = sceneToYaml(generateScene(seed, size, style));
+        EXPECT_EQ(a, sceneToYaml(generateScene(seed, size, style)));
+        // The YAML round trip keeps the scene (values are rounded to mm / mrad).
+        EXPECT_EQ(a, sceneToYaml(parseScene(a)));
+      }
     }
+    EXPECT_NE(sceneToYaml(generateScene(1, SceneSize::kSmall, style)),
+              sceneToYaml(generateScene(2, SceneSize::kSmall, style)));
+    EXPECT_NE(sceneToYaml(generateScene(1, SceneSize::kSmall, style)),
+              sceneToYaml(generateScene(1, SceneSize::kLarge, style)));
   }
-  EXPECT_NE(sceneToYaml(generateScene(1, SceneSize::kSmall)), sceneToYaml(generateScene(2, SceneSize::kSmall)));
-  EXPECT_NE(sceneToYaml(generateScene(1, SceneSize::kSmall)), sceneToYaml(generateScene(1, SceneSize::kLarge)));
+  EXPECT_NE(sceneToYaml(generateScene(1, SceneSize::kSmall, SceneStyle::kPaper)),
+            sceneToYaml(generateScene(1, SceneSize::kSmall, SceneStyle::kEasy)));
+  SceneStyle style;
+  EXPECT_TRUE(parseSceneStyle("paper", &style) && style == SceneStyle::kPaper);
+  EXPECT_TRUE(parseSceneStyle("easy", &style) && style == SceneStyle::kEasy);
+  EXPECT_FALSE(parseSceneStyle("hard", &style));
 }
 
-TEST(SceneGenerator, ClassesFitTheGripper) {
-  const SideGraspParams grasp;
-  ASSERT_GE(generatorObjectClasses().size(), 8u);
-  for (const ObjectClass& c : generatorObjectClasses()) {
-    EXPECT_LE(std::min(c.size.x(), c.size.y()) + 2 * grasp.clearance, grasp.max_opening) << c.name;
-    EXPECT_GE(c.size.z(), grasp.min_height) << c.name;
+TEST(SceneGenerator, ClassesFitTheStyles) {
+  ASSERT_GE(generatorObjectClasses(SceneStyle::kEasy).size(), 8u);
+  for (const ObjectClass& c : generatorObjectClasses(SceneStyle::kEasy)) {
+    EXPECT_LE(std::min(c.size.x(), c.size.y()), Gripper2F85::maxWidth()) << c.name;
+    EXPECT_GE(c.size.z(), GraspSetParams().min_height) << c.name;
+  }
+  // The paper style holds every easy class, the long ones and some no jaw of this stroke holds.
+  std::set<std::string> paper;
+  int too_wide = 0;
+  for (const ObjectClass& c : generatorObjectClasses(SceneStyle::kPaper)) {
+    paper.insert(c.name);
+    too_wide += std::min(c.size.x(), c.size.y()) > Gripper2F85::maxWidth();
     EXPECT_LE(c.size.z(), 0.40) << c.name;  // fits the small cabinet
   }
+  for (const ObjectClass& c : generatorObjectClasses(SceneStyle::kEasy)) EXPECT_TRUE(paper.count(c.name)) << c.name;
+  EXPECT_TRUE(paper.count("cracker_box") && paper.count("banana"));
+  EXPECT_GE(too_wide, 2);
 }
 
-TEST(SceneGenerator, EverySceneMeetsEveryConstraint) {
+namespace {
+
+// The constraints every style keeps, on one scene.
+void expectCabinetAndLayout(const Scene& s, bool large, SceneStyle style) {
+  const std::string where = s.name;
+  EXPECT_NO_THROW(validateScene(s)) << where;
+  const Cabinet& c = s.cabinet;
+  EXPECT_DOUBLE_EQ(c.height, large ? 0.55 : 0.40);
+  EXPECT_GE(c.depth, large ? 0.7 : 0.5);
+  EXPECT_LE(c.depth, large ? 0.9 : 0.7);
+  EXPECT_GE(c.width, large ? 1.0 : 0.8);
+  EXPECT_LE(c.width, large ? 1.2 : 1.0);
+  EXPECT_DOUBLE_EQ(c.wall_thickness, 0.03);
+  const Cabinet placed = defaultCabinetPlacement(c);
+  EXPECT_TRUE(c.x == placed.x && c.y == placed.y && c.z == placed.z && c.yaw == placed.yaw) << where;
+  const int n = static_cast<int>(s.objects.size());
+  EXPECT_GE(n, 6) << where;
+  EXPECT_LE(n, 9) << where;
+  ASSERT_GE(s.targetIndex(), 0) << where;
   std::set<std::string> class_names;
-  for (const ObjectClass& c : generatorObjectClasses()) class_names.insert(c.name);
+  for (const ObjectClass& k : generatorObjectClasses(style)) class_names.insert(k.name);
+  for (int i = 0; i < n; ++i) {
+    const SceneObject& o = s.objects[i];
+    EXPECT_EQ(o.name, o.cls + "_" + std::to_string(i));
+    EXPECT_TRUE(class_names.count(o.cls)) << o.cls;
+    // A few cm between neighbours so that fingers fit.
+    for (int j = 0; j < i; ++j) EXPECT_FALSE(footprintsOverlap(o, s.objects[j], 0.012)) << where << " " << o.name;
+  }
+  // The target can be retrieved alone, but every reachable grasp's reach is blocked.
+  EXPECT_TRUE(reachableAlone(s, s.targetIndex(), styleGraspParams(style))) << where;
+  ReachableGrasp free;
+  EXPECT_FALSE(targetDirectlyRetrievable(s, style, &free))
+      << where << ": free grasp at yaw " << free.grasp.approach_yaw << " pitch " << free.grasp.pitch;
+}
+
+}  // namespace
+
+TEST(SceneGenerator, EveryEasySceneMeetsEveryConstraint) {
   for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
     const bool large = size == SceneSize::kLarge;
-    int attempts = 0, max_attempts = 0, objects = 0;
+    int attempts = 0, max_attempts = 0;
     double seconds = 0.0;
     for (int seed = 0; seed < kSeeds; ++seed) {
       GeneratorStats stats;
       const auto start = std::chrono::steady_clock::now();
-      const Scene s = generateScene(seed, size, &stats);
+      const Scene s = generateScene(seed, size, SceneStyle::kEasy, &stats);
       seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const std::string where = s.name;
       attempts += stats.attempts;
       max_attempts = std::max(max_attempts, stats.attempts);
-      EXPECT_NO_THROW(validateScene(s)) << where;
-      const Cabinet& c = s.cabinet;
-      EXPECT_DOUBLE_EQ(c.height, large ? 0.55 : 0.40);
-      EXPECT_GE(c.depth, large ? 0.7 : 0.5);
-      EXPECT_LE(c.depth, large ? 0.9 : 0.7);
-      EXPECT_GE(c.width, large ? 1.0 : 0.8);
-      EXPECT_LE(c.width, large ? 1.2 : 1.0);
-      EXPECT_DOUBLE_EQ(c.wall_thickness, 0.03);
-      const Cabinet placed = defaultCabinetPlacement(c);
-      EXPECT_TRUE(c.x == placed.x && c.y == placed.y && c.z == placed.z && c.yaw == placed.yaw) << where;
-
-      const int n = static_cast<int>(s.objects.size());
-      objects += n;
-      EXPECT_GE(n, 6) << where;
-      EXPECT_LE(n, 9) << where;
-      ASSERT_GE(s.targetIndex(), 0) << where;
-      for (int i = 0; i < n; ++i) {
-        const SceneObject& o = s.objects[i];
-        EXPECT_EQ(o.name, o.cls + "_" + std::to_string(i));
-        EXPECT_TRUE(class_names.count(o.cls)) << o.cls;
-        // A few cm between neighbours so that fingers fit.
-        for (int j = 0; j < i; ++j) EXPECT_FALSE(footprintsOverlap(o, s.objects[j], 0.012)) << where << " " << o.name;
-        // Pickable on its own: the retrieval is solvable by clearing the way object by object.
+      expectCabinetAndLayout(s, large, SceneStyle::kEasy);
+      // Pickable on its own: the retrieval is solvable by clearing the way object by object.
+      for (size_t i = 0; i < s.objects.size(); ++i) {
         Scene alone;
         alone.cabinet = s.cabinet;
-        alone.objects = {o};
-        EXPECT_TRUE(sideGraspReachable(alone, 0)) << where << " " << o.name << " yaw " << o.pose.yaw;
+        alone.objects = {s.objects[i]};
+        EXPECT_TRUE(reachableAlone(alone, 0, styleGraspParams(SceneStyle::kEasy))) << s.name << " " << i;
       }
-      // The target can be side-grasped, but every reachable grasp's insertion is blocked.
-      EXPECT_TRUE(sideGraspReachable(s, s.targetIndex())) << where;
-      ReachableGrasp free;
-      EXPECT_FALSE(targetDirectlyRetrievable(s, &free))
-          << where << ": free grasp at yaw " << free.grasp.approach_yaw << " tilt " << free.grasp.tilt;
     }
-    std::printf("%s: %d scenes, mean %.2f attempts (max %d), mean %.2f objects, mean %.3f s per scene\n",
-                large ? "large" : "small", kSeeds, double(attempts) / kSeeds, max_attempts, double(objects) / kSeeds,
-                seconds / kSeeds);
+    std::printf("easy %s: %d scenes, mean %.2f attempts (max %d), mean %.3f s per scene\n", large ? "large" : "small",
+                kSeeds, double(attempts) / kSeeds, max_attempts, seconds / kSeeds);
+  }
+}
+
+TEST(SceneGenerator, EveryPaperSceneMeetsEveryConstraint) {
+  constexpr int kPaperSeeds = 30;
+  for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
+    const bool large = size == SceneSize::kLarge;
+    int attempts = 0, unpickable = 0, objects = 0;
+    double seconds = 0.0;
+    for (int seed = 0; seed < kPaperSeeds; ++seed) {
+      GeneratorStats stats;
+      const auto start = std::chrono::steady_clock::now();
+      const Scene s = generateScene(seed, size, SceneStyle::kPaper, &stats);
+      seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      attempts += stats.attempts;
+      expectCabinetAndLayout(s, large, SceneStyle::kPaper);
+      for (size_t i = 0; i < s.objects.size(); ++i) {
+        Scene alone;
+        alone.cabinet = s.cabinet;
+        alone.objects = {s.objects[i]};
+        unpickable += !reachableAlone(alone, 0, styleGraspParams(SceneStyle::kPaper));
+        ++objects;
+      }
+    }
+    std::printf("paper %s: %d scenes, mean %.2f attempts, %d of %d objects not pickable alone, mean %.3f s per scene\n",
+                large ? "large" : "small", kPaperSeeds, double(attempts) / kPaperSeeds, unpickable, objects,
+                seconds / kPaperSeeds);
+    EXPECT_GT(unpickable, 0);  // some obstacles cannot be moved: the paper style keeps them
+  }
+}
+
+// Paper style: every object's yaw is uniform on [-pi, pi). Chi-square over 8 bins against the
+// uniform distribution (7 degrees of freedom: 24.32 is the 0.1 % critical value), over the
+// objects of 60 scenes of each size; the scenes are seeded, so the verdict is deterministic.
+TEST(SceneGenerator, PaperYawsAreUniform) {
+  constexpr int kBins = 8;
+  for (bool targets : {false, true}) {
+    std::vector<int> counts(kBins, 0);
+    int n = 0;
+    for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
+      for (int seed = 100; seed < 160; ++seed) {
+        for (const SceneObject& o : generateScene(seed, size, SceneStyle::kPaper).objects) {
+          if (o.target != targets) continue;
+          const int bin = std::min(kBins - 1, static_cast<int>((o.pose.yaw + M_PI) / (2 * M_PI) * kBins));
+          ++counts[std::max(0, bin)];
+          ++n;
+        }
+      }
+    }
+    const double expected = static_cast<double>(n) / kBins;
+    double chi2 = 0.0;
+    for (int c : counts) chi2 += (c - expected) * (c - expected) / expected;
+    std::printf("%s: %d yaws, chi-square %.2f over %d bins\n", targets ? "targets" : "non-targets", n, chi2, kBins);
+    EXPECT_LT(chi2, 24.32) << (targets ? "targets" : "non-targets");
   }
 }
 
@@ -115,8 +197,8 @@ TEST(SceneGenerator, CorridorCheckSeesBlockers) {
   target.target = true;
   s.objects = {target};
   ReachableGrasp free;
-  ASSERT_TRUE(targetDirectlyRetrievable(s, &free));  // alone: straight in
-  EXPECT_TRUE(insertionCorridorHits(s, 0, free).empty());
+  ASSERT_TRUE(targetDirectlyRetrievable(s, SceneStyle::kEasy, &free));  // alone: straight in
+  EXPECT_TRUE(reachCorridorHits(s, 0, free).empty());
 
   // A narrow tall box straight in front blocks the straight approach, not the oblique ones.
   SceneObject post;
@@ -126,8 +208,8 @@ TEST(SceneGenerator, CorridorCheckSeesBlockers) {
   post.size = Eigen::Vector3d(0.06, 0.06, 0.25);
   post.pose = {0.12, 0.0, 0.0};
   s.objects.push_back(post);
-  EXPECT_EQ(insertionCorridorHits(s, 0, free), std::vector<int>{1});
-  EXPECT_TRUE(targetDirectlyRetrievable(s));
+  EXPECT_EQ(reachCorridorHits(s, 0, free), std::vector<int>{1});
+  EXPECT_TRUE(targetDirectlyRetrievable(s, SceneStyle::kEasy));
   // Boxed in from the front by a row of tall boxes: no free insertion remains.
   s.objects.pop_back();
   for (int k = -2; k <= 2; ++k) {
@@ -140,8 +222,8 @@ TEST(SceneGenerator, CorridorCheckSeesBlockers) {
     s.objects.push_back(o);
   }
   ASSERT_NO_THROW(validateScene(s));
-  EXPECT_FALSE(targetDirectlyRetrievable(s, &free));
+  EXPECT_FALSE(targetDirectlyRetrievable(s, SceneStyle::kEasy, &free));
   // A scene without a target is not retrievable.
   s.objects[0].target = false;
-  EXPECT_FALSE(targetDirectlyRetrievable(s));
+  EXPECT_FALSE(targetDirectlyRetrievable(s, SceneStyle::kEasy));
 }

@@ -1,4 +1,4 @@
-// Arm-vs-cabinet clearance geometry, side-grasp reachability and the default cabinet placement.
+// Arm-vs-cabinet clearance geometry, grasp reachability and the default cabinet placement.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -108,24 +108,28 @@ TEST(Reachability, FrontReachableBackAndWallsNot) {
   const Cabinet c = largeCabinet();
   ReachableGrasp g;
   const ReachabilityParams params;
-  ASSERT_TRUE(sideGraspReachable(sceneWithCan(c, 0.3, 0.0), 0, params, &g));
-  // The returned configurations really put the gripper at the grasp and the pre-grasp.
+  ASSERT_TRUE(reachableAlone(sceneWithCan(c, 0.3, 0.0), 0, params, &g));
+  // The returned configurations really put the gripper at the grasp and at the first waypoint.
   const UR5eModel model;
   const Eigen::Isometry3d tcp = model.forward(g.q_grasp) * model.tool0ToGrasp();
   EXPECT_TRUE(tcp.isApprox(c.pose() * g.grasp.grasp_in_cabinet, 1e-9));
-  const Eigen::Isometry3d pre = c.pose().inverse() * model.forward(g.q_pregrasp) * model.tool0ToGrasp();
-  EXPECT_TRUE(pre.isApprox(g.pregrasp_in_cabinet, 1e-9));
-  EXPECT_LT(pre.translation().x(), -0.02);  // fingertips outside the opening
-  EXPECT_TRUE(model.withinLimits(g.q_grasp) && model.withinLimits(g.q_pregrasp));
+  ASSERT_GE(g.waypoints.size(), 2u);
+  EXPECT_TRUE(g.waypoints.back().isApprox(g.grasp.grasp_in_cabinet, 1e-12));
+  const Eigen::Isometry3d entry = c.pose().inverse() * model.forward(g.q_entry) * model.tool0ToGrasp();
+  EXPECT_TRUE(entry.isApprox(g.waypoints.front(), 1e-9));
+  EXPECT_LT(entry.translation().x(), -0.02);  // the TCP starts outside the opening
+  EXPECT_TRUE(model.withinLimits(g.q_grasp) && model.withinLimits(g.q_entry));
   EXPECT_TRUE(armClearsBoxes(model, g.q_grasp, cabinetWallBoxes(c)));
 
-  EXPECT_FALSE(sideGraspReachable(sceneWithCan(c, 0.86, 0.0), 0));    // beyond the arm's reach
-  EXPECT_FALSE(sideGraspReachable(sceneWithCan(c, 0.3, 0.565), 0));   // fingers would hit the side wall
-  EXPECT_FALSE(sideGraspReachable(sceneWithCan(c, 0.3, 0.0), 1));     // bad index
-  EXPECT_FALSE(sideGraspReachable(sceneWithCan(c, 0.3, 0.0), -1));
+  EXPECT_FALSE(reachableAlone(sceneWithCan(c, 0.86, 0.0), 0));    // beyond the arm's reach
+  // 1 mm from the side wall no straight-in grasp fits, but one pointing at the wall does.
+  ASSERT_TRUE(reachableAlone(sceneWithCan(c, 0.3, 0.565), 0, params, &g));
+  EXPECT_GT(g.grasp.approach_yaw, 45.0 * M_PI / 180.0);
+  EXPECT_FALSE(reachableAlone(sceneWithCan(c, 0.3, 0.0), 1));     // bad index
+  EXPECT_FALSE(reachableAlone(sceneWithCan(c, 0.3, 0.0), -1));
 }
 
-// The placement requirement: side grasps reach the front 70 % of the depth across the middle 60 %
+// The placement requirement: grasps reach the front 70 % of the depth across the middle 60 %
 // of the width of the largest cabinet (5 cm grid here; the tool surveys at 1-2 cm).
 TEST(Reachability, DefaultPlacementCoversTheRequiredRegion) {
   const Cabinet c = largeCabinet();
@@ -138,7 +142,7 @@ TEST(Reachability, DefaultPlacementCoversTheRequiredRegion) {
   for (double x = 0.03; x <= 0.7 * c.depth + 1e-9; x += 0.05) {
     for (double y = -0.3 * c.width; y <= 0.3 * c.width + 1e-9; y += 0.05) {
       probe.pose = {x, y, 0.0};
-      EXPECT_FALSE(reachableSideGrasps(model, c, probe, params, true).empty()) << "x " << x << " y " << y;
+      EXPECT_FALSE(reachableGrasps(model, c, probe, params, true).empty()) << "x " << x << " y " << y;
       ++checked;
     }
   }

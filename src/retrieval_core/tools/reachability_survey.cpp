@@ -45,7 +45,7 @@ Survey survey(const UR5eModel& model, const Cabinet& cabinet, double grid, bool 
     for (int iy = ny - 1; iy >= 0; --iy) {  // printed left (+y) to right (-y), as seen from the robot
       const double y = -0.5 * cabinet.width + kProbeRadius + iy * grid;
       probe.pose = {x, y, 0.0};
-      const bool ok = !reachableSideGrasps(model, cabinet, probe, params, true).empty();
+      const bool ok = !reachableGrasps(model, cabinet, probe, params, true).empty();
       ++s.total;
       s.reached += ok;
       if (inRegion(cabinet, x, y)) ++s.region_total, s.region_reached += ok;

@@ -13,6 +13,7 @@
 #include <mutex>
 
 #include "retrieval_core/reachability.h"
+#include "retrieval_core/reach_path.h"
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
@@ -111,56 +112,40 @@ std::optional<JointPath> MotionPlanner::connect(const JointVector& start, const 
 std::optional<Eigen::Isometry3d> MotionPlanner::seatGrasp(const Eigen::Isometry3d& grasp,
                                                           const SceneObject& object) const {
   retrieval_core::ReachabilityParams p;
-  p.max_seat_back = options_.max_seat_back;
   p.seat_step = options_.seat_step;
   p.object_clearance = options_.object_clearance;
   return retrieval_core::seatGrasp(world_.robot(), world_.cabinet(), object, grasp, p);
 }
 
-Eigen::Isometry3d MotionPlanner::preGrasp(const Eigen::Isometry3d& grasp, double extra) const {
-  const Eigen::Vector3d approach = grasp.linear().col(2);
-  // Back out along the approach until the TCP stands outside the opening (x < -pregrasp_outside).
-  const double ax = std::max(approach.x(), 0.2);
-  const double back = (grasp.translation().x() + options_.pregrasp_outside + extra) / ax;
-  Eigen::Isometry3d pre = grasp;
-  pre.translation() -= approach * std::max(back, 0.0);
-  return pre;
-}
-
 std::vector<JointVector> MotionPlanner::graspIK(const Eigen::Isometry3d& grasp_in_cabinet, const JointVector& seed) const {
-  const auto& robot = world_.robot();
-  const Eigen::Isometry3d tool0 = world_.cabinet().pose() * grasp_in_cabinet * robot.tool0ToGrasp().inverse();
-  std::vector<JointVector> sols = robot.inverse(tool0, seed);
-  std::sort(sols.begin(), sols.end(), [&](const JointVector& a, const JointVector& b) {
-    return (a - seed).squaredNorm() < (b - seed).squaredNorm();
-  });
-  return sols;
+  return retrieval_core::graspIK(world_.robot(), world_.cabinet(), grasp_in_cabinet, seed);
 }
 
-std::optional<JointPath> MotionPlanner::straightInsertion(const Eigen::Isometry3d& grasp, const HeldObject* held,
-                                                          const JointVector& seed, const Budget* budget,
-                                                          const SceneObject* clear_of) const {
+std::vector<std::vector<Eigen::Isometry3d>> MotionPlanner::reachWaypoints(const Eigen::Isometry3d& grasp,
+                                                                          const SceneObject& object,
+                                                                          const HeldObject* held) const {
   // Carrying, the object too must be out of the cabinet before the arm turns towards the next place.
   const double extra = held ? held->model.footprintRadius() + 0.01 : 0.0;
-  const Eigen::Isometry3d pre = preGrasp(grasp, extra);
-  const Eigen::Vector3d d = grasp.translation() - pre.translation();
-  const int n = std::max(1, static_cast<int>(std::ceil(d.norm() / options_.cartesian_step)));
-  for (const JointVector& first : graspIK(pre, seed)) {
-    if (!world_.valid(first, held)) continue;
-    JointPath path{first};
-    bool ok = true;
-    for (int i = 1; i <= n && ok; ++i) {
-      if (budget != nullptr && budget->stopRequested()) return std::nullopt;
-      Eigen::Isometry3d p = grasp;
-      p.translation() = pre.translation() + d * (static_cast<double>(i) / n);
-      const auto sols = graspIK(p, path.back());
-      ok = !sols.empty() && (sols.front() - path.back()).cwiseAbs().maxCoeff() <= options_.max_joint_jump &&
-           world_.segmentValid(path.back(), sols.front(), held, options_.check_step);
-      if (ok) path.push_back(sols.front());
-    }
-    // Another branch may end around the object where this one cuts into it.
-    if (ok && (clear_of == nullptr || world_.robotClearOf(path.back(), *clear_of, options_.object_clearance)))
-      return path;
+  return retrieval_core::reachWaypointOptions(world_.cabinet(), object, grasp, options_.path, extra);
+}
+
+std::optional<JointPath> MotionPlanner::reach(const Eigen::Isometry3d& grasp, const SceneObject& object,
+                                              const HeldObject* held, const JointVector& seed, const Budget* budget,
+                                              bool clear_of_object) const {
+  retrieval_core::CartesianFollowParams follow;
+  follow.step = options_.cartesian_step;
+  follow.max_joint_jump = options_.max_joint_jump;
+  follow.check_step = options_.check_step;
+  auto valid = [&](const JointVector& q) { return world_.valid(q, held); };
+  retrieval_core::ConfigurationTest clear;
+  if (clear_of_object)
+    clear = [&](const JointVector& q) { return world_.robotClearOf(q, object, options_.object_clearance); };
+  std::function<bool()> stop;
+  if (budget != nullptr) stop = [budget] { return budget->stopRequested(); };
+  for (const auto& waypoints : reachWaypoints(grasp, object, held)) {
+    auto path = retrieval_core::followCartesianPath(world_.robot(), world_.cabinet(), waypoints, seed, follow, valid,
+                                                    clear, stop);
+    if (path || (budget != nullptr && budget->stopRequested())) return path;
   }
   return std::nullopt;
 }

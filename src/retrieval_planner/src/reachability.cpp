@@ -82,13 +82,15 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   m.grasp_in_cabinet = grasp;
   m.held.model = object;
   m.held.object_in_grasp = grasp.inverse() * object.poseInCabinet();
-  // The straight insertion is checked carrying the object: the retreat is the same line.
-  auto line = planner.straightInsertion(grasp, &m.held, home, &budget, &object);
-  if (line) {
-    m.reach = std::move(*line);
+  // The reach is checked carrying the object: the retreat is the same path backwards.
+  auto path = planner.reach(grasp, object, &m.held, home, &budget, true);
+  if (path) {
+    m.reach = std::move(*path);
   } else {
     if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
-    const auto pre = planner.graspIK(planner.preGrasp(grasp, object.footprintRadius() + 0.01), home);
+    const auto shapes = planner.reachWaypoints(grasp, object, &m.held);
+    if (shapes.empty()) return std::nullopt;
+    const auto pre = planner.graspIK(shapes.front().front(), home);
     if (pre.empty()) return std::nullopt;
     std::optional<JointPath> found;
     for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {

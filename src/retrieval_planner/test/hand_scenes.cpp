@@ -42,7 +42,7 @@ const UR5eModel& robot() {
 
 const GraspGenerator& grasps() {
   // The hand-built layouts were designed with the scene generator's grasp cone (+-40 deg, 5 yaws).
-  static const SideGraspGenerator generator(SideGraspParams{}, 10);
+  static const PrimitiveGraspGenerator generator(SideGraspParams{}, 10);
   return generator;
 }
 

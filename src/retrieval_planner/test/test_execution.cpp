@@ -289,12 +289,12 @@ Scene freeTarget() {
 }  // namespace
 
 TEST(ExecuteInSimulator, GeneratedScenesPlannedOnTheTrueMapRunToTheEnd) {
-  static const SideGraspGenerator generator(SideGraspParams{}, 40);  // as test_generated
+  static const PrimitiveGraspGenerator generator(SideGraspParams{}, 40);  // as test_generated
   const int n = scenesToRun();
   int planned = 0, executed = 0, moved = 0;
   double length = 0.0, time = 0.0;
   for (int seed = 1; seed <= n; ++seed) {
-    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge, SceneStyle::kEasy);
     auto b = makeBundle(WorldModel::fromScene(s, 0.01), generator);
     const PlanResult plan = makePlanner("or_mcts")->plan(*b->problem, Budget(10.0), seed);
     if (!plan.success) {

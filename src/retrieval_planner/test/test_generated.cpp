@@ -11,10 +11,10 @@ using namespace retrieval_planner_test;
 TEST(Generated, EveryPlanReplaysInTheSimulator) {
   // The generator makes every object pickable with some grasp of its cone, so the planners get
   // that cone's grasps without the hand-built tests' cap of 10 (which can drop the one that works).
-  static const SideGraspGenerator generator(SideGraspParams{}, 40);
+  static const PrimitiveGraspGenerator generator(SideGraspParams{}, 40);
   int or_solved = 0, scenes = 0, replayed = 0;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
-    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge, SceneStyle::kEasy);
     ++scenes;
     for (const auto& name : plannerNames()) {
       auto b = makeBundle(WorldModel::fromScene(s, 0.01), generator);

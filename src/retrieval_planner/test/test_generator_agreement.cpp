@@ -39,9 +39,9 @@ TEST(GeneratorAgreement, SameRulesAsThePlanner) {
 // Every grasp frame the generator may have found an object pickable with is one the planner tries.
 TEST(GeneratorAgreement, PlannerGraspsHoldTheGenerators) {
   const ReachabilityParams core;
-  const SideGraspGenerator planner_grasps;
+  const PrimitiveGraspGenerator planner_grasps;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
-    for (const SceneObject& o : generateScene(seed, sizeOf(seed)).objects) {
+    for (const SceneObject& o : generateScene(seed, sizeOf(seed), SceneStyle::kEasy).objects) {
       const auto planner = planner_grasps.grasps(o);
       for (const GraspCandidate& c : sampleSideGrasps(o, core.grasps))
         for (double roll : core.rolls) {
@@ -57,12 +57,12 @@ TEST(GeneratorAgreement, PlannerGraspsHoldTheGenerators) {
 
 TEST(GeneratorAgreement, TargetPathAndEveryPickOnGeneratedScenes) {
   const UR5eModel robot;
-  const SideGraspGenerator grasps;
+  const PrimitiveGraspGenerator grasps;
   ReachabilityOptions options;
   options.ompl_fallback = false;  // the generator promises straight insertions
   int picks = 0;
   for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
-    const Scene scene = generateScene(seed, sizeOf(seed));
+    const Scene scene = generateScene(seed, sizeOf(seed), SceneStyle::kEasy);
     const WorldModel map = WorldModel::fromScene(scene, 0.01);
     const ReachabilityResult r = planReachability(robot, map, grasps, options, Budget(60.0));
     EXPECT_TRUE(r.ok) << scene.name << ": " << r.message;

@@ -21,7 +21,7 @@ using viewpoint_selection::ViewpointSelector;
 
 // The planner's own grasps, as the bench (hand_scenes' grasps() are the hand-built scenes' narrower cone).
 const GraspGenerator& grasps() {
-  static const SideGraspGenerator generator;
+  static const PrimitiveGraspGenerator generator;
   return generator;
 }
 
@@ -32,7 +32,7 @@ constexpr uint64_t kFasSeed = 4;
 
 struct SensedScene {
   explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall)
-      : scene(retrieval_core::generateScene(seed, size)),
+      : scene(retrieval_core::generateScene(seed, size, retrieval_core::SceneStyle::kEasy)),
         backend(scene, robot()),
         selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {}
   static viewpoint_selection::SelectorParams params(uint64_t seed) {

@@ -146,7 +146,7 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
 // end, so without progressive widening the tree dies (no free space); with it, farther places
 // outside V_target are offered and the plan exists (and replays).
 TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
-  const Scene s = retrieval_core::generateScene(17, retrieval_core::SceneSize::kSmall);
+  const Scene s = retrieval_core::generateScene(17, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy);
   auto b = makeBundle(s);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   MctsOptions narrow;

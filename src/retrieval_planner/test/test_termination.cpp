@@ -12,7 +12,7 @@ using namespace retrieval_planner_test;
 
 TEST(Termination, TenthOfASecondBudgetReturnsByTwoTenths) {
   for (uint64_t seed = 1; seed <= 4; ++seed) {
-    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge, SceneStyle::kEasy);
     auto b = makeBundle(s);
     for (const auto& name : plannerNames()) {
       auto p = makePlanner(name);
@@ -48,7 +48,7 @@ double cancelLatency(CancelToken& token, double delay, Work work) {
 }  // namespace
 
 TEST(Termination, CancelStopsTheOracleWithin50ms) {
-  const Scene s = generateScene(7, SceneSize::kLarge);
+  const Scene s = generateScene(7, SceneSize::kLarge, SceneStyle::kEasy);
   auto b = makeBundle(s);
   // A deep exhaustive search with no node cap runs until the cancel.
   Oracle::Options opt;
@@ -67,7 +67,7 @@ TEST(Termination, CancelStopsTheOracleWithin50ms) {
 
 TEST(Termination, CancelStopsEveryPlannerWithin50ms) {
   for (uint64_t seed = 2; seed <= 3; ++seed) {
-    const Scene s = generateScene(seed, SceneSize::kLarge);
+    const Scene s = generateScene(seed, SceneSize::kLarge, SceneStyle::kEasy);
     for (const auto& name : plannerNames()) {
       auto b = makeBundle(s);  // fresh caches: the planner does all the geometry itself
       auto p = makePlanner(name);

@@ -171,11 +171,11 @@ int main(int argc, char** argv) {
     n = static_cast<int>(scenes.size());
   } else {
     for (int i = 0; i < n; ++i)
-      scenes.emplace_back(seed + i, generateScene(seed + i, i % 2 ? SceneSize::kLarge : SceneSize::kSmall));
+      scenes.emplace_back(seed + i, generateScene(seed + i, i % 2 ? SceneSize::kLarge : SceneSize::kSmall, SceneStyle::kEasy));
   }
 
   const UR5eModel robot;
-  const SideGraspGenerator grasps;
+  const PrimitiveGraspGenerator grasps;
   const RetrievalPipeline pipeline(robot, grasps);
   std::map<std::string, Stats> stats;
   const Budget wall;

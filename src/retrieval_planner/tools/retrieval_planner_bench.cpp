@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
   }
 
   const UR5eModel robot;
-  const SideGraspGenerator grasps;
+  const PrimitiveGraspGenerator grasps;
   std::map<std::string, Stats> stats;
   std::vector<double> forp_time, ias_views, sas_views;
   int targets_found = 0;
@@ -164,7 +164,7 @@ int main(int argc, char** argv) {
   for (int i = 0; i < n; ++i) {
     const uint64_t s = seed + static_cast<uint64_t>(i);
     const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
-    const Scene scene = generateScene(s, size);
+    const Scene scene = generateScene(s, size, SceneStyle::kEasy);
     SensingCost cost;
 #ifdef RETRIEVAL_BENCH_SENSED
     const WorldModel map = observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, observation);

@@ -31,7 +31,7 @@ double medianSeconds(int runs, const std::function<void()>& f) {
   return t[t.size() / 2];
 }
 
-retrieval_core::Scene benchScene() { return retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge); }
+retrieval_core::Scene benchScene() { return retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy); }
 
 }  // namespace
 

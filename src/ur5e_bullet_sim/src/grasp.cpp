@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "bullet_world.h"
+#include "retrieval_core/gripper.h"
 
 namespace ur5e_bullet_sim {
 
@@ -15,13 +16,6 @@ std::string fmt(double v) {
   s.precision(3);
   s << v;
   return s.str();
-}
-
-// Width of an upright object between jaws closing along the horizontal unit direction `dir` (base frame).
-double widthAlong(const SceneObject& o, const Eigen::Isometry3d& object_in_base, const Eigen::Vector3d& dir) {
-  if (o.shape == retrieval_core::ShapeType::kCylinder) return o.size.x();
-  const Eigen::Vector3d local = object_in_base.linear().transpose() * dir;
-  return o.size.x() * std::abs(local.x()) + o.size.y() * std::abs(local.y());
 }
 
 bool footprintInside(const SceneObject& o, const retrieval_core::Cabinet& c) {
@@ -51,38 +45,21 @@ GraspResult SimWorld::grasp(uint32_t label) {
   }
   const size_t index = label - 1;
   const SceneObject& o = scene_.objects[index];
-  const Eigen::Isometry3d object_in_base = primitives_[first_object_ + index].pose;  // centre
-  const Eigen::Isometry3d grasp = arm_->graspPose(q_);
-  const Eigen::Vector3d axis_up = object_in_base.linear().col(2);
-  const Eigen::Vector3d offset = grasp.translation() - object_in_base.translation();
-  const double along_axis = offset.dot(axis_up);
-  const double off_axis = (offset - along_axis * axis_up).norm();
-  Eigen::Vector3d closing = grasp.linear().col(1);
-  closing -= closing.dot(axis_up) * axis_up;
-  const std::string who = o.name + ": ";
-  if (off_axis > kGraspTolerance) {
-    result.message = who + "too far from the grasp frame (" + fmt(off_axis) + " m from its axis, at most " +
-                     fmt(kGraspTolerance) + ")";
-  } else if (std::abs(along_axis) > 0.5 * o.height()) {
-    result.message = who + "not between the jaws: the grasp frame is " + fmt(along_axis) + " m from its mid-height (" +
-                     (along_axis > 0 ? "above" : "below") + " the object)";
-  } else if (closing.norm() < std::cos(M_PI / 4)) {
-    result.message = who + "not between the jaws: they close along its axis, not across it";
-  } else {
-    const double width = widthAlong(o, object_in_base, closing.normalized());
-    if (width > arm_->gripperMaxOpening()) {
-      result.message = who + "too wide for the gripper (" + fmt(width) + " m between the jaws, opening " +
-                       fmt(arm_->gripperMaxOpening()) + ")";
-      return result;
-    }
-    held_ = static_cast<int>(index);
-    grasp_to_object_ = grasp.inverse() * object_in_base;
-    btCollisionObject* body = bullet_->bodies[first_object_ + index].get();
-    bullet_->world.removeCollisionObject(body);
-    bullet_->world.addCollisionObject(body, kHeldGroup, -1);
-    result.ok = true;
-    result.message = "holding " + o.name;
+  // The project's one jaw rule (retrieval_core/gripper.h), on the true object and the arm's grasp frame.
+  const Eigen::Isometry3d grasp_in_cabinet = scene_.cabinet.pose().inverse() * arm_->graspPose(q_);
+  const retrieval_core::JawVerdict jaws = retrieval_core::jawsHold(o, grasp_in_cabinet);
+  if (!jaws.holds) {
+    result.message = o.name + ": " + jaws.why;
+    return result;
   }
+  const Eigen::Isometry3d object_in_base = primitives_[first_object_ + index].pose;  // centre
+  held_ = static_cast<int>(index);
+  grasp_to_object_ = arm_->graspPose(q_).inverse() * object_in_base;
+  btCollisionObject* body = bullet_->bodies[first_object_ + index].get();
+  bullet_->world.removeCollisionObject(body);
+  bullet_->world.addCollisionObject(body, kHeldGroup, -1);
+  result.ok = true;
+  result.message = "holding " + o.name;
   return result;
 }
 

@@ -23,8 +23,8 @@ const char* kOpticalFrame = "camera_depth_optical_frame";
 
 // Throws SceneError for an unknown size, as a broken scene file does.
 Scene generate(uint64_t seed, const std::string& size) {
-  if (size == "small") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall);
-  if (size == "large") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge);
+  if (size == "small") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy);
+  if (size == "large") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);
   throw retrieval_core::SceneError("size: must be 'small' or 'large' (got '" + size + "')");
 }
 

@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
   SelectorParams params;  // 100 candidates, 64x36 rays, 2 threads
 
   // --- Scoring speed: the large cabinet 0.9 x 1.2 x 0.55 at 1 cm, a cluttered scene, two map states.
-  Scene scene = retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge);
+  Scene scene = retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);
   scene.cabinet.depth = 0.9;
   scene.cabinet.width = 1.2;
   FakeSensing fake(scene, model, 0.01);
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
   double t_ias = 0, t_dias = 0;
   for (int i = 0; i < scenes; ++i) {
     const Scene sc = retrieval_core::generateScene(1000 + i, i % 2 ? retrieval_core::SceneSize::kLarge
-                                                                   : retrieval_core::SceneSize::kSmall);
+                                                                   : retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy);
     SelectorParams p = params;
     p.seed = 1000 + i;
     {

@@ -139,7 +139,7 @@ TEST(IAS, FindsTheTargetInEveryGeneratedSceneWithinTheCap) {
   SensingParams sp;
   sp.max_views = 10;
   for (uint64_t seed = 1; seed <= 8; ++seed) {
-    const Scene scene = retrieval_core::generateScene(seed, seed % 2 ? retrieval_core::SceneSize::kSmall : retrieval_core::SceneSize::kLarge);
+    const Scene scene = retrieval_core::generateScene(seed, seed % 2 ? retrieval_core::SceneSize::kSmall : retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);
     ASSERT_GE(scene.objects.size(), 6u);
     FakeSensing fake(scene, model, 0.01);
     ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
@@ -157,7 +157,7 @@ TEST(DIAS, EndsWithCoverageAndAStatedReason) {
   SensingParams sp;
   sp.max_views = 12;
   for (uint64_t seed = 21; seed <= 22; ++seed) {
-    FakeSensing fake(retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge), model, 0.01);
+    FakeSensing fake(retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy), model, 0.01);
     ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
     const SensingResult r = runDIAS(selector, fake, sp);
     EXPECT_TRUE(r.reason == StopReason::kCoverageReached || r.reason == StopReason::kGainBelowMinimum)
@@ -182,7 +182,7 @@ TEST(Sensing, ABackendFailureStopsTheLoopWithItsReason) {
     }
   };
   const UR5eModel model;
-  Broken broken(retrieval_core::generateScene(3, retrieval_core::SceneSize::kSmall), model, 0.02);
+  Broken broken(retrieval_core::generateScene(3, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy), model, 0.02);
   ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(1));
   const SensingResult r = runIAS(selector, broken, SensingParams());
   EXPECT_EQ(r.reason, StopReason::kBackendFailure);

@@ -25,7 +25,7 @@ TEST(SimIAS, FindsTheTargetInEveryGeneratedSceneWithinTheCap) {
   SensingParams sp;
   sp.max_views = 10;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
-    const auto scene = retrieval_core::generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    const auto scene = retrieval_core::generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);
     SimFusionSensing backend(scene, model);
     ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
     const SensingResult r = runIAS(selector, backend, sp);
@@ -41,7 +41,7 @@ TEST(SimDIAS, EndsWithCoverageAndAStatedReason) {
   const UR5eModel model;
   SensingParams sp;
   sp.max_views = 12;
-  const auto scene = retrieval_core::generateScene(31, SceneSize::kLarge);
+  const auto scene = retrieval_core::generateScene(31, SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);
   SimFusionSensing backend(scene, model);
   ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(31));
   const SensingResult r = runDIAS(selector, backend, sp);

@@ -1,10 +1,16 @@
-// Seeded scene generator (paper §IV): a small or large cabinet at the default placement, one
-// target and 5-8 other YCB-like objects standing upright, no overlaps, the target reachable by a
-// side grasp and every reachable grasp of it blocked by at least one other object, so that the
-// target cannot be retrieved without moving something. Every object (target or not) has a
-// reachable side grasp when standing alone in the cabinet (box yaws turn a face the jaws fit across
-// towards the opening), so every object can be picked once the ones in front of it have gone. Uses retrieval_core::Random only and
-// rounds every value to 1 mm / 1 mrad: the same seed gives the same scene on every machine.
+// Seeded scene generator (paper §IV): a small or large cabinet at the default placement, one target
+// and 5-8 other YCB-like objects standing upright, no overlaps, the target retrievable and every
+// reachable grasp of it blocked by at least one other object, so that the target cannot be
+// retrieved without moving something. Two styles:
+//  - paper (the benchmark default): the paper's distribution. Every object at a uniformly random
+//    yaw, of any class (a cracker box and a banana among them, some too wide for the jaws: those
+//    are obstacles that cannot be moved); the target anywhere on the floor where some grasp of the
+//    full grasp set (grasp_set.h) retrieves it alone; the other objects packed around it.
+//  - easy: the project's first generator. Only classes the jaws fit across, box yaws turning a face
+//    the jaws fit towards the opening, every object pickable alone by a narrow cone of level side
+//    grasps, the blockers placed in that cone's insertion corridors.
+// Uses retrieval_core::Random only and rounds every value to 1 mm / 1 mrad: the same seed gives the
+// same scene on every machine.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +23,9 @@
 namespace retrieval_core {
 
 enum class SceneSize { kSmall, kLarge };
+enum class SceneStyle { kPaper, kEasy };
+const char* sceneStyleName(SceneStyle style);  // "paper", "easy"
+bool parseSceneStyle(const std::string& name, SceneStyle* style);
 
 struct ObjectClass {
   std::string name;
@@ -24,28 +33,30 @@ struct ObjectClass {
   Eigen::Vector3d size;  // box: extents; cylinder: (2r, 2r, h)
 };
 
-// The classes the generator draws from; every one fits the gripper across some side.
-const std::vector<ObjectClass>& generatorObjectClasses();
+// The classes a style draws from. easy: only classes the jaws fit across some side; paper: all of
+// them, including ones too wide to be picked.
+const std::vector<ObjectClass>& generatorObjectClasses(SceneStyle style);
 
 struct GeneratorStats {
   int attempts = 0;  // whole-scene attempts until every constraint held
 };
 
-// Throws std::runtime_error when no valid scene was found (never observed with these classes).
-Scene generateScene(uint64_t seed, SceneSize size, GeneratorStats* stats = nullptr);
+// Throws std::runtime_error when no valid scene was found (not observed with these classes).
+Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorStats* stats = nullptr);
 
-// Grasp sampling used for "every reachable grasp is blocked": denser than the planner's default
-// (2.5 deg yaw steps, 2.5 deg tilt steps, heights every 10 % of the object, both rolls), a superset of it,
-// with a looser reachability test (no seating, nothing carried, 4 cm insertion steps).
-ReachabilityParams blockingCheckParams();
+// The grasps each style promises the target is retrievable by (and blocked for): paper = the full
+// grasp set (the planner's), easy = level and 15 deg grasps within 40 deg of straight in.
+ReachabilityParams styleGraspParams(SceneStyle style);
+// The blocking check of a style: its grasp set, sampled densely for easy (2.5 deg yaw and tilt
+// steps, heights every 10 %), with a looser reachability test (no seating, nothing carried, 4 cm
+// steps), so that more grasps count as reachable and each of them has to be blocked.
+ReachabilityParams blockingCheckParams(SceneStyle style);
 
-// Indices of the objects (other than `target_index`) met by the gripper, camera and wrist 3
-// swept along the straight insertion from the pre-grasp to the grasp. Only these tool-fixed
-// shapes are swept, as the forearm's path depends on the IK branch: a hit is a hit for every branch.
-std::vector<int> insertionCorridorHits(const Scene& scene, int target_index, const ReachableGrasp& grasp);
+// Indices of the objects (other than `target_index`) the hand meets along the reach of `grasp`.
+std::vector<int> reachCorridorHits(const Scene& scene, int target_index, const ReachableGrasp& grasp);
 
-// True when the target has a reachable grasp (blockingCheckParams) whose insertion corridor is
-// free: then it could be picked without moving anything. `free_grasp` receives it.
-bool targetDirectlyRetrievable(const Scene& scene, ReachableGrasp* free_grasp = nullptr);
+// True when the target has a reachable grasp (blockingCheckParams(style)) whose reach corridor is
+// free: then it could be retrieved without moving anything. `free_grasp` receives it.
+bool targetDirectlyRetrievable(const Scene& scene, SceneStyle style, ReachableGrasp* free_grasp = nullptr);
 
 }  // namespace retrieval_core

@@ -63,7 +63,6 @@ class UR5eModel {
   // camera_link (x forward) and camera_depth_optical_frame (z forward, x right, y down).
   const Eigen::Isometry3d& tool0ToCamera() const { return tool0_to_camera_; }
   const Eigen::Isometry3d& tool0ToCameraOptical() const { return tool0_to_optical_; }
-  double gripperMaxOpening() const { return 0.085; }
 
   // Link collision shapes (arm, gripper, camera).
   const std::vector<LinkShape>& collisionShapes() const { return shapes_; }

@@ -1,11 +1,12 @@
 // Joint-space motion planning for the UR5e: OMPL RRTConnect with path simplification, state
 // validity from a CollisionWorld, bounded by a Budget (time and cancel token) through a
-// PlannerTerminationCondition; plus the straight Cartesian insertion through the cabinet opening,
-// which is tried before any sampling-based plan.
+// PlannerTerminationCondition; plus the Cartesian reaches through the cabinet opening
+// (retrieval_core/reach_path.h), which are tried before any sampling-based plan.
 #pragma once
 
 #include <optional>
 
+#include "retrieval_core/reach_path.h"
 #include "retrieval_core/scene.h"
 #include "retrieval_planner/cancel.h"
 #include "retrieval_planner/collision_world.h"
@@ -17,15 +18,14 @@ struct MotionPlannerOptions {
   int attempts = 1;                // RRTConnect runs per call until one gives a valid path
   double check_step = 0.02;        // rad between validity checks along a motion
   double simplify_time = 0.2;      // seconds of path simplification
-  double cartesian_step = 0.01;    // m between IK samples along a straight insertion
+  double cartesian_step = 0.01;    // m between IK samples along a reach
   double max_joint_jump = 0.25;    // rad between consecutive IK samples (a larger jump = a branch flip)
-  double pregrasp_outside = 0.03;  // the pre-grasp TCP stands this far outside the opening (cabinet x)
-  double max_seat_back = 0.025;    // a grasp may sit back along its approach this much to clear the object
-  double seat_step = 0.005;
+  retrieval_core::ReachPathParams path;  // where reaches start outside the opening, how clear of the object they bend
+  double seat_step = 0.005;        // a grasp sits back along its approach in these steps to clear the object
   double object_clearance = 0.003; // the hand at a grasp this far from the object it takes
 };
 // These rules are also those of retrieval_core's reachability check (ReachabilityParams), which
-// the scene generator uses to promise pickable objects; test_generator_agreement keeps them equal.
+// the scene generator uses to promise retrievable targets; test_generator_agreement keeps them equal.
 
 class MotionPlanner {
  public:
@@ -38,20 +38,22 @@ class MotionPlanner {
   std::optional<JointPath> connect(const JointVector& start, const JointVector& goal, const HeldObject* held,
                                    const Budget& budget) const;
 
-  // Straight-line insertion along the grasp's approach axis (z), from the pre-grasp pose outside
-  // the opening to the grasp: IK at every sample, the IK branch followed from the pre-grasp, every
-  // sample and segment checked (with `held` when not null). Returns pre-grasp ... grasp.
-  // Gives up (nullopt) as soon as `budget` (when given) asks to stop. With `clear_of`, a branch
-  // only counts when it ends with the robot clear of that object (the one being grasped).
-  std::optional<JointPath> straightInsertion(const Eigen::Isometry3d& grasp_in_cabinet, const HeldObject* held,
-                                             const JointVector& seed, const Budget* budget = nullptr,
-                                             const SceneObject* clear_of = nullptr) const;
-  // The grasp moved back along its approach (by at most max_seat_back) until some IK solution keeps
-  // the robot object_clearance clear of the object itself (retrieval_core::seatGrasp, the scene
-  // generator's own rule); nullopt when none does.
+  // The reach to a grasp of `object` through the opening (retrieval_core/reach_path.h): each reach
+  // shape in turn, IK at every sample, the IK branch followed from the first waypoint, every sample
+  // and segment checked (with `held` when not null: carrying, the first waypoint also leaves the
+  // object's footprint outside the opening). Returns first waypoint ... grasp. Gives up (nullopt)
+  // as soon as `budget` (when given) asks to stop. With `clear_of_object`, a branch only counts
+  // when it ends with the robot clear of `object` (the one being grasped).
+  std::optional<JointPath> reach(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,
+                                 const HeldObject* held, const JointVector& seed, const Budget* budget = nullptr,
+                                 bool clear_of_object = false) const;
+  // The TCP waypoints of those reach shapes, first outside the opening.
+  std::vector<std::vector<Eigen::Isometry3d>> reachWaypoints(const Eigen::Isometry3d& grasp_in_cabinet,
+                                                             const SceneObject& object, const HeldObject* held) const;
+  // The grasp moved back along its approach, while the jaws still hold the object, until some IK
+  // solution keeps the robot object_clearance clear of the object itself (retrieval_core::seatGrasp,
+  // the scene generator's own rule); nullopt when none does.
   std::optional<Eigen::Isometry3d> seatGrasp(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object) const;
-  // The pre-grasp pose (cabinet frame) of a grasp: the TCP pregrasp_outside + extra in front of the opening.
-  Eigen::Isometry3d preGrasp(const Eigen::Isometry3d& grasp_in_cabinet, double extra = 0.0) const;
   // IK solutions of a grasp-frame pose in the cabinet frame, nearest to `seed` first.
   std::vector<JointVector> graspIK(const Eigen::Isometry3d& grasp_in_cabinet, const JointVector& seed) const;
 

@@ -22,7 +22,7 @@ struct GraspMotion {
   JointPath reach;                       // pre-grasp ... grasp; the retreat is its reverse, carrying `held`
   VoxelSet swept;                        // robot along the reach + robot and object along the retreat
   VoxelSet unobserved;                   // cells of `swept` that are unknown space (WorldModel::unknownSpaceMask)
-  bool straight = true;                  // false when RRTConnect planned the reach
+  bool straight = true;                  // false when RRTConnect planned the reach (not a Cartesian one)
 };
 
 struct ReachabilityOptions {
@@ -44,7 +44,8 @@ struct ReachabilityResult {
   std::vector<std::optional<GraspMotion>> picks;  // per blocking object; nullopt = no pick motion found
 };
 
-// One grasp's motion: straight insertion first, RRTConnect from the pre-grasp otherwise. `world`
+// One grasp's motion: the Cartesian reaches first (MotionPlanner::reach), RRTConnect from the
+// first waypoint outside the opening otherwise. `world`
 // must have the object itself (and whatever should be ignored) disabled. With `seat` the grasp may
 // sit back along its approach until the hand clears the object (MotionPlanner::seatGrasp);
 // without, it is used as given (a carried object keeps the grasp it was picked with).
@@ -54,8 +55,8 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
                                            const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
                                            const Budget& budget, bool seat = true);
 
-// Of all grasps with a straight insertion the one with the smallest swept volume; when no grasp
-// has one (and ompl_fallback), the smallest among those RRTConnect reaches.
+// Of all grasps with a Cartesian reach the one with the smallest swept volume; when no grasp has
+// one (and ompl_fallback), the smallest among those RRTConnect reaches.
 std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const GraspGenerator& grasps, const retrieval_core::WorldModel& map,
                                            int object_index, bool ompl_fallback, const Budget& budget);

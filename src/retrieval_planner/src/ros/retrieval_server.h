@@ -43,7 +43,7 @@ class RetrievalServer {
 
   ros::NodeHandle nh_, pnh_;
   retrieval_core::UR5eModel robot_;
-  SideGraspGenerator grasps_;
+  PrimitiveGraspGenerator grasps_;
   SystemLinkParams link_params_;
   std::unique_ptr<SystemLink> link_;
   RosSensingOptions sensing_options_;

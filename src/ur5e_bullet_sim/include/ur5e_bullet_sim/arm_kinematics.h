@@ -22,7 +22,6 @@ class ArmKinematics {
   virtual Eigen::Isometry3d graspPose(const retrieval_core::JointVector& q) const = 0;
   // camera_depth_optical_frame (z forward, x right, y down) in base_link.
   virtual Eigen::Isometry3d cameraPose(const retrieval_core::JointVector& q) const = 0;
-  virtual double gripperMaxOpening() const = 0;
   virtual retrieval_core::JointVector home() const = 0;
   // An upper bound on how far (metres) any point of the arm, or of an object held in the gripper,
   // moves per radian of any single joint: used to interpolate paths so that no collision is skipped.

@@ -21,7 +21,6 @@ class FloatingArm final : public ArmKinematics {
   std::vector<Eigen::Isometry3d> shapePoses(const retrieval_core::JointVector& q) const override;
   Eigen::Isometry3d graspPose(const retrieval_core::JointVector& q) const override { return toPose(q); }
   Eigen::Isometry3d cameraPose(const retrieval_core::JointVector& q) const override;
-  double gripperMaxOpening() const override { return 0.085; }
   retrieval_core::JointVector home() const override;
   // Translations are metres per metre; rotations move points at most (wrist length + object) per radian.
   double maxLeverArm() const override { return 1.0; }

@@ -69,9 +69,8 @@ class SimWorld {
   DepthImage renderWithRayTest(const retrieval_core::CameraIntrinsics& k) const;
 
   // Attach object `label` rigidly to the grasp frame. Fails (state unchanged) when something is
-  // already held, the label is unknown, or the object is not between the jaws: its axis farther
-  // than kGraspTolerance from the grasp origin, the grasp origin above or below the object, the
-  // jaws not closing horizontally, or the object wider than the gripper opens.
+  // already held, the label is unknown, or the jaws do not hold the object by the project's jaw
+  // rule (retrieval_core::jawsHold: closing across it, it fits the stroke, the pads overlap it).
   GraspResult grasp(uint32_t label);
   // Place the held object upright on the floor at its current x, y and yaw. Fails (still held)
   // when nothing is held, or the footprint would leave the cabinet or overlap another object.
@@ -85,7 +84,6 @@ class SimWorld {
   // One configuration.
   PathCheckReport checkConfiguration(const retrieval_core::JointVector& q) const;
 
-  static constexpr double kGraspTolerance = 0.03;
   static constexpr double kContactTolerance = 1e-3;
 
  private:

@@ -21,7 +21,6 @@ class UR5eArm final : public ArmKinematics {
   Eigen::Isometry3d cameraPose(const retrieval_core::JointVector& q) const override {
     return model_.forward(q) * model_.tool0ToCameraOptical();
   }
-  double gripperMaxOpening() const override { return model_.gripperMaxOpening(); }
   retrieval_core::JointVector home() const override { return model_.homeConfiguration(); }
   // Reach (0.425 + 0.392 + wrist + gripper ~ 1.1 m) plus a held object's half diagonal, rounded up.
   double maxLeverArm() const override { return 1.4; }

@@ -1,0 +1,83 @@
+// The paper style (scene_generator.h): "an arbitrary target object surrounded by randomly placed
+// five to eight non-target objects" (paper §IV), any class, any yaw.
+#include <cmath>
+#include <map>
+
+#include "generator_common.h"
+
+namespace retrieval_core {
+namespace generator {
+
+namespace {
+
+// Objects stand within this distance (centre to centre) of the target: packed around it.
+constexpr double kPackRadius = 0.22;
+
+SceneObject uniformObject(Random& rng, const ObjectClass& cls, double x, double y) {
+  return makeObject(cls, x, y, rng.uniform(-M_PI, M_PI));
+}
+
+}  // namespace
+
+bool attemptPaper(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& objects, int& target_index) {
+  objects.clear();
+  const ReachabilityParams grasps = styleGraspParams(SceneStyle::kPaper);
+  // 1. The target anywhere on the floor where some grasp of the set retrieves it alone.
+  SceneObject target;
+  bool placed = false;
+  for (int i = 0; i < kPoseTries && !placed; ++i) {
+    target = uniformObject(rng, randomClass(rng, SceneStyle::kPaper), rng.uniform(0.0, cabinet.depth),
+                           rng.uniform(-0.5 * cabinet.width, 0.5 * cabinet.width));
+    placed = insideFloor(cabinet, target) && retrievableAlone(cabinet, target, grasps);
+  }
+  if (!placed) return false;
+  target.target = true;
+
+  // 2. The others packed around it: uniform in a disc about the target, uniform yaws.
+  const int n_others = rng.uniformInt(5, 8);
+  std::vector<SceneObject> all{target};
+  for (int k = 0; k < n_others; ++k) {
+    bool ok = false;
+    for (int i = 0; i < kPoseTries && !ok; ++i) {
+      const double rho = kPackRadius * std::sqrt(rng.uniform(0.0, 1.0)), phi = rng.uniform(-M_PI, M_PI);
+      const SceneObject o = uniformObject(rng, randomClass(rng, SceneStyle::kPaper),
+                                          target.pose.x + rho * std::cos(phi), target.pose.y + rho * std::sin(phi));
+      if (!fits(all, cabinet, o)) continue;
+      all.push_back(o);
+      ok = true;
+    }
+    if (!ok) return false;
+  }
+
+  // 3. No grasp of the target is free: something has to move. And some followable reach is blocked
+  //    only by objects that can be picked on their own, so the scene is not hopeless from the start.
+  BlockingTracker tracker(cabinet, target, SceneStyle::kPaper);
+  for (size_t i = 1; i < all.size(); ++i) tracker.add(all[i]);
+  if (tracker.firstFree() != tracker.size()) return false;
+  const ReachabilityParams loose = blockingCheckParams(SceneStyle::kPaper);
+  Scene scene;
+  scene.cabinet = cabinet;
+  scene.objects = all;
+  std::map<int, bool> pickable;
+  bool solvable = false;
+  for (size_t g = 0; g < tracker.size() && !solvable; ++g) {
+    if (!reachFollowable(model(), cabinet, target, tracker.reach(g).waypoints, loose)) continue;
+    solvable = true;
+    for (int hit : reachCorridorHits(scene, 0, tracker.reach(g))) {
+      auto it = pickable.find(hit);
+      if (it == pickable.end()) it = pickable.emplace(hit, retrievableAlone(cabinet, all[hit], grasps)).first;
+      solvable = solvable && it->second;
+    }
+  }
+  if (!solvable) return false;
+
+  // 4. Order (the target is not always first) and names.
+  target_index = rng.uniformInt(0, n_others);
+  objects.assign(all.begin() + 1, all.end());
+  objects.insert(objects.begin() + target_index, target);
+  for (size_t i = 0; i < objects.size(); ++i) objects[i].name = objects[i].cls + "_" + std::to_string(i);
+  return true;
+}
+
+}  // namespace generator
+}  // namespace retrieval_core
