@@ -68,11 +68,9 @@ VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGri
 
 }  // namespace
 
-std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
-                                           const WorldModel& map, int object_index,
-                                           const retrieval_core::SceneObject& object,
-                                           const Eigen::Isometry3d& nominal, bool ompl_fallback, const Budget& budget,
-                                           bool seat) {
+std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int object_index,
+                                         const retrieval_core::SceneObject& object, const Eigen::Isometry3d& nominal,
+                                         bool ompl_fallback, const Budget& budget, bool seat) {
   const JointVector home = planner.world().robot().homeConfiguration();
   const auto seated = seat ? planner.seatGrasp(nominal, object) : std::optional<Eigen::Isometry3d>(nominal);
   if (!seated) return std::nullopt;
@@ -86,66 +84,104 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   auto path = planner.reach(grasp, object, &m.held, home, &budget, true);
   if (path) {
     m.reach = std::move(*path);
-  } else {
-    if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
-    const auto shapes = planner.reachWaypoints(grasp, object, &m.held);
-    if (shapes.empty()) return std::nullopt;
-    const auto pre = planner.graspIK(shapes.front().front(), home);
-    if (pre.empty()) return std::nullopt;
-    std::optional<JointPath> found;
-    for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
-      if (!planner.world().valid(goal, &m.held) ||
-          !planner.world().robotClearOf(goal, object, planner.options().object_clearance))
-        continue;
-      found = planner.plan(pre.front(), goal, &m.held, budget);
-      if (found) break;
-      if (budget.stopRequested()) return std::nullopt;
-    }
-    if (!found) return std::nullopt;
-    m.reach = std::move(*found);
-    m.straight = false;
+    return m;
   }
+  if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
+  const auto shapes = planner.reachWaypoints(grasp, object, &m.held);
+  if (shapes.empty()) return std::nullopt;
+  const auto pre = planner.graspIK(shapes.front().front(), home);
+  if (pre.empty()) return std::nullopt;
+  for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
+    if (!planner.world().valid(goal, &m.held) ||
+        !planner.world().robotClearOf(goal, object, planner.options().object_clearance))
+      continue;
+    auto found = planner.plan(pre.front(), goal, &m.held, budget);
+    if (found) {
+      m.reach = std::move(*found);
+      m.straight = false;
+      return m;
+    }
+    if (budget.stopRequested()) return std::nullopt;
+  }
+  return std::nullopt;
+}
+
+bool sweepGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper, const WorldModel& map,
+                      const Budget& budget, GraspMotion* m) {
   // Robot along the reach and robot + object along the retreat: the same path, so one sweep carrying.
   bool complete = true;
-  m.swept = sweeper.sweep(m.reach, &m.held, &budget, &complete);
-  if (!complete) return std::nullopt;
+  m->swept = sweeper.sweep(m->reach, &m->held, &budget, &complete);
+  if (!complete) return false;
   // The sweep marks cells whose centres lie within half a cell of the moving shapes, and an object
   // meets a volume through its cells' centres, so an object the path grazes by a few millimetres
   // can slip between the two (the simulator takes 1 mm). The volume is one cell wider sideways, so
   // that objects placed outside it (a per-column test) keep a cell away from the exact path; an
   // object standing where the robot still comes within object_clearance joins it with its cells.
-  m.swept = grownByOneCell(m.swept, map.grid());
+  m->swept = grownByOneCell(m->swept, map.grid());
   for (size_t i = 0; i < map.objects.size(); ++i) {
-    if (static_cast<int>(i) == object_index) continue;
+    if (static_cast<int>(i) == m->object) continue;
     const retrieval_core::SceneObject& other = map.objects[i].model;
     const VoxelSet cells = map.objectCells(other);
-    if (!cells.intersects(m.swept) && !pathClearOf(planner, m.reach, other)) m.swept = m.swept.unionWith(cells);
+    if (!cells.intersects(m->swept) && !pathClearOf(planner, m->reach, other)) m->swept = m->swept.unionWith(cells);
   }
   std::vector<uint32_t> unknown;
-  for (uint32_t cell : m.swept.cells())
+  for (uint32_t cell : m->swept.cells())
     if (planner.world().unknownSpace(cell)) unknown.push_back(cell);
-  m.unobserved = VoxelSet(std::move(unknown));
+  m->unobserved = VoxelSet(std::move(unknown));
+  return true;
+}
+
+std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                                           const WorldModel& map, int object_index,
+                                           const retrieval_core::SceneObject& object,
+                                           const Eigen::Isometry3d& nominal, bool ompl_fallback, const Budget& budget,
+                                           bool seat) {
+  auto m = planGraspPath(planner, object_index, object, nominal, ompl_fallback, budget, seat);
+  if (!m || !sweepGraspMotion(planner, sweeper, map, budget, &*m)) return std::nullopt;
   return m;
 }
 
 std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const GraspGenerator& grasps, const WorldModel& map, int object_index,
-                                           bool ompl_fallback, const Budget& budget) {
+                                           const GraspChoice& choice, const Budget& budget) {
   const auto& object = map.objects[object_index].model;
   const auto candidates = grasps.grasps(object);
-  // Straight insertions of every grasp first: cheap, deterministic, and what the scene generator
-  // promises; RRTConnect (up to max_time per grasp) only when none of them works.
-  for (bool rrt : {false, true}) {
-    if (rrt && !ompl_fallback) break;
-    std::optional<GraspMotion> best;
-    for (const auto& g : candidates) {
-      if (budget.stopRequested()) break;
-      auto m = planGraspMotion(planner, sweeper, map, object_index, object, g.grasp_in_cabinet, rrt, budget);
-      if (m && (!best || m->swept.size() < best->swept.size())) best = std::move(m);
-    }
-    if (best) return best;
+  // Cartesian reaches first, in the grasp set's order: cheap, deterministic, and what the scene
+  // generator promises. The first `choice.kept` that work are swept and the smallest volume wins
+  // (the authors keep 5); RRTConnect (up to max_time each) only when no reach works, for the first
+  // `choice.rrt_grasps` grasps whose end configuration is free.
+  std::vector<GraspMotion> kept;
+  for (const auto& g : candidates) {
+    if (budget.stopRequested() || static_cast<int>(kept.size()) >= choice.kept) break;
+    auto m = planGraspPath(planner, object_index, object, g.grasp_in_cabinet, false, budget, true);
+    if (m) kept.push_back(std::move(*m));
   }
-  return std::nullopt;
+  if (kept.empty() && choice.ompl_fallback) {
+    int tried = 0;
+    for (const auto& g : candidates) {
+      if (budget.stopRequested() || tried >= choice.rrt_grasps) break;
+      const auto seated = planner.seatGrasp(g.grasp_in_cabinet, object);
+      if (!seated) continue;
+      HeldObject held{object, seated->inverse() * object.poseInCabinet()};
+      bool free_end = false;
+      for (const JointVector& q : planner.graspIK(*seated, planner.world().robot().homeConfiguration()))
+        free_end = free_end || (planner.world().valid(q, &held) &&
+                                planner.world().robotClearOf(q, object, planner.options().object_clearance));
+      if (!free_end) continue;
+      ++tried;
+      auto m = planGraspPath(planner, object_index, object, *seated, true, budget, false);
+      if (m) {
+        kept.push_back(std::move(*m));
+        break;
+      }
+    }
+  }
+  std::optional<GraspMotion> best;
+  for (GraspMotion& m : kept) {
+    if (!sweepGraspMotion(planner, sweeper, map, budget, &m)) continue;
+    if (!best || m.swept.size() < best->swept.size()) best = std::move(m);
+  }
+  return best;
 }
 
 ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const WorldModel& map,
@@ -165,7 +201,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
 
   world.setAllEnabled(!options.ignore_movable_for_target);
   world.setEnabled(target, false);
-  auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.ompl_fallback, budget);
+  auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.choice, budget);
   if (!t) {
     r.message = budget.stopRequested() ? "stopped before a target path was found"
                                        : "no collision-free reach-and-retrieve path to any target grasp";
@@ -179,7 +215,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   world.setAllEnabled(false);
   world.setEnabled(target, true);
   for (int b : r.blocking)
-    r.picks.push_back(bestGraspMotion(planner, sweeper, grasps, map, b, options.ompl_fallback, budget));
+    r.picks.push_back(bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget));
   r.ok = true;
   return r;
 }

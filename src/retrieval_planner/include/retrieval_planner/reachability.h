@@ -25,6 +25,13 @@ struct GraspMotion {
   bool straight = true;                  // false when RRTConnect planned the reach (not a Cartesian one)
 };
 
+// How f_orp chooses among an object's grasps.
+struct GraspChoice {
+  int kept = 6;               // the first this many grasps with a Cartesian reach are swept; the smallest wins
+  bool ompl_fallback = true;  // RRTConnect when no Cartesian reach works ...
+  int rrt_grasps = 3;         // ... for at most this many grasps whose end configuration is free
+};
+
 struct ReachabilityOptions {
   // The paper plans the target path "without considering other objects"; the blocking objects are
   // what the rearrangement is for.
@@ -32,7 +39,7 @@ struct ReachabilityOptions {
   // False: paths may cross unobserved cells (they are what SAS will look at); the search treats
   // any still-unobserved swept cell as blocked.
   bool unobserved_blocks_paths = false;
-  bool ompl_fallback = true;             // RRTConnect when the straight insertion fails
+  GraspChoice choice;
   MotionPlannerOptions motion;
 };
 
@@ -55,11 +62,20 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
                                            const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
                                            const Budget& budget, bool seat = true);
 
-// Of all grasps with a Cartesian reach the one with the smallest swept volume; when no grasp has
-// one (and ompl_fallback), the smallest among those RRTConnect reaches.
+// The grasp's path only (seated when `seat`; no sweep): Cartesian reach, RRTConnect when
+// `ompl_fallback`. sweepGraspMotion adds the swept volume and its unobserved cells.
+std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int object_index,
+                                         const retrieval_core::SceneObject& object,
+                                         const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
+                                         const Budget& budget, bool seat);
+bool sweepGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                      const retrieval_core::WorldModel& map, const Budget& budget, GraspMotion* motion);
+
+// The paper's choice (§III-B.1): among the object's grasps with a motion (GraspChoice), the one
+// with the smallest swept volume.
 std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const GraspGenerator& grasps, const retrieval_core::WorldModel& map,
-                                           int object_index, bool ompl_fallback, const Budget& budget);
+                                           int object_index, const GraspChoice& choice, const Budget& budget);
 
 ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const retrieval_core::WorldModel& map,
                                     const GraspGenerator& grasps, const ReachabilityOptions& options,
