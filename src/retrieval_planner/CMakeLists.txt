@@ -82,6 +82,7 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source} test/hand_scenes.cpp)
     target_include_directories(${test_name} PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
+    target_compile_definitions(${test_name} PRIVATE RETRIEVAL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
     target_link_libraries(${test_name} gtest_main retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES})
   endforeach()
   # The pipeline test senses through viewpoint_selection's simulator + fusion backend.

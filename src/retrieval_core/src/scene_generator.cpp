@@ -113,10 +113,9 @@ const std::vector<ObjectClass>& generatorObjectClasses(SceneStyle style) {
 
 ReachabilityParams styleGraspParams(SceneStyle style) {
   ReachabilityParams p;
-  if (style == SceneStyle::kEasy) {
-    p.grasps.max_yaw = 40.0 * M_PI / 180.0;
-    p.grasps.yaw_step = 20.0 * M_PI / 180.0;
-    p.grasps.pitches = {0.0, 15.0 * M_PI / 180.0};
+  if (style == SceneStyle::kEasy) {  // a subset of the planner's set
+    p.grasps.max_yaw = 45.0 * M_PI / 180.0;
+    p.grasps.pitches = {0.0, 20.0 * M_PI / 180.0};
     p.grasps.top = false;
     p.grasps.height_fractions = {0.5};
   }
@@ -128,7 +127,7 @@ ReachabilityParams blockingCheckParams(SceneStyle style) {
   if (style == SceneStyle::kEasy) {
     p.grasps.yaw_step = 2.5 * M_PI / 180.0;
     p.grasps.pitches.clear();
-    for (int k = 0; k <= 6; ++k) p.grasps.pitches.push_back(k * 2.5 * M_PI / 180.0);
+    for (int k = 0; k <= 8; ++k) p.grasps.pitches.push_back(k * 2.5 * M_PI / 180.0);
     p.grasps.height_fractions = {0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0};
   }
   // A cheaper and looser reachability (no seating, nothing carried, coarser steps) counts more

@@ -89,6 +89,40 @@ Budget callBudget(double call_budget, const Budget& run) {
   return Budget(std::max(0.0, std::min(call_budget, run.remaining())), run.token());
 }
 
+// The pipeline's failure for an f_orp failure.
+PipelineFailure pipelineFailureOf(ReachFailure f) {
+  switch (f) {
+    case ReachFailure::kUngraspable: return PipelineFailure::kTargetUngraspable;
+    case ReachFailure::kOutOfReach: return PipelineFailure::kTargetOutOfReach;
+    case ReachFailure::kBlockedByUnpickable: return PipelineFailure::kBlockedByUnpickable;
+    default: return PipelineFailure::kNoTargetPath;
+  }
+}
+
+// The unobserved cells around the objects an f_orp failure is about (the target, or the
+// unpickable objects in its way): their footprint's bounding square grown by `margin`, from the
+// floor to `margin` above their top. Sensing them tells their true size before it is judged.
+VoxelSet surroundingsUnknown(const WorldModel& map, const ReachabilityResult& reach, double margin) {
+  std::vector<int> objects = reach.unpickable;
+  if (reach.failure != ReachFailure::kBlockedByUnpickable) objects = {targetIndex(map)};
+  VoxelSet cells;
+  const auto& grid = map.grid();
+  for (int i : objects) {
+    if (i < 0 || i >= static_cast<int>(map.objects.size())) continue;
+    const retrieval_core::SceneObject& o = map.objects[i].model;
+    const double r = o.footprintRadius() + margin;
+    std::vector<uint32_t> box;
+    for (uint32_t c = 0; c < grid.size(); ++c) {
+      const Eigen::Vector3d p = grid.centre(c);
+      if (std::abs(p.x() - o.pose.x) <= r && std::abs(p.y() - o.pose.y) <= r && p.z() <= o.height() + margin &&
+          map.state(c) == CellState::kUnobserved)
+        box.push_back(c);
+    }
+    cells = cells.unionWith(VoxelSet(std::move(box)));
+  }
+  return cells;
+}
+
 // The unknown cells the plan cannot do without: V_target's and the blockers' pick volumes'. While
 // any is unobserved no placement matters (the planner's precheck refuses), so FAS looks there first.
 VoxelSet requiredUnknown(const ReachabilityResult& reach) {
@@ -142,7 +176,10 @@ const char* pipelineFailureName(PipelineFailure reason) {
     case PipelineFailure::kNone: return "none";
     case PipelineFailure::kInvalidInput: return "invalid_input";
     case PipelineFailure::kTargetNotFound: return "target_not_found";
+    case PipelineFailure::kTargetUngraspable: return "target_ungraspable";
+    case PipelineFailure::kTargetOutOfReach: return "target_out_of_reach";
     case PipelineFailure::kNoTargetPath: return "no_target_path";
+    case PipelineFailure::kBlockedByUnpickable: return "blocked_by_unpickable";
     case PipelineFailure::kPlanningFailed: return "planning_failed";
     case PipelineFailure::kSceneExhausted: return "scene_exhausted";
     case PipelineFailure::kTimeLimit: return "time_limit";
@@ -173,6 +210,7 @@ std::string PipelineOptions::validate() const {
   if (!(call_budget > 0.0) || !std::isfinite(call_budget)) return "call_budget must be a positive number of seconds";
   if (!(time_limit >= 0.0)) return "time_limit must be a number of seconds >= 0";
   if (max_sas_rounds < 0) return "max_sas_rounds must be >= 0";
+  if (max_confirm_rounds < 0) return "max_confirm_rounds must be >= 0";
   if (sensing.max_views < 1) return "sensing.max_views must be >= 1";
   if (!(sensing.coverage_goal > 0.0 && sensing.coverage_goal <= 1.0)) return "sensing.coverage_goal must be in (0, 1]";
   return "";
@@ -272,9 +310,21 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
       res.reachability = planReachability(robot_, backend.map(), grasps_, options.reachability,
                                           callBudget(options.call_budget, total));
     }
+    // An f_orp failure counts once the objects it names are seen well: sense them up close first.
+    for (int round = 0; round < options.max_confirm_rounds && !res.reachability.ok && !total.stopRequested() &&
+                        res.reachability.failure != ReachFailure::kStopped;
+         ++round) {
+      const VoxelSet around = surroundingsUnknown(backend.map(), res.reachability, 0.05);
+      if (around.empty()) break;
+      metered.enter(usesSas(options.variant) ? Stage::kSas : Stage::kReachability);
+      if (viewpoint_selection::regionSensing(selector, metered, around, options.sensing).views.empty()) break;
+      res.reachability = planReachability(robot_, backend.map(), grasps_, options.reachability,
+                                          callBudget(options.call_budget, total));
+    }
     res.map = backend.map();  // the snapshot the planner searches (the backend's map may change later)
     if (total.stopRequested()) return stopped(stageName(usesSas(options.variant) ? Stage::kSas : Stage::kReachability));
-    if (!res.reachability.ok) return finish(PipelineFailure::kNoTargetPath, "f_orp: " + res.reachability.message);
+    if (!res.reachability.ok)
+      return finish(pipelineFailureOf(res.reachability.failure), "f_orp: " + res.reachability.message);
 
     // 4. The planner.
     metered.enter(Stage::kPlanning);

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "retrieval_planner/reach_diagnosis.h"
 
 namespace retrieval_planner {
 
@@ -64,6 +67,12 @@ VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGri
   for (uint32_t i = 0; i < marks.size(); ++i)
     if (marks[i]) out.push_back(lo + i);
   return VoxelSet(std::move(out));
+}
+
+// The object grown by `margin` on every side (and on top).
+retrieval_core::SceneObject grownModel(retrieval_core::SceneObject o, double margin) {
+  o.size += Eigen::Vector3d(2.0 * margin, 2.0 * margin, margin);
+  return o;
 }
 
 }  // namespace
@@ -147,8 +156,8 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
   const auto& object = map.objects[object_index].model;
   const auto candidates = grasps.grasps(object);
   // Cartesian reaches first, in the grasp set's order: cheap, deterministic, and what the scene
-  // generator promises. The first `choice.kept` that work are swept and the smallest volume wins
-  // (the authors keep 5); RRTConnect (up to max_time each) only when no reach works, for the first
+  // generator promises. Of the first `choice.kept` that work the smallest swept volume wins (the
+  // authors keep 5); RRTConnect (up to max_time each) only when no reach works, for the first
   // `choice.rrt_grasps` grasps whose end configuration is free.
   std::vector<GraspMotion> kept;
   for (const auto& g : candidates) {
@@ -176,12 +185,21 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
       }
     }
   }
-  std::optional<GraspMotion> best;
-  for (GraspMotion& m : kept) {
-    if (!sweepGraspMotion(planner, sweeper, map, budget, &m)) continue;
-    if (!best || m.swept.size() < best->swept.size()) best = std::move(m);
+  if (kept.empty()) return std::nullopt;
+  // Ranked by the swept volume on a grid of twice the cell size (an eighth of the cells, a fraction
+  // of the sweep's cost); only the smallest is swept at the map's resolution.
+  size_t best = 0;
+  if (kept.size() > 1) {
+    const SweptVolumeBuilder coarse(planner.world().robot(), map.cabinet(),
+                                    retrieval_core::CabinetGrid::forCabinet(map.cabinet(), 2.0 * map.grid().resolution));
+    size_t best_size = SIZE_MAX;
+    for (size_t k = 0; k < kept.size() && !budget.stopRequested(); ++k) {
+      const size_t size = coarse.sweep(kept[k].reach, &kept[k].held, &budget).size();
+      if (size < best_size) best = k, best_size = size;
+    }
   }
-  return best;
+  if (!sweepGraspMotion(planner, sweeper, map, budget, &kept[best])) return std::nullopt;
+  return std::move(kept[best]);
 }
 
 ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const WorldModel& map,
@@ -190,6 +208,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   ReachabilityResult r;
   const int target = targetIndex(map);
   if (target < 0) {
+    r.failure = ReachFailure::kNoTarget;
     r.message = "the world model flags no target object, or more than one";
     return r;
   }
@@ -198,24 +217,74 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   CollisionWorld world(robot, map, wopt);
   MotionPlanner planner(world, options.motion);
   SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid());
-
-  world.setAllEnabled(!options.ignore_movable_for_target);
-  world.setEnabled(target, false);
-  auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.choice, budget);
-  if (!t) {
-    r.message = budget.stopRequested() ? "stopped before a target path was found"
-                                       : "no collision-free reach-and-retrieve path to any target grasp";
+  auto name = [&](int i) { return map.objects[i].model.name; };
+  auto stopped = [&](const std::string& what) {
+    r.failure = ReachFailure::kStopped;
+    r.message = "stopped before " + what;
     return r;
-  }
-  r.target = std::move(*t);
-  r.blocking = objectsIn(map, r.target.swept, target);
+  };
 
-  // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)
-  // but keep clear of the target, which never moves.
-  world.setAllEnabled(false);
-  world.setEnabled(target, true);
-  for (int b : r.blocking)
-    r.picks.push_back(bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget));
+  std::map<int, std::optional<GraspMotion>> picks;
+  // The target's path, and the picks of the objects in its swept volume. A blocker that has no
+  // pick motion can never leave: it becomes a fixed obstacle and the target's path is planned
+  // again around it (another grasp, another way in), until every blocker can be picked.
+  std::vector<retrieval_core::SceneObject> models;
+  for (const auto& e : map.objects) models.push_back(e.model);
+  for (;;) {
+    // Fixed obstacles are grown by a cell and the hand's clearance, so that the swept volume of a
+    // path planned around them keeps their cells out.
+    std::vector<retrieval_core::SceneObject> shapes = models;
+    for (int u : r.unpickable) shapes[u] = grownModel(models[u], map.grid().resolution + options.motion.object_clearance);
+    world.setObjects(shapes);
+    world.setAllEnabled(!options.ignore_movable_for_target);
+    for (int u : r.unpickable) world.setEnabled(u, true);
+    world.setEnabled(target, false);
+    auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.choice, budget);
+    if (!t) {
+      if (budget.stopRequested()) return stopped("a target path was found");
+      if (r.unpickable.empty()) {
+        const ReachDiagnosis d = diagnoseNoMotion(planner, grasps, map.objects[target].model, name(target));
+        r.failure = d.failure;
+        r.message = d.message;
+      } else {
+        r.failure = ReachFailure::kBlockedByUnpickable;
+        r.message = "every path to " + name(target) + " meets an object that cannot be picked:";
+        for (size_t k = 0; k < r.unpickable.size(); ++k) r.message += " " + r.unpickable_why[k] + ";";
+        r.message.pop_back();
+      }
+      return r;
+    }
+    world.setObjects(models);
+    r.target = std::move(*t);
+    r.blocking = objectsIn(map, r.target.swept, target);
+    // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)
+    // but keep clear of the target, which never moves.
+    world.setAllEnabled(false);
+    world.setEnabled(target, true);
+    r.picks.clear();
+    std::vector<int> unpickable;
+    for (int b : r.blocking) {
+      auto known = picks.find(b);  // a pick does not depend on the target's path: plan it once
+      if (known == picks.end()) {
+        known = picks.emplace(b, bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget)).first;
+        if (budget.stopRequested()) return stopped("every blocker's pick was planned");
+      }
+      r.picks.push_back(known->second);
+      if (!known->second) unpickable.push_back(b);
+    }
+    if (unpickable.empty()) break;
+    for (int u : unpickable) {
+      if (std::find(r.unpickable.begin(), r.unpickable.end(), u) != r.unpickable.end()) {
+        // Planned around, it still meets the path's volume: no path keeps clear of it.
+        r.failure = ReachFailure::kBlockedByUnpickable;
+        r.message = "every path to " + name(target) + " passes too close to an object that cannot be picked: " +
+                    r.unpickable_why[std::find(r.unpickable.begin(), r.unpickable.end(), u) - r.unpickable.begin()];
+        return r;
+      }
+      r.unpickable.push_back(u);
+      r.unpickable_why.push_back(diagnoseNoMotion(planner, grasps, map.objects[u].model, name(u)).message);
+    }
+  }
   r.ok = true;
   return r;
 }

@@ -274,8 +274,8 @@ SweptVolumeBuilder::Sample SweptVolumeBuilder::sample(const JointVector& q, cons
   return out;
 }
 
-void SweptVolumeBuilder::mark(const Sample& sample, Marks& marks) const {
-  const double res = grid_.resolution, grow = 0.5 * res;
+void SweptVolumeBuilder::mark(const Sample& sample, Marks& marks, double slack) const {
+  const double res = grid_.resolution, grow = 0.5 * res + slack;
   const Eigen::Vector3d gmin = grid_.origin;
   const Eigen::Vector3d gmax = grid_.origin + res * Eigen::Vector3d(grid_.nx, grid_.ny, grid_.nz);
   for (const CabShape& s : sample.shapes) {
@@ -366,7 +366,9 @@ void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b
   double move = 0.0;
   for (size_t i = 0; i < sa.keys.size() && i < sb.keys.size(); ++i) move = std::max(move, (sa.keys[i] - sb.keys[i]).norm());
   if (move <= 0.5 * grid_.resolution || depth > 14) {
-    mark(sb, marks);
+    // Between the two samples the shapes pass at most `move` away from where they end: marking that
+    // much wider keeps every cell the robot comes within half a cell of along the segment.
+    mark(sb, marks, move);
     return;
   }
   const JointVector m = 0.5 * (a + b);

@@ -41,8 +41,17 @@ const UR5eModel& robot() {
 }
 
 const GraspGenerator& grasps() {
-  // The hand-built layouts were designed with the scene generator's grasp cone (+-40 deg, 5 yaws).
-  static const PrimitiveGraspGenerator generator(SideGraspParams{}, 10);
+  // The hand-built layouts were designed with the first grasp cone: level and 15 deg side grasps,
+  // yaws within 40 deg of straight in at 20 deg steps, at half height, both rolls.
+  static const PrimitiveGraspGenerator generator([] {
+    GraspSetParams p;
+    p.max_yaw = 40.0 * M_PI / 180.0;
+    p.yaw_step = 20.0 * M_PI / 180.0;
+    p.pitches = {0.0, 15.0 * M_PI / 180.0};
+    p.top = false;
+    p.height_fractions = {0.5};
+    return p;
+  }());
   return generator;
 }
 

@@ -289,7 +289,7 @@ Scene freeTarget() {
 }  // namespace
 
 TEST(ExecuteInSimulator, GeneratedScenesPlannedOnTheTrueMapRunToTheEnd) {
-  static const PrimitiveGraspGenerator generator(SideGraspParams{}, 40);  // as test_generated
+  static const PrimitiveGraspGenerator generator;  // as test_generated
   const int n = scenesToRun();
   int planned = 0, executed = 0, moved = 0;
   double length = 0.0, time = 0.0;

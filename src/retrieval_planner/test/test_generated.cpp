@@ -9,9 +9,8 @@
 using namespace retrieval_planner_test;
 
 TEST(Generated, EveryPlanReplaysInTheSimulator) {
-  // The generator makes every object pickable with some grasp of its cone, so the planners get
-  // that cone's grasps without the hand-built tests' cap of 10 (which can drop the one that works).
-  static const PrimitiveGraspGenerator generator(SideGraspParams{}, 40);
+  // The planner's own grasp set (a superset of the easy generator's cone).
+  static const PrimitiveGraspGenerator generator;
   int or_solved = 0, scenes = 0, replayed = 0;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge, SceneStyle::kEasy);

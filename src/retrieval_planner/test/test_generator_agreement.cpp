@@ -1,6 +1,6 @@
 // The scene generator's promises, checked with the planner's own models: on every generated scene
-// the target has a straight reach-and-retrieve path (movable objects ignored, as f_orp plans it)
-// and every object standing alone has a straight pick motion. The generator decides with
+// the target has a Cartesian reach-and-retrieve path (movable objects ignored, as f_orp plans it)
+// and, on easy scenes, every object standing alone has a pick motion. The generator decides with
 // retrieval_core's reachability check, so its rules must be the planner's.
 #include <gtest/gtest.h>
 
@@ -24,61 +24,67 @@ TEST(GeneratorAgreement, SameRulesAsThePlanner) {
   const ReachabilityParams core;
   const MotionPlannerOptions motion;
   const CollisionWorldOptions world;
-  EXPECT_DOUBLE_EQ(core.pregrasp_outside, motion.pregrasp_outside);
-  EXPECT_DOUBLE_EQ(core.max_seat_back, motion.max_seat_back);
+  EXPECT_DOUBLE_EQ(core.path.outside, motion.path.outside);
+  EXPECT_DOUBLE_EQ(core.path.approach_clear, motion.path.approach_clear);
   EXPECT_DOUBLE_EQ(core.seat_step, motion.seat_step);
   EXPECT_DOUBLE_EQ(core.object_clearance, motion.object_clearance);
-  EXPECT_DOUBLE_EQ(core.insertion_step, motion.cartesian_step);
-  EXPECT_DOUBLE_EQ(core.max_joint_step, motion.max_joint_jump);
-  EXPECT_DOUBLE_EQ(core.check_step, motion.check_step);
+  EXPECT_DOUBLE_EQ(core.follow.step, motion.cartesian_step);
+  EXPECT_DOUBLE_EQ(core.follow.max_joint_jump, motion.max_joint_jump);
+  EXPECT_DOUBLE_EQ(core.follow.check_step, motion.check_step);
   // The carried object's bottom is checked at the same height above where it stood.
   EXPECT_DOUBLE_EQ(core.carry_lift, world.held_lift + world.held_shrink);
   EXPECT_TRUE(core.carry && core.seat);
 }
 
-// Every grasp frame the generator may have found an object pickable with is one the planner tries.
+// Every grasp frame a generator style may have found an object retrievable with is one the planner
+// tries: the paper style uses the planner's own set, the easy style a subset of it.
 TEST(GeneratorAgreement, PlannerGraspsHoldTheGenerators) {
-  const ReachabilityParams core;
   const PrimitiveGraspGenerator planner_grasps;
-  for (uint64_t seed = 1; seed <= 6; ++seed) {
-    for (const SceneObject& o : generateScene(seed, sizeOf(seed), SceneStyle::kEasy).objects) {
-      const auto planner = planner_grasps.grasps(o);
-      for (const GraspCandidate& c : sampleSideGrasps(o, core.grasps))
-        for (double roll : core.rolls) {
-          const Eigen::Isometry3d g = c.grasp_in_cabinet * Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitZ());
+  for (SceneStyle style : {SceneStyle::kPaper, SceneStyle::kEasy}) {
+    const ReachabilityParams core = styleGraspParams(style);
+    for (uint64_t seed = 1; seed <= 4; ++seed) {
+      for (const SceneObject& o : generateScene(seed, sizeOf(seed), style).objects) {
+        const auto planner = planner_grasps.grasps(o);
+        for (const GraspCandidate& c : sampleGrasps(o, core.grasps)) {
           bool found = false;
-          for (const GraspCandidate& p : planner) found = found || p.grasp_in_cabinet.isApprox(g, 1e-9);
-          EXPECT_TRUE(found) << o.name << " seed " << seed << " yaw " << c.approach_yaw << " tilt " << c.tilt
-                             << " roll " << roll;
+          for (const GraspCandidate& p : planner) found = found || p.grasp_in_cabinet.isApprox(c.grasp_in_cabinet, 1e-9);
+          EXPECT_TRUE(found) << sceneStyleName(style) << " " << o.name << " seed " << seed << " yaw " << c.approach_yaw
+                             << " pitch " << c.pitch << " roll " << c.roll;
         }
+      }
     }
   }
 }
 
+// The generator promises, checked with f_orp itself (Cartesian reaches only, movable objects
+// ignored): the target of every scene has a path; on easy scenes every object alone has a pick.
 TEST(GeneratorAgreement, TargetPathAndEveryPickOnGeneratedScenes) {
   const UR5eModel robot;
   const PrimitiveGraspGenerator grasps;
   ReachabilityOptions options;
-  options.ompl_fallback = false;  // the generator promises straight insertions
-  int picks = 0;
-  for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
-    const Scene scene = generateScene(seed, sizeOf(seed), SceneStyle::kEasy);
-    const WorldModel map = WorldModel::fromScene(scene, 0.01);
-    const ReachabilityResult r = planReachability(robot, map, grasps, options, Budget(60.0));
-    EXPECT_TRUE(r.ok) << scene.name << ": " << r.message;
-
-    // Each object standing alone: every other object (the target too) switched off.
-    CollisionWorldOptions wopt;
-    wopt.unobserved_is_obstacle = false;
-    CollisionWorld world(robot, map, wopt);
-    world.setAllEnabled(false);
-    const MotionPlanner planner(world, options.motion);
-    const SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid());
-    for (size_t i = 0; i < scene.objects.size(); ++i) {
-      const auto m = bestGraspMotion(planner, sweeper, grasps, map, static_cast<int>(i), false, Budget(30.0));
-      EXPECT_TRUE(m.has_value()) << scene.name << ": no straight pick of " << scene.objects[i].name;
-      picks += m.has_value();
+  options.choice.ompl_fallback = false;  // the generator promises Cartesian reaches
+  int picks = 0, objects = 0;
+  for (SceneStyle style : {SceneStyle::kPaper, SceneStyle::kEasy}) {
+    for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+      const Scene scene = generateScene(seed, sizeOf(seed), style);
+      const WorldModel map = WorldModel::fromScene(scene, 0.01);
+      const ReachabilityResult r = planReachability(robot, map, grasps, options, Budget(60.0));
+      EXPECT_TRUE(r.ok) << scene.name << ": " << r.message;
+      if (style != SceneStyle::kEasy) continue;
+      // Each object standing alone: every other object (the target too) switched off.
+      CollisionWorldOptions wopt;
+      wopt.unobserved_is_obstacle = false;
+      CollisionWorld world(robot, map, wopt);
+      world.setAllEnabled(false);
+      const MotionPlanner planner(world, options.motion);
+      const SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid());
+      for (size_t i = 0; i < scene.objects.size(); ++i) {
+        const auto m = bestGraspMotion(planner, sweeper, grasps, map, static_cast<int>(i), options.choice, Budget(30.0));
+        EXPECT_TRUE(m.has_value()) << scene.name << ": no pick of " << scene.objects[i].name;
+        picks += m.has_value();
+        ++objects;
+      }
     }
   }
-  EXPECT_GT(picks, 6 * kSeeds - 1);
+  EXPECT_EQ(picks, objects);
 }

@@ -7,6 +7,30 @@
 
 using namespace retrieval_planner_test;
 
+namespace {
+
+// The layout needs each object's approach fixed: the target from the right (yaw +20 deg: the arm
+// comes in from -y), B from the left (-20 deg), A at any yaw. (With free yaws the choice between
+// mirror-image grasps of nearly equal swept volume decides which corridor A stands in.)
+class FixedYawGrasps : public GraspGenerator {
+ public:
+  std::vector<retrieval_core::GraspCandidate> grasps(const retrieval_core::SceneObject& o) const override {
+    retrieval_core::GraspSetParams p;
+    p.yaw_step = 20.0 * M_PI / 180.0;
+    p.max_yaw = 40.0 * M_PI / 180.0;
+    p.pitches = {0.0};
+    p.top = false;
+    p.height_fractions = {0.5};
+    std::vector<retrieval_core::GraspCandidate> out;
+    const double yaw = o.name == "target" ? 20.0 : o.name == "b" ? -20.0 : 1e9;
+    for (const auto& g : retrieval_core::sampleGrasps(o, p))
+      if (yaw > 1e8 || std::abs(g.approach_yaw - yaw * M_PI / 180.0) < 1e-9) out.push_back(g);
+    return out;
+  }
+};
+
+}  // namespace
+
 // B (object 1) stands in V_target; its pick is blocked by A (object 2), which stands in B's pick
 // corridor but outside V_target. The only free space is V_target and the pick corridors (grown a
 // little; known clutter everywhere else), so at the root A is the only candidate and every place
@@ -17,7 +41,8 @@ TEST(InsideTarget, OnlyPlacingInsideVTargetSolvesIt) {
   s.objects.push_back(cylinder("target", 0.38, 0.0, 0.034, 0.12, true));
   s.objects.push_back(cylinder("b", 0.20, 0.0));
   s.objects.push_back(cylinder("a", 0.04, 0.16, 0.03, 0.12));
-  auto full = makeBundle(s);
+  const FixedYawGrasps grasps;
+  auto full = makeBundle(WorldModel::fromScene(s, 0.01), grasps);
   ASSERT_EQ(full->reach.blocking, std::vector<int>{1});
   ASSERT_TRUE(full->reach.picks[0].has_value());
   ASSERT_EQ(full->problem->candidates(full->problem->initial()), std::vector<int>{2}) << "A blocks B's pick";
@@ -27,7 +52,7 @@ TEST(InsideTarget, OnlyPlacingInsideVTargetSolvesIt) {
   const std::vector<uint8_t> around_b = grownMask(full->map, {&full->reach.picks[0]->swept}, 6);
   const std::vector<uint8_t> around_t = grownMask(full->map, {&full->reach.target.swept}, 3);
   for (size_t i = 0; i < keep.size(); ++i) keep[i] |= around_b[i] | around_t[i];
-  auto b = makeBundle(restrictFree(full->map, keep, CellState::kOccupied));
+  auto b = makeBundle(restrictFree(full->map, keep, CellState::kOccupied), grasps);
   const SearchProblem& P = *b->problem;
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   ASSERT_EQ(b->reach.blocking, std::vector<int>{1});

@@ -98,7 +98,7 @@ TEST(CollisionWorld, NeverLooserThanTheSimulator) {
   EXPECT_EQ(disagree, 0);
 }
 
-TEST(MotionPlanner, StraightInsertionStartsOutsideAndIsSmooth) {
+TEST(MotionPlanner, ReachStartsOutsideAndIsSmooth) {
   const Scene s = oneTarget(0.35, 0.1);
   const WorldModel map = WorldModel::fromScene(s, 0.01);
   CollisionWorld world(robot(), map);
@@ -106,13 +106,13 @@ TEST(MotionPlanner, StraightInsertionStartsOutsideAndIsSmooth) {
   MotionPlanner planner(world);
   int found = 0;
   for (const auto& g : grasps().grasps(s.objects[0])) {
-    auto path = planner.straightInsertion(g.grasp_in_cabinet, nullptr, robot().homeConfiguration());
+    auto path = planner.reach(g.grasp_in_cabinet, s.objects[0], nullptr, robot().homeConfiguration());
     if (!path) continue;
     ++found;
     const Eigen::Isometry3d cab = s.cabinet.pose().inverse();
     const Eigen::Isometry3d first = cab * robot().forward(path->front()) * robot().tool0ToGrasp();
     const Eigen::Isometry3d last = cab * robot().forward(path->back()) * robot().tool0ToGrasp();
-    EXPECT_LT(first.translation().x(), 0.0) << "pre-grasp outside the opening";
+    EXPECT_LT(first.translation().x(), 0.0) << "first waypoint outside the opening";
     EXPECT_LT((last.translation() - g.grasp_in_cabinet.translation()).norm(), 1e-6);
     for (size_t i = 1; i < path->size(); ++i)
       EXPECT_LE(((*path)[i] - (*path)[i - 1]).cwiseAbs().maxCoeff(), planner.options().max_joint_jump + 1e-9);
@@ -134,7 +134,9 @@ TEST(MotionPlanner, RrtConnectFindsValidPaths) {
     ur5e_bullet_sim::SimWorld sim(s, std::make_shared<ur5e_bullet_sim::UR5eArm>());
     std::optional<JointVector> goal;
     for (const auto& g : grasps().grasps(s.objects[0])) {
-      for (const JointVector& q : planner.graspIK(planner.preGrasp(g.grasp_in_cabinet), -robot().homeConfiguration()))
+      const auto shapes = planner.reachWaypoints(g.grasp_in_cabinet, s.objects[0], nullptr);
+      if (shapes.empty()) continue;
+      for (const JointVector& q : planner.graspIK(shapes.front().front(), -robot().homeConfiguration()))
         if (world.valid(q)) {
           goal = q;
           break;
@@ -185,7 +187,7 @@ class SealedPocket : public ::testing::Test {
         world = std::make_unique<CollisionWorld>(robot(), map);
         world->setAllEnabled(false);
         MotionPlanner probe(*world);
-        if (world->valid(q) && !probe.straightInsertion(g.grasp_in_cabinet, nullptr, robot().homeConfiguration())) {
+        if (world->valid(q) && !probe.reach(g.grasp_in_cabinet, scene.objects[0], nullptr, robot().homeConfiguration())) {
           goal = q;
           return;
         }
@@ -236,7 +238,7 @@ TEST(SweptVolume, DenseSamplingSkipsNoCell) {
   SweptVolumeBuilder sweeper(robot(), s.cabinet, map.grid());
   int checked = 0;
   for (const auto& g : grasps().grasps(s.objects[0])) {
-    auto path = planner.straightInsertion(g.grasp_in_cabinet, nullptr, robot().homeConfiguration());
+    auto path = planner.reach(g.grasp_in_cabinet, s.objects[0], nullptr, robot().homeConfiguration());
     if (!path) continue;
     // The builder subdivides each segment itself; ten configurations per segment are the reference.
     const VoxelSet coarse = sweeper.sweep(*path);

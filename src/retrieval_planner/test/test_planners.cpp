@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "hand_scenes.h"
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/fas.h"
@@ -142,11 +143,11 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
   EXPECT_TRUE(solved.success) << solved.message;
 }
 
-// Generated small scene 17: every place the two closest placements per object lead to is a dead
-// end, so without progressive widening the tree dies (no free space); with it, farther places
-// outside V_target are offered and the plan exists (and replays).
+// Small scene 17 of the first generator (frozen in test/data): every place the two closest
+// placements per object lead to is a dead end, so without progressive widening the tree dies (no
+// free space); with it, farther places outside V_target are offered and the plan exists (and replays).
 TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
-  const Scene s = retrieval_core::generateScene(17, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy);
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/easy_small_17.yaml");
   auto b = makeBundle(s);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   MctsOptions narrow;

@@ -35,12 +35,12 @@ TEST(Grasp, RefusesWithAReason) {
   world->setJoints(graspAt(inCabinet(s, 0.20, 0.0, 0.05)));  // 10 cm in front of the can
   auto r = world->grasp(1);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(contains(r.message, "too far")) << r.message;
+  EXPECT_TRUE(contains(r.message, "not between the jaws")) << r.message;
 
   world->setJoints(graspAt(inCabinet(s, 0.30, 0.0, 0.16)));  // above the 10 cm can
   r = world->grasp(1);
   EXPECT_FALSE(r.ok);
-  EXPECT_TRUE(contains(r.message, "above")) << r.message;
+  EXPECT_TRUE(contains(r.message, "not between the jaws")) << r.message;
 
   world->setJoints(graspAt(inCabinet(s, 0.45, 0.25, 0.07)));
   r = world->grasp(3);

@@ -45,9 +45,9 @@ struct GeneratorStats {
 Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorStats* stats = nullptr);
 
 // The grasps each style promises the target is retrievable by (and blocked for): paper = the full
-// grasp set (the planner's), easy = level and 15 deg grasps within 40 deg of straight in.
+// grasp set (the planner's), easy = its level and 20 deg grasps within 45 deg of straight in.
 ReachabilityParams styleGraspParams(SceneStyle style);
-// The blocking check of a style: its grasp set, sampled densely for easy (2.5 deg yaw and tilt
+// The blocking check of a style: its grasp set, sampled densely for easy (2.5 deg yaw and pitch
 // steps, heights every 10 %), with a looser reachability test (no seating, nothing carried, 4 cm
 // steps), so that more grasps count as reachable and each of them has to be blocked.
 ReachabilityParams blockingCheckParams(SceneStyle style);

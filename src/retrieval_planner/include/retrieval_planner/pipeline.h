@@ -4,7 +4,10 @@
 // fusion cores in-process, the action server to the driver and fusion nodes.
 //
 //   1. IAS (coverage views until the target is detected), or DIAS (views to 95 % coverage);
-//   2. f_orp on the map;
+//   2. f_orp on the map; when it finds no way to retrieve the target, the objects it names (the
+//      target, or the unpickable objects in every path) are sensed up close and f_orp runs again,
+//      before the failure (target_ungraspable, target_out_of_reach, no_target_path,
+//      blocked_by_unpickable) is final;
 //   3. SAS (mas, ias_sas): pi_rs on the unknown cells of V_target and of the blockers' pick
 //      volumes, f_orp again, while that region shrinks (at most max_sas_rounds);
 //   4. the planner, with a per-call budget;
@@ -46,6 +49,10 @@ struct PipelineOptions {
   double call_budget = 30.0;    // s per planner call and per f_orp (the paper's 30 s)
   double time_limit = 300.0;    // s, wall clock of the whole run (captures included)
   int max_sas_rounds = 3;
+  // Before an f_orp failure counts, the objects it is about are sensed up close (their unobserved
+  // surroundings, pi_rs) and f_orp runs again, at most this many times: a half-seen object is not
+  // called too wide.
+  int max_confirm_rounds = 2;
   uint64_t seed = 1;            // planner seeds: seed, seed + 1, ... per attempt
   viewpoint_selection::SensingParams sensing;  // IAS / DIAS / pi_rs
   ReachabilityOptions reachability;
@@ -59,7 +66,11 @@ enum class PipelineFailure {
   kNone,
   kInvalidInput,     // bad options
   kTargetNotFound,   // IAS / DIAS ended without detecting the target
-  kNoTargetPath,     // f_orp found no path to the target
+  // f_orp found no way to retrieve the target (decided once the objects concerned are seen well):
+  kTargetUngraspable,   // too wide for the jaws every way
+  kTargetOutOfReach,    // no grasp pose has an IK solution
+  kNoTargetPath,        // IK exists, but every grasp or its way in meets the cabinet
+  kBlockedByUnpickable, // every path meets an object that cannot be picked
   kPlanningFailed,   // the planner failed and the variant has no FAS
   kSceneExhausted,   // FAS found nothing more it could uncover
   kTimeLimit,

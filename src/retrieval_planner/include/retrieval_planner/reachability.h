@@ -1,6 +1,8 @@
 // f_orp (paper Eq. 4): the target's reach-and-retrieve path and swept volume V_target (the grasp
 // with the smallest one), the objects O that meet V_target, their pick paths and swept volumes V^i,
-// and which cells of each swept volume are still unobserved (the input of SAS).
+// and which cells of each swept volume are still unobserved (the input of SAS). Objects that cannot
+// be picked are planned around as fixed obstacles; when nothing works, the failure says why in
+// words a user can act on (reach_diagnosis.h).
 #pragma once
 
 #include <optional>
@@ -10,6 +12,7 @@
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/grasp_generator.h"
 #include "retrieval_planner/motion_planner.h"
+#include "retrieval_planner/reach_diagnosis.h"
 #include "retrieval_planner/swept_volume.h"
 
 namespace retrieval_planner {
@@ -45,10 +48,15 @@ struct ReachabilityOptions {
 
 struct ReachabilityResult {
   bool ok = false;
-  std::string message;                   // why not, when !ok
+  ReachFailure failure = ReachFailure::kNone;  // why not, when !ok ...
+  std::string message;                   // ... in words, with the numbers
   GraspMotion target;
   std::vector<int> blocking;             // O: indices into WorldModel::objects meeting V_target
-  std::vector<std::optional<GraspMotion>> picks;  // per blocking object; nullopt = no pick motion found
+  std::vector<std::optional<GraspMotion>> picks;  // per blocking object (each has one when ok)
+  // Objects that met an earlier target path and have no pick motion: fixed obstacles the target
+  // path was planned around (and why each cannot be picked).
+  std::vector<int> unpickable;
+  std::vector<std::string> unpickable_why;
 };
 
 // One grasp's motion: the Cartesian reaches first (MotionPlanner::reach), RRTConnect from the

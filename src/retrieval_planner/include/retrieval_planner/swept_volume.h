@@ -1,8 +1,9 @@
 // Swept volumes as voxel sets over the map's CabinetGrid (DESIGN.md §5): the robot's collision
 // shapes, plus the held object when carrying, voxelised along a joint path that is subdivided until
 // no key point of a shape (capsule ends and rims, box corners) moves more than half a cell between
-// samples; a cell is marked when its centre lies within the shape grown by half a cell, so no cell
-// the moving shape passes over is skipped.
+// samples; a cell is marked when its centre lies within a sample's shape grown by half a cell plus
+// how far the key points moved since the previous sample, so no cell the moving shape comes within
+// half a cell of is skipped.
 //
 // ColumnMap is the 2-D view the search uses: per floor column, the lowest cell of the volume. An
 // upright object standing on the floor meets the volume exactly when one of its footprint columns
@@ -37,7 +38,8 @@ class SweptVolumeBuilder {
   struct Sample;  // one configuration's shapes in the cabinet frame and their key points
   struct Marks;   // the cells marked so far, as flags plus the range they span
   Sample sample(const JointVector& q, const HeldObject* held) const;
-  void mark(const Sample& sample, Marks& marks) const;
+  // Marks the cells whose centres lie within half a cell plus `slack` of the sample's shapes.
+  void mark(const Sample& sample, Marks& marks, double slack = 0.0) const;
   void sweepSegment(const JointVector& a, const JointVector& b, const Sample& sa, const Sample& sb,
                     const HeldObject* held, int depth, Marks& marks) const;
 
