@@ -231,10 +231,12 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   std::vector<retrieval_core::SceneObject> models;
   for (const auto& e : map.objects) models.push_back(e.model);
   for (;;) {
-    // Fixed obstacles are grown by a cell and the hand's clearance, so that the swept volume of a
-    // path planned around them keeps their cells out.
+    // Fixed obstacles are grown by what the swept volume adds around the robot (half a cell, the
+    // subdivision's slack of up to half a cell, one more cell sideways) and the hand's clearance, so
+    // that the volume of a path planned around them keeps their cells out.
     std::vector<retrieval_core::SceneObject> shapes = models;
-    for (int u : r.unpickable) shapes[u] = grownModel(models[u], map.grid().resolution + options.motion.object_clearance);
+    const double margin = 2.0 * map.grid().resolution + options.motion.object_clearance;
+    for (int u : r.unpickable) shapes[u] = grownModel(models[u], margin);
     world.setObjects(shapes);
     world.setAllEnabled(!options.ignore_movable_for_target);
     for (int u : r.unpickable) world.setEnabled(u, true);
