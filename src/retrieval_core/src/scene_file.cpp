@@ -2,7 +2,9 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -180,6 +182,19 @@ Scene loadSceneFile(const std::string& path) {
   std::stringstream buf;
   buf << in.rdbuf();
   return parseScene(buf.str(), path);
+}
+
+std::vector<Scene> loadSceneFolder(const std::string& folder) {
+  std::vector<std::string> files;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, ec))
+    if (entry.path().extension() == ".yaml") files.push_back(entry.path().string());
+  if (ec) throw SceneError(folder + ": cannot read the folder (" + ec.message() + ")");
+  if (files.empty()) throw SceneError(folder + ": no *.yaml scene file");
+  std::sort(files.begin(), files.end());
+  std::vector<Scene> scenes;
+  for (const std::string& f : files) scenes.push_back(loadSceneFile(f));
+  return scenes;
 }
 
 std::string sceneToYaml(const Scene& s) {

@@ -32,18 +32,20 @@ void quietOmplOnce() {
 
 class Validity : public ob::StateValidityChecker {
  public:
-  Validity(const ob::SpaceInformationPtr& si, const CollisionWorld& world, const HeldObject* held)
-      : ob::StateValidityChecker(si), world_(world), held_(held) {}
+  Validity(const ob::SpaceInformationPtr& si, const CollisionWorld& world, const HeldObject* held,
+           const SceneObject* avoid)
+      : ob::StateValidityChecker(si), world_(world), held_(held), avoid_(avoid) {}
   bool isValid(const ob::State* state) const override {
     const auto* s = state->as<ob::RealVectorStateSpace::StateType>();
     JointVector q;
     for (int i = 0; i < retrieval_core::kNumJoints; ++i) q[i] = s->values[i];
-    return world_.valid(q, held_);
+    return world_.valid(q, held_) && (avoid_ == nullptr || world_.robotClearOf(q, *avoid_, 0.0));
   }
 
  private:
   const CollisionWorld& world_;
   const HeldObject* held_;
+  const SceneObject* avoid_;
 };
 
 }  // namespace
@@ -54,8 +56,11 @@ MotionPlanner::MotionPlanner(const CollisionWorld& world, const MotionPlannerOpt
 }
 
 std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const JointVector& goal, const HeldObject* held,
-                                             const Budget& budget) const {
-  if (!world_.valid(start, held) || !world_.valid(goal, held) || budget.stopRequested()) return std::nullopt;
+                                             const Budget& budget, const SceneObject* avoid) const {
+  auto valid = [&](const JointVector& q) {
+    return world_.valid(q, held) && (avoid == nullptr || world_.robotClearOf(q, *avoid, 0.0));
+  };
+  if (!valid(start) || !valid(goal) || budget.stopRequested()) return std::nullopt;
   const auto& lim = world_.robot().limits();
   auto space = std::make_shared<ob::RealVectorStateSpace>(retrieval_core::kNumJoints);
   ob::RealVectorBounds bounds(retrieval_core::kNumJoints);
@@ -67,7 +72,7 @@ std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const Joi
   space->setBounds(bounds);
   og::SimpleSetup ss(space);
   auto si = ss.getSpaceInformation();
-  ss.setStateValidityChecker(std::make_shared<Validity>(si, world_, held));
+  ss.setStateValidityChecker(std::make_shared<Validity>(si, world_, held, avoid));
   si->setStateValidityCheckingResolution(options_.check_step / space->getMaximumExtent());
   ss.setPlanner(std::make_shared<og::RRTConnect>(si));
   ob::ScopedState<> s(space), g(space);
@@ -97,7 +102,12 @@ std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const Joi
       out.push_back(q);
     }
     // The simplifier checks motions at the space's resolution; make sure of the result at ours.
-    if (world_.pathValid(out, held, options_.check_step)) return out;
+    bool ok = world_.pathValid(out, held, options_.check_step);
+    for (size_t k = 1; ok && avoid != nullptr && k < out.size(); ++k) {
+      const int n = std::max(1, static_cast<int>(std::ceil((out[k] - out[k - 1]).cwiseAbs().maxCoeff() / options_.check_step)));
+      for (int i = 1; i <= n && ok; ++i) ok = world_.robotClearOf(out[k - 1] + (out[k] - out[k - 1]) * (double(i) / n), *avoid, 0.0);
+    }
+    if (ok) return out;
   }
   return std::nullopt;
 }
@@ -129,22 +139,27 @@ std::vector<std::vector<Eigen::Isometry3d>> MotionPlanner::reachWaypoints(const 
   return retrieval_core::reachWaypointOptions(world_.cabinet(), object, grasp, options_.path, extra);
 }
 
+std::optional<JointPath> MotionPlanner::follow(const std::vector<Eigen::Isometry3d>& waypoints, const HeldObject* held,
+                                               const JointVector& seed, const Budget* budget,
+                                               const SceneObject* clear_of) const {
+  retrieval_core::CartesianFollowParams params;
+  params.step = options_.cartesian_step;
+  params.max_joint_jump = options_.max_joint_jump;
+  params.check_step = options_.check_step;
+  auto valid = [&](const JointVector& q) { return world_.valid(q, held); };
+  retrieval_core::ConfigurationTest clear;
+  if (clear_of != nullptr)
+    clear = [&](const JointVector& q) { return world_.robotClearOf(q, *clear_of, options_.object_clearance); };
+  std::function<bool()> stop;
+  if (budget != nullptr) stop = [budget] { return budget->stopRequested(); };
+  return retrieval_core::followCartesianPath(world_.robot(), world_.cabinet(), waypoints, seed, params, valid, clear, stop);
+}
+
 std::optional<JointPath> MotionPlanner::reach(const Eigen::Isometry3d& grasp, const SceneObject& object,
                                               const HeldObject* held, const JointVector& seed, const Budget* budget,
                                               bool clear_of_object) const {
-  retrieval_core::CartesianFollowParams follow;
-  follow.step = options_.cartesian_step;
-  follow.max_joint_jump = options_.max_joint_jump;
-  follow.check_step = options_.check_step;
-  auto valid = [&](const JointVector& q) { return world_.valid(q, held); };
-  retrieval_core::ConfigurationTest clear;
-  if (clear_of_object)
-    clear = [&](const JointVector& q) { return world_.robotClearOf(q, object, options_.object_clearance); };
-  std::function<bool()> stop;
-  if (budget != nullptr) stop = [budget] { return budget->stopRequested(); };
   for (const auto& waypoints : reachWaypoints(grasp, object, held)) {
-    auto path = retrieval_core::followCartesianPath(world_.robot(), world_.cabinet(), waypoints, seed, follow, valid,
-                                                    clear, stop);
+    auto path = follow(waypoints, held, seed, budget, clear_of_object ? &object : nullptr);
     if (path || (budget != nullptr && budget->stopRequested())) return path;
   }
   return std::nullopt;

@@ -96,21 +96,22 @@ std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int objec
     return m;
   }
   if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
+  // RRTConnect from outside the opening to the bent reach's pre-grasp (clear of the object, which
+  // the robot must not cut into on the way), then the Cartesian approach along the grasp axis.
   const auto shapes = planner.reachWaypoints(grasp, object, &m.held);
-  if (shapes.empty()) return std::nullopt;
-  const auto pre = planner.graspIK(shapes.front().front(), home);
-  if (pre.empty()) return std::nullopt;
-  for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
-    if (!planner.world().valid(goal, &m.held) ||
-        !planner.world().robotClearOf(goal, object, planner.options().object_clearance))
-      continue;
-    auto found = planner.plan(pre.front(), goal, &m.held, budget);
-    if (found) {
-      m.reach = std::move(*found);
-      m.straight = false;
-      return m;
-    }
+  if (shapes.empty() || shapes.back().size() < 3) return std::nullopt;
+  const std::vector<Eigen::Isometry3d>& bent = shapes.back();
+  const auto approach = planner.follow({bent[bent.size() - 2], bent.back()}, &m.held, home, &budget, &object);
+  if (!approach) return std::nullopt;
+  for (const JointVector& entry : planner.graspIK(bent.front(), home)) {
     if (budget.stopRequested()) return std::nullopt;
+    if (!planner.world().valid(entry, &m.held)) continue;
+    auto found = planner.plan(entry, approach->front(), &m.held, budget, &object);
+    if (!found) continue;
+    m.reach = std::move(*found);
+    m.reach.insert(m.reach.end(), approach->begin() + 1, approach->end());
+    m.straight = false;
+    return m;
   }
   return std::nullopt;
 }

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <string>
 
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/pipeline.h"
 #include "retrieval_planner/routed_sensing.h"
@@ -26,14 +27,21 @@ const GraspGenerator& grasps() {
   return generator;
 }
 
-// Seeds found by running retrieval_pipeline_bench: small scene 1 is solved at the first attempt; on
-// large scene 4 MAS's first OR-MCTS call fails (no free space) and FAS's views make a later one succeed.
+// Scenes of the first generator, found by running its bench and frozen in test/data: small scene 1
+// is solved at the first attempt; on large scene 4 MAS's first OR-MCTS call fails (no free space)
+// and FAS's views make a later one succeed. Each also seeds its run.
 constexpr uint64_t kEasySeed = 1;
 constexpr uint64_t kFasSeed = 4;
 
+Scene frozen(uint64_t seed, SceneSize size) {
+  return retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/easy_" + std::string(size == SceneSize::kSmall ? "small" : "large") +
+                                       "_" + std::to_string(seed) + ".yaml");
+}
+
 struct SensedScene {
-  explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall)
-      : scene(retrieval_core::generateScene(seed, size, retrieval_core::SceneStyle::kEasy)),
+  explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall) : SensedScene(frozen(seed, size), seed) {}
+  SensedScene(const Scene& s, uint64_t seed)
+      : scene(s),
         sim(scene, robot()),
         backend(robot(), sim.arm(), sim.perception(), RouteOptions{}, nullptr),
         selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {
@@ -128,7 +136,7 @@ TEST(Pipeline, IasFasSensesTheTargetPathThroughFeedback) {
   expectClears(r);
 }
 
-// Small scene 21: without SAS, part of V_target's unknown space lies where no FAS cluster holds it
+// Small scene 21 (frozen): without SAS, part of V_target's unknown space lies where no FAS cluster holds it
 // (above the objects' height); FAS senses those cells themselves, and the plan follows.
 TEST(Pipeline, FasSensesTargetPathCellsNoClusterHolds) {
   SensedScene run(21);

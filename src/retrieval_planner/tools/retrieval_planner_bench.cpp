@@ -3,6 +3,8 @@
 // and ends with the RESULT line.
 //   --n N            scenes (default 50)
 //   --seed S         first scene seed (default 1)
+//   --style S        generator style: paper (default) or easy (retrieval_core::SceneStyle)
+//   --scenes DIR     every *.yaml scene file of DIR (sorted) instead of generated scenes
 //   --budget B       seconds per planner call (default 30, the paper's)
 //   --observation O  true: the fully known scene (default); front: the fused map of one view of
 //                    the simulator camera from the home pose (unobserved cells are obstacles);
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/baselines.h"
@@ -102,7 +105,7 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
 }
 
 int usage(const char* why) {
-  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front|sensed]\n", why);
+  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--style paper|easy] [--scenes DIR] [--budget SECONDS] [--observation true|front|sensed]\n", why);
   return 2;
 }
 
@@ -112,7 +115,8 @@ int main(int argc, char** argv) {
   int n = 50;
   uint64_t seed = 1;
   double budget = 30.0;
-  std::string observation = "true";
+  std::string observation = "true", scene_dir;
+  SceneStyle style = SceneStyle::kPaper;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") return usage("help") == 2 ? 0 : 0;
@@ -125,6 +129,10 @@ int main(int argc, char** argv) {
     } else if (a == "--seed") {
       seed = std::strtoull(v.c_str(), &end, 10);
       if (*end) return usage("--seed must be an integer");
+    } else if (a == "--style") {
+      if (!parseSceneStyle(v, &style)) return usage("--style must be paper or easy");
+    } else if (a == "--scenes") {
+      scene_dir = v;
     } else if (a == "--budget") {
       budget = std::strtod(v.c_str(), &end);
       if (*end || !(budget > 0)) return usage("--budget must be a positive number of seconds");
@@ -137,6 +145,15 @@ int main(int argc, char** argv) {
     }
   }
 
+  std::vector<Scene> scenes;
+  if (!scene_dir.empty()) {
+    try {
+      scenes = loadSceneFolder(scene_dir);
+    } catch (const std::exception& e) {
+      return usage(e.what());
+    }
+    n = static_cast<int>(scenes.size());
+  }
   const UR5eModel robot;
   const PrimitiveGraspGenerator grasps;
   std::map<std::string, Stats> stats;
@@ -147,8 +164,9 @@ int main(int argc, char** argv) {
   std::printf("%-6s %-6s %-8s %-10s %s\n", "scene", "size", "blockers", "f_orp[s]", "planner: ok moved dist[m] time[s]");
   for (int i = 0; i < n; ++i) {
     const uint64_t s = seed + static_cast<uint64_t>(i);
-    const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
-    const Scene scene = generateScene(s, size, SceneStyle::kEasy);
+    const Scene scene =
+        scenes.empty() ? generateScene(s, i % 2 ? SceneSize::kLarge : SceneSize::kSmall, style) : scenes[i];
+    const bool small = scene.cabinet.height < 0.475;
     SensingCost cost;
     const WorldModel map =
         observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, robot, observation);
@@ -158,7 +176,7 @@ int main(int argc, char** argv) {
     const Budget forp_budget(budget);
     const ReachabilityResult reach = planReachability(robot, map, grasps, ReachabilityOptions{}, forp_budget);
     forp_time.push_back(forp_budget.elapsed());
-    std::printf("%-6llu %-6s %-8zu %-10.3f", static_cast<unsigned long long>(s), size == SceneSize::kSmall ? "small" : "large",
+    std::printf("%-6llu %-6s %-8zu %-10.3f", static_cast<unsigned long long>(s), small ? "small" : "large",
                 reach.blocking.size(), forp_budget.elapsed());
     // The oracle always plans on the fully known true scene (our lower bound).
     const WorldModel truth = WorldModel::fromScene(scene, 0.01);

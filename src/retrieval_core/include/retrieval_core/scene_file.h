@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "retrieval_core/scene.h"
 
@@ -19,6 +20,9 @@ Cabinet defaultCabinetPlacement(Cabinet cabinet);
 
 Scene parseScene(const std::string& yaml_text, const std::string& source_name = "<string>");
 Scene loadSceneFile(const std::string& path);
+// Every *.yaml scene file of a folder, sorted by file name (a benchmark set). Throws SceneError
+// naming the folder when it cannot be read or holds none, or the first broken file.
+std::vector<Scene> loadSceneFolder(const std::string& folder);
 std::string sceneToYaml(const Scene& scene);
 void saveSceneFile(const Scene& scene, const std::string& path);
 

@@ -32,8 +32,10 @@ class MotionPlanner {
   MotionPlanner(const CollisionWorld& world, const MotionPlannerOptions& options = {});
 
   // RRTConnect + simplification from start to goal; nullopt when no path is found in time.
+  // With `avoid`, the robot (not the held object) also keeps clear of that object: the one about
+  // to be grasped, standing where `held` would be picked up from.
   std::optional<JointPath> plan(const JointVector& start, const JointVector& goal, const HeldObject* held,
-                                const Budget& budget) const;
+                                const Budget& budget, const SceneObject* avoid = nullptr) const;
   // The straight joint segment when it is valid, otherwise plan().
   std::optional<JointPath> connect(const JointVector& start, const JointVector& goal, const HeldObject* held,
                                    const Budget& budget) const;
@@ -47,6 +49,11 @@ class MotionPlanner {
   std::optional<JointPath> reach(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,
                                  const HeldObject* held, const JointVector& seed, const Budget* budget = nullptr,
                                  bool clear_of_object = false) const;
+  // One Cartesian path through TCP `waypoints` (cabinet frame), checked as reach() checks it; with
+  // `clear_of`, its last configuration keeps clear of that object.
+  std::optional<JointPath> follow(const std::vector<Eigen::Isometry3d>& waypoints, const HeldObject* held,
+                                  const JointVector& seed, const Budget* budget = nullptr,
+                                  const SceneObject* clear_of = nullptr) const;
   // The TCP waypoints of those reach shapes, first outside the opening.
   std::vector<std::vector<Eigen::Isometry3d>> reachWaypoints(const Eigen::Isometry3d& grasp_in_cabinet,
                                                              const SceneObject& object, const HeldObject* held) const;
