@@ -12,6 +12,9 @@ namespace {
 
 // Objects stand within this distance (centre to centre) of the target: packed around it.
 constexpr double kPackRadius = 0.22;
+// How much wider than the hand's corridor the arm's swept volume may be (the planner grows fixed
+// obstacles by about this much: two 1 cm cells and the hand's clearance).
+constexpr double kArmSweepMargin = 0.025;
 
 SceneObject uniformObject(Random& rng, const ObjectClass& cls, double x, double y) {
   return makeObject(cls, x, y, rng.uniform(-M_PI, M_PI));
@@ -50,24 +53,26 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>&
   }
 
   // 3. No grasp of the target is free: something has to move. And some followable reach is blocked
-  //    only by objects that can be picked on their own, so the scene is not hopeless from the start.
+  //    only by objects that can be picked with the target standing (it never moves), and keeps clear
+  //    of the ones that cannot, so the scene is not hopeless from the start.
   BlockingTracker tracker(cabinet, target, SceneStyle::kPaper);
   for (size_t i = 1; i < all.size(); ++i) tracker.add(all[i]);
   if (tracker.firstFree() != tracker.size()) return false;
   const ReachabilityParams loose = blockingCheckParams(SceneStyle::kPaper);
-  Scene scene;
-  scene.cabinet = cabinet;
-  scene.objects = all;
-  std::map<int, bool> pickable;
+  std::map<size_t, bool> pickable;
+  auto pickableBesideTarget = [&](size_t i) {
+    auto it = pickable.find(i);
+    if (it == pickable.end()) it = pickable.emplace(i, retrievableBeside(cabinet, all[i], target, grasps)).first;
+    return it->second;
+  };
   bool solvable = false;
   for (size_t g = 0; g < tracker.size() && !solvable; ++g) {
-    if (!reachFollowable(model(), cabinet, target, tracker.reach(g).waypoints, loose)) continue;
+    const auto& waypoints = tracker.reach(g).waypoints;
+    if (!reachFollowable(model(), cabinet, target, waypoints, loose)) continue;
     solvable = true;
-    for (int hit : reachCorridorHits(scene, 0, tracker.reach(g))) {
-      auto it = pickable.find(hit);
-      if (it == pickable.end()) it = pickable.emplace(hit, retrievableAlone(cabinet, all[hit], grasps)).first;
-      solvable = solvable && it->second;
-    }
+    // Near the reach (the arm's volume is wider than the hand's corridor) counts as in it.
+    for (size_t i = 1; i < all.size() && solvable; ++i)
+      if (reachCorridorHits(cabinet, waypoints, grownBy(all[i], kArmSweepMargin))) solvable = pickableBesideTarget(i);
   }
   if (!solvable) return false;
 

@@ -39,6 +39,11 @@ bool SceneObject::footprintContains(double px, double py, double margin) const {
   return std::hypot(qx, qy) <= margin;
 }
 
+SceneObject grownBy(SceneObject o, double margin) {
+  o.size += Eigen::Vector3d(2.0 * margin, 2.0 * margin, margin);
+  return o;
+}
+
 const SceneObject* Scene::target() const {
   int i = targetIndex();
   return i < 0 ? nullptr : &objects[i];

@@ -50,6 +50,17 @@ bool retrievableAlone(const Cabinet& cabinet, const SceneObject& o, const Reacha
   return reachableAlone(alone, 0, params);
 }
 
+bool retrievableBeside(const Cabinet& cabinet, const SceneObject& o, const SceneObject& obstacle,
+                       const ReachabilityParams& params) {
+  for (const ReachableGrasp& g : reachableGrasps(model(), cabinet, o, params)) {
+    if (reachCorridorHits(cabinet, g.waypoints, obstacle)) continue;
+    if (armClearsObject(model(), cabinet, g.q_grasp, obstacle, obstacle.pose.yaw, params.object_clearance) &&
+        armClearsObject(model(), cabinet, g.q_entry, obstacle, obstacle.pose.yaw, params.object_clearance))
+      return true;
+  }
+  return false;
+}
+
 BlockingTracker::BlockingTracker(const Cabinet& cabinet, const SceneObject& target, SceneStyle style)
     : cabinet_(cabinet), target_(target), params_(blockingCheckParams(style)) {
   reaches_ = reachCandidates(cabinet, target, params_);

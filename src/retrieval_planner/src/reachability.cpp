@@ -69,12 +69,6 @@ VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGri
   return VoxelSet(std::move(out));
 }
 
-// The object grown by `margin` on every side (and on top).
-retrieval_core::SceneObject grownModel(retrieval_core::SceneObject o, double margin) {
-  o.size += Eigen::Vector3d(2.0 * margin, 2.0 * margin, margin);
-  return o;
-}
-
 }  // namespace
 
 std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int object_index,
@@ -227,19 +221,28 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
 
   std::map<int, std::optional<GraspMotion>> picks;
   // The target's path, and the picks of the objects in its swept volume. A blocker that has no
-  // pick motion can never leave: it becomes a fixed obstacle and the target's path is planned
-  // again around it (another grasp, another way in), until every blocker can be picked.
+  // pick motion can never leave: it becomes a fixed obstacle, the target's path is planned again
+  // around it (another grasp, another way in) and so are the picks, until every blocker can be
+  // picked.
   std::vector<retrieval_core::SceneObject> models;
   for (const auto& e : map.objects) models.push_back(e.model);
-  for (;;) {
-    // Fixed obstacles are grown by what the swept volume adds around the robot (half a cell, the
-    // subdivision's slack of up to half a cell, one more cell sideways) and the hand's clearance, so
-    // that the volume of a path planned around them keeps their cells out.
+  // What never moves (the target for the picks, the unpickable ones for every path) is grown by
+  // what the swept volume adds around the robot (half a cell, the subdivision's slack of up to half
+  // a cell, one more cell sideways) and the hand's clearance, so that the volume of a path planned
+  // around it keeps its cells out.
+  const double margin = 2.0 * map.grid().resolution + options.motion.object_clearance;
+  auto fixWorld = [&](const std::vector<int>& also_fixed) {
     std::vector<retrieval_core::SceneObject> shapes = models;
-    const double margin = 2.0 * map.grid().resolution + options.motion.object_clearance;
-    for (int u : r.unpickable) shapes[u] = grownModel(models[u], margin);
+    std::vector<int> fixed = r.unpickable;
+    fixed.insert(fixed.end(), also_fixed.begin(), also_fixed.end());
+    for (int u : fixed) shapes[u] = retrieval_core::grownBy(models[u], margin);
     world.setObjects(shapes);
-    world.setAllEnabled(!options.ignore_movable_for_target);
+    world.setAllEnabled(false);
+    for (int u : fixed) world.setEnabled(u, true);
+  };
+  for (;;) {
+    fixWorld({});
+    if (!options.ignore_movable_for_target) world.setAllEnabled(true);
     for (int u : r.unpickable) world.setEnabled(u, true);
     world.setEnabled(target, false);
     auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.choice, budget);
@@ -257,20 +260,31 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
       }
       return r;
     }
-    world.setObjects(models);
     r.target = std::move(*t);
     r.blocking = objectsIn(map, r.target.swept, target);
-    // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)
-    // but keep clear of the target, which never moves.
-    world.setAllEnabled(false);
-    world.setEnabled(target, true);
+    // A blocker's pick keeps clear of the target and of what cannot be picked, and ignores the
+    // other movable objects (their blocking is the search's dependency); when the pick found meets
+    // some, a pick around those is preferred if it meets fewer (so that two objects do not each
+    // wait for the other).
     r.picks.clear();
     std::vector<int> unpickable;
     for (int b : r.blocking) {
       auto known = picks.find(b);  // a pick does not depend on the target's path: plan it once
       if (known == picks.end()) {
-        known = picks.emplace(b, bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget)).first;
+        fixWorld({target});
+        auto pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
+        const std::vector<int> in_way = pick ? objectsIn(map, pick->swept, b) : std::vector<int>{};
+        if (!in_way.empty() && !budget.stopRequested()) {
+          std::vector<int> fixed = in_way;
+          fixed.push_back(target);
+          fixWorld(fixed);
+          GraspChoice cartesian_only = options.choice;  // a way around is a straight or bent reach
+          cartesian_only.ompl_fallback = false;
+          auto around = bestGraspMotion(planner, sweeper, grasps, map, b, cartesian_only, budget);
+          if (around && objectsIn(map, around->swept, b).size() < in_way.size()) pick = std::move(around);
+        }
         if (budget.stopRequested()) return stopped("every blocker's pick was planned");
+        known = picks.emplace(b, std::move(pick)).first;
       }
       r.picks.push_back(known->second);
       if (!known->second) unpickable.push_back(b);
@@ -285,9 +299,12 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
         return r;
       }
       r.unpickable.push_back(u);
+      fixWorld({target});
       r.unpickable_why.push_back(diagnoseNoMotion(planner, grasps, map.objects[u].model, name(u)).message);
     }
+    picks.clear();  // the picks planned so far may pass through what is now fixed
   }
+  world.setObjects(models);
   r.ok = true;
   return r;
 }

@@ -48,6 +48,9 @@ struct SceneObject {
   bool footprintContains(double x, double y, double margin = 0.0) const;
 };
 
+// `o` grown by `margin` on every side but its bottom (it still stands on the floor).
+SceneObject grownBy(SceneObject o, double margin);
+
 struct Scene {
   std::string name;
   Cabinet cabinet;
