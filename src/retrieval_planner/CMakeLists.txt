@@ -51,6 +51,11 @@ if(ur5e_bullet_sim_FOUND AND octomap_fusion_FOUND)
   target_link_libraries(retrieval_pipeline_bench retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES}
                         ${octomap_fusion_LIBRARIES})
   install(TARGETS retrieval_pipeline_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  # Where an object alone is retrievable (f_orp + the simulator's replay), per cabinet mount.
+  add_executable(retrieval_reach_survey tools/retrieval_reach_survey.cpp tools/reach_survey.cpp)
+  target_include_directories(retrieval_reach_survey PRIVATE ${ur5e_bullet_sim_INCLUDE_DIRS})
+  target_link_libraries(retrieval_reach_survey retrieval_planner_core ${catkin_LIBRARIES} ${ur5e_bullet_sim_LIBRARIES})
+  install(TARGETS retrieval_reach_survey RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # The ROS shell (src/ros/, not globbed into the core): the /retrieve_object action server. Only
