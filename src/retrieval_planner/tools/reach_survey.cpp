@@ -27,12 +27,12 @@ const char* outcomeName(Outcome outcome) {
 }
 
 AloneRetrievalCheck::AloneRetrievalCheck(const retrieval_core::GraspSetParams& grasps, double map_resolution,
-                                         double budget_seconds, int kept)
+                                         double budget_seconds, const retrieval_planner::GraspChoice& choice)
     : arm_(std::make_shared<ur5e_bullet_sim::UR5eArm>(robot_)),
       grasps_(grasps),
       map_resolution_(map_resolution),
       budget_seconds_(budget_seconds) {
-  options_.choice.kept = kept;
+  options_.choice = choice;
 }
 
 namespace {

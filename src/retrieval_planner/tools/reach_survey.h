@@ -42,9 +42,9 @@ struct CheckResult {
 // Thread-safe: every check builds its own map, collision world and simulator.
 class AloneRetrievalCheck {
  public:
-  // `kept`: f_orp's GraspChoice::kept (how many Cartesian reaches are swept to choose the smallest).
+  // `choice`: how f_orp chooses among the grasps (the pipeline's: GraspChoice's defaults).
   AloneRetrievalCheck(const retrieval_core::GraspSetParams& grasps, double map_resolution, double budget_seconds,
-                      int kept);
+                      const retrieval_planner::GraspChoice& choice);
 
   CheckResult check(const retrieval_core::Cabinet& cabinet, const retrieval_core::ObjectClass& cls,
                     const retrieval_core::Pose2D& pose) const;

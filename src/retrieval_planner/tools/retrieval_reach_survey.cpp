@@ -48,6 +48,7 @@ const char* kUsage =
     "  --budget S       seconds per f_orp call (default 30, the pipeline's)\n"
     "  --kept N         f_orp sweeps the first N Cartesian reaches and keeps the smallest volume\n"
     "                   (default 6, the pipeline's; 1 is faster and finds the same positions with a path)\n"
+    "  --no-rrt         f_orp without its RRTConnect fallback (faster; the pipeline has it)\n"
     "  --resolution M   map resolution (default 0.01, the pipeline's)\n";
 
 bool parseList(const char* text, std::vector<double>* out) {
@@ -81,6 +82,7 @@ struct Options {
   uint64_t seed = 1;
   double budget = 30.0, resolution = 0.01;
   int kept = retrieval_planner::GraspChoice().kept;
+  bool rrt = true;
 };
 
 // Returns "" when parsed, "help" for --help, else the error.
@@ -95,6 +97,10 @@ std::string parseArgs(int argc, char** argv, Options* o) {
     }
     if (a == "--maps") {
       o->maps = true;
+      continue;
+    }
+    if (a == "--no-rrt") {
+      o->rrt = false;
       continue;
     }
     if (i + 1 >= argc) return a + " needs a value (or is unknown)";
@@ -300,16 +306,19 @@ int main(int argc, char** argv) {
       for (int iy = 0; iy < cells[ci].floor.ny; ++iy) tasks.push_back({ci, ix, iy});
 
   const GraspSetParams grasps = opt.old_grasps ? oldGraspSet() : GraspSetParams();
-  const AloneRetrievalCheck checker(grasps, opt.resolution, opt.budget, opt.kept);
+  retrieval_planner::GraspChoice choice;
+  choice.kept = opt.kept;
+  choice.ompl_fallback = opt.rrt;
+  const AloneRetrievalCheck checker(grasps, opt.resolution, opt.budget, choice);
   std::printf("reach survey: %zu mount(s), sizes", mounts.size());
   for (const auto& s : opt.sizes) {
     const Cabinet c = sizeCabinet(s);
     std::printf(" %s %.2f x %.2f x %.2f", s.c_str(), c.depth, c.width, c.height);
   }
   std::printf(", %zu classes, %zu yaw bins (yaw uniform inside its bin, seed %llu), grid %.3f m, %s grasp set,\n"
-              "f_orp keeps %d reaches, %zu floor positions to check (a cylinder once for all bins, a box's bins 4-7 = 0-3), %d threads\n",
+              "f_orp keeps %d reaches%s, %zu floor positions to check (a cylinder once for all bins, a box's bins 4-7 = 0-3), %d threads\n",
               classes.size(), opt.bins.size(), static_cast<unsigned long long>(opt.seed), opt.grid,
-              opt.old_grasps ? "old" : "new", opt.kept, tasks.size(), opt.threads);
+              opt.old_grasps ? "old" : "new", opt.kept, opt.rrt ? "" : " (no RRTConnect fallback)", tasks.size(), opt.threads);
   std::fflush(stdout);
 
   // Workers pull tasks; the main thread prints progress on stderr.
