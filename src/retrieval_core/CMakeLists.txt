@@ -27,13 +27,12 @@ file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 add_library(retrieval_core_core ${CORE_SOURCES})
 target_link_libraries(retrieval_core_core yaml-cpp)
 
-# Tools (no ROS): the URDF writer and the reachability / cabinet placement survey.
+# Tools (no ROS): the URDF writer. (The cabinet placement survey is retrieval_planner's
+# retrieval_reach_survey: it needs the planner's f_orp and the simulator.)
 add_executable(retrieval_core_write_urdf tools/write_urdf.cpp)
 target_link_libraries(retrieval_core_write_urdf retrieval_core_core)
-add_executable(retrieval_core_reachability tools/reachability_survey.cpp)
-target_link_libraries(retrieval_core_reachability retrieval_core_core)
 
-install(TARGETS retrieval_core_core retrieval_core_write_urdf retrieval_core_reachability
+install(TARGETS retrieval_core_core retrieval_core_write_urdf
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
