@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "retrieval_core/random.h"
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/ur5e_model.h"
 
 using retrieval_core::JointVector;
@@ -144,17 +145,26 @@ TEST(UR5eKinematics, HomeLooksIntoTheCabinetOpening) {
   const JointVector home = model.homeConfiguration();
   ASSERT_TRUE(model.withinLimits(home));
   const Eigen::Isometry3d optical = model.forward(home) * model.tool0ToCameraOptical();
-  const Eigen::Vector3d view = optical.linear().col(2);
-  const Eigen::Vector3d eye = optical.translation();
-  ASSERT_GT(view.x(), 0.5);  // looking forward
-  EXPECT_LT(view.z(), 0.0);  // and down
-  // The optical axis crosses the plane of an opening 0.3 m in front of the base inside the
-  // opening of even the small cabinet (0.8 m wide, 0.40 m high, floor level with the base).
-  const Eigen::Vector3d hit = eye + view * ((0.30 - eye.x()) / view.x());
-  EXPECT_LT(std::abs(hit.y()), 0.4);
-  EXPECT_GT(hit.z(), 0.0);
-  EXPECT_LT(hit.z(), 0.40);
-  EXPECT_LT(eye.x(), 0.30);  // the camera stays in front of the opening
+  ASSERT_GT(optical.linear().col(2).x(), 0.5);  // looking forward
+  EXPECT_LT(optical.linear().col(2).z(), 0.0);  // and down
+  // Both cabinet sizes of the paper at the default mount (the smallest and the largest): the camera
+  // stands in front of the opening, and its optical axis enters through the opening and meets the
+  // floor inside the cabinet.
+  for (const auto& size : {Eigen::Vector3d(0.5, 0.8, 0.40), Eigen::Vector3d(0.9, 1.2, 0.55)}) {
+    retrieval_core::Cabinet c;
+    c.depth = size.x(), c.width = size.y(), c.height = size.z();
+    c = retrieval_core::defaultCabinetPlacement(c);
+    const Eigen::Isometry3d in_cabinet = c.pose().inverse() * optical;
+    const Eigen::Vector3d eye = in_cabinet.translation(), view = in_cabinet.linear().col(2);
+    EXPECT_LT(eye.x(), 0.0) << "depth " << c.depth;
+    const Eigen::Vector3d at_opening = eye + view * (-eye.x() / view.x());
+    EXPECT_LT(std::abs(at_opening.y()), 0.5 * c.width) << "depth " << c.depth;
+    EXPECT_GT(at_opening.z(), 0.0) << "depth " << c.depth;
+    EXPECT_LT(at_opening.z(), c.height) << "depth " << c.depth;
+    const Eigen::Vector3d on_floor = eye + view * (-eye.z() / view.z());
+    EXPECT_GT(on_floor.x(), 0.0) << "depth " << c.depth;
+    EXPECT_LT(on_floor.x(), c.depth) << "depth " << c.depth;
+  }
   // Image upright: optical y (down) has a downward component, optical x is horizontal.
   EXPECT_LT(optical.linear().col(1).z(), -0.5);
   EXPECT_NEAR(optical.linear().col(0).z(), 0.0, 1e-9);

@@ -232,7 +232,7 @@ std::string describe(const std::string& size, const Cabinet& cab, const ObjectCl
   const Eigen::Vector3d a = r.grasp.linear().col(2), t = r.grasp.translation();
   char b[400];
   std::snprintf(b, sizeof(b),
-                "%s at x=%.3f y=%.3f yaw=%.4f, %s cabinet at x=%.2f z=%.2f; grasp TCP (%.3f, %.3f, %.3f), approach yaw "
+                "%s at x=%.3f y=%.3f yaw=%.9f, %s cabinet at x=%.2f z=%.2f; grasp TCP (%.3f, %.3f, %.3f), approach yaw "
                 "%.1f deg pitch %.1f deg%s: %s",
                 cls.name.c_str(), x, y, yaw, size.c_str(), cab.x, cab.z, t.x(), t.y(), t.z(),
                 std::atan2(a.y(), a.x()) * 180.0 / M_PI, std::asin(std::clamp(-a.z(), -1.0, 1.0)) * 180.0 / M_PI,
