@@ -1,13 +1,16 @@
-// RetrievalPipeline (Algorithm 1) on generated scenes, sensing through the simulator camera and the
-// fusion core (viewpoint_selection's SimFusionSensing). Only the test knows the true scene.
+// RetrievalPipeline (Algorithm 1) on generated scenes, sensing through the view-motion policy
+// (RoutedSensing: routes planned on the map) over the simulator and fusion cores
+// (retrieval_sim_adapters). Only the test knows the true scene.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <string>
 
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_planner/pipeline.h"
-#include "../../viewpoint_selection/test/sim_fusion_sensing.h"
+#include "retrieval_planner/routed_sensing.h"
+#include "retrieval_sim_adapters/sim_robot.h"
 #include "hand_scenes.h"
 
 namespace {
@@ -16,7 +19,6 @@ using namespace retrieval_planner;
 using retrieval_core::Scene;
 using retrieval_core::SceneSize;
 using retrieval_planner_test::robot;
-using viewpoint_selection::SimFusionSensing;
 using viewpoint_selection::ViewpointSelector;
 
 // The planner's own grasps, as the bench (hand_scenes' grasps() are the hand-built scenes' narrower cone).
@@ -25,16 +27,27 @@ const GraspGenerator& grasps() {
   return generator;
 }
 
-// Seeds found by running retrieval_pipeline_bench: small scene 1 is solved at the first attempt; on
-// large scene 4 MAS's first OR-MCTS call fails (no free space) and FAS's views make a later one succeed.
+// Scenes of the first generator, found by running its bench and frozen in test/data: small scene 1
+// is solved at the first attempt; on large scene 4 MAS's first OR-MCTS call fails (no free space)
+// and FAS's views make a later one succeed. Each also seeds its run.
 constexpr uint64_t kEasySeed = 1;
 constexpr uint64_t kFasSeed = 4;
 
+Scene frozen(uint64_t seed, SceneSize size) {
+  return retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/easy_" + std::string(size == SceneSize::kSmall ? "small" : "large") +
+                                       "_" + std::to_string(seed) + ".yaml");
+}
+
 struct SensedScene {
-  explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall)
-      : scene(retrieval_core::generateScene(seed, size, retrieval_core::SceneStyle::kEasy)),
-        backend(scene, robot()),
-        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {}
+  explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall) : SensedScene(frozen(seed, size), seed) {}
+  SensedScene(const Scene& s, uint64_t seed)
+      : scene(s),
+        sim(scene, robot()),
+        backend(robot(), sim.arm(), sim.perception(), RouteOptions{}, nullptr),
+        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {
+    std::string error;
+    EXPECT_TRUE(sim.perception().setTarget(scene.target()->name, &error)) << error;
+  }
   static viewpoint_selection::SelectorParams params(uint64_t seed) {
     viewpoint_selection::SelectorParams p;
     p.seed = seed;
@@ -44,7 +57,8 @@ struct SensedScene {
     return RetrievalPipeline(robot(), grasps()).run(o, backend, selector, cancel, cb);
   }
   Scene scene;
-  SimFusionSensing backend;
+  retrieval_sim_adapters::SimRobot sim;
+  RoutedSensing backend;
   ViewpointSelector selector;
 };
 
@@ -122,7 +136,7 @@ TEST(Pipeline, IasFasSensesTheTargetPathThroughFeedback) {
   expectClears(r);
 }
 
-// Small scene 21: without SAS, part of V_target's unknown space lies where no FAS cluster holds it
+// Small scene 21 (frozen): without SAS, part of V_target's unknown space lies where no FAS cluster holds it
 // (above the objects' height); FAS senses those cells themselves, and the plan follows.
 TEST(Pipeline, FasSensesTargetPathCellsNoClusterHolds) {
   SensedScene run(21);

@@ -3,6 +3,8 @@
 // and ends with the RESULT line.
 //   --n N            scenes (default 50)
 //   --seed S         first scene seed (default 1)
+//   --style S        generator style: paper (default) or easy (retrieval_core::SceneStyle)
+//   --scenes DIR     every *.yaml scene file of DIR (sorted) instead of generated scenes
 //   --budget B       seconds per planner call (default 30, the paper's)
 //   --observation O  true: the fully known scene (default); front: the fused map of one view of
 //                    the simulator camera from the home pose (unobserved cells are obstacles);
@@ -21,19 +23,14 @@
 #include <string>
 #include <vector>
 
+#include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_core/world_model.h"
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/pipeline.h"
-#ifdef RETRIEVAL_BENCH_FRONT
-#include "octomap_fusion/fusion.h"
-#include "ur5e_bullet_sim/sim_world.h"
-#include "ur5e_bullet_sim/ur5e_arm.h"
-#endif
-#ifdef RETRIEVAL_BENCH_SENSED
-// The simulator + fusion sensing backend of viewpoint_selection's tests (bench-only, DESIGN §3).
-#include "../../viewpoint_selection/test/sim_fusion_sensing.h"
-#endif
+#include "retrieval_planner/routed_sensing.h"
+// The simulator and fusion cores behind the robot ports (bench only, never the core: DESIGN §3).
+#include "retrieval_sim_adapters/sim_robot.h"
 
 using namespace retrieval_core;
 using namespace retrieval_planner;
@@ -66,22 +63,16 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-// The map the planners get: the true scene, or one fused front view of it.
-WorldModel observe(const Scene& scene, const std::string& observation) {
+// The map the planners get: the true scene, or one fused view of it from the start configuration.
+WorldModel observe(const Scene& scene, const UR5eModel& robot, const std::string& observation) {
   if (observation == "true") return WorldModel::fromScene(scene, 0.01);
-#ifdef RETRIEVAL_BENCH_FRONT
-  ur5e_bullet_sim::SimWorld sim(scene, std::make_shared<ur5e_bullet_sim::UR5eArm>());
-  octomap_fusion::Fusion fusion(scene.cabinet, octomap_fusion::FusionParams{});
-  std::map<uint32_t, octomap_fusion::LabelInfo> labels;  // the segmentation network's class output
-  for (size_t i = 0; i < scene.objects.size(); ++i)
-    labels[static_cast<uint32_t>(Scene::labelOf(i))] = {scene.objects[i].name, scene.objects[i].cls};
-  fusion.setLabelTable(labels);
-  fusion.setTarget(scene.target()->name);
-  fusion.insert(sim.capture(CameraIntrinsics{}));
-  return fusion.map();
-#else
-  return WorldModel::fromScene(scene, 0.01);
-#endif
+  retrieval_sim_adapters::SimRobotOptions options;
+  options.perception.camera_scale = 1.0;
+  retrieval_sim_adapters::SimRobot sim(scene, robot, options);
+  std::string error;
+  sim.perception().setTarget(scene.target()->name, &error);
+  sim.perception().capture(&error);
+  return sim.perception().map();
 }
 
 // What the sensed observation cost: views by stage.
@@ -90,11 +81,14 @@ struct SensingCost {
   bool target_found = true;
 };
 
-#ifdef RETRIEVAL_BENCH_SENSED
+// IAS then SAS through the session's view-motion policy (routes planned on the map).
 WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerator& grasps, uint64_t seed,
                  double budget, SensingCost* cost) {
   using namespace viewpoint_selection;
-  SimFusionSensing backend(scene, robot);
+  retrieval_sim_adapters::SimRobot sim(scene, robot);
+  std::string error;
+  sim.perception().setTarget(scene.target()->name, &error);
+  RoutedSensing backend(robot, sim.arm(), sim.perception(), RouteOptions{}, nullptr);
   SelectorParams sp;
   sp.seed = seed;
   ViewpointSelector selector(robot, CameraIntrinsics::wristCamera(), sp);
@@ -109,10 +103,9 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
                      &cost->sas_views);
   return backend.map();
 }
-#endif
 
 int usage(const char* why) {
-  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--budget SECONDS] [--observation true|front|sensed]\n", why);
+  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--style paper|easy] [--scenes DIR] [--budget SECONDS] [--observation true|front|sensed]\n", why);
   return 2;
 }
 
@@ -122,7 +115,8 @@ int main(int argc, char** argv) {
   int n = 50;
   uint64_t seed = 1;
   double budget = 30.0;
-  std::string observation = "true";
+  std::string observation = "true", scene_dir;
+  SceneStyle style = SceneStyle::kPaper;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--help" || a == "-h") return usage("help") == 2 ? 0 : 0;
@@ -135,6 +129,10 @@ int main(int argc, char** argv) {
     } else if (a == "--seed") {
       seed = std::strtoull(v.c_str(), &end, 10);
       if (*end) return usage("--seed must be an integer");
+    } else if (a == "--style") {
+      if (!parseSceneStyle(v, &style)) return usage("--style must be paper or easy");
+    } else if (a == "--scenes") {
+      scene_dir = v;
     } else if (a == "--budget") {
       budget = std::strtod(v.c_str(), &end);
       if (*end || !(budget > 0)) return usage("--budget must be a positive number of seconds");
@@ -142,17 +140,20 @@ int main(int argc, char** argv) {
       observation = v;
       if (observation != "true" && observation != "front" && observation != "sensed")
         return usage("--observation must be true, front or sensed");
-#ifndef RETRIEVAL_BENCH_FRONT
-      if (observation == "front") return usage("--observation front: built without ur5e_bullet_sim / octomap_fusion");
-#endif
-#ifndef RETRIEVAL_BENCH_SENSED
-      if (observation == "sensed") return usage("--observation sensed: built without viewpoint_selection");
-#endif
     } else {
       return usage(("unknown option " + a).c_str());
     }
   }
 
+  std::vector<Scene> scenes;
+  if (!scene_dir.empty()) {
+    try {
+      scenes = loadSceneFolder(scene_dir);
+    } catch (const std::exception& e) {
+      return usage(e.what());
+    }
+    n = static_cast<int>(scenes.size());
+  }
   const UR5eModel robot;
   const PrimitiveGraspGenerator grasps;
   std::map<std::string, Stats> stats;
@@ -163,21 +164,19 @@ int main(int argc, char** argv) {
   std::printf("%-6s %-6s %-8s %-10s %s\n", "scene", "size", "blockers", "f_orp[s]", "planner: ok moved dist[m] time[s]");
   for (int i = 0; i < n; ++i) {
     const uint64_t s = seed + static_cast<uint64_t>(i);
-    const SceneSize size = i % 2 ? SceneSize::kLarge : SceneSize::kSmall;
-    const Scene scene = generateScene(s, size, SceneStyle::kEasy);
+    const Scene scene =
+        scenes.empty() ? generateScene(s, i % 2 ? SceneSize::kLarge : SceneSize::kSmall, style) : scenes[i];
+    const bool small = scene.cabinet.height < 0.475;
     SensingCost cost;
-#ifdef RETRIEVAL_BENCH_SENSED
-    const WorldModel map = observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, observation);
-#else
-    const WorldModel map = observe(scene, observation);
-#endif
+    const WorldModel map =
+        observation == "sensed" ? sense(scene, robot, grasps, s, budget, &cost) : observe(scene, robot, observation);
     ias_views.push_back(cost.ias_views);
     sas_views.push_back(cost.sas_views);
     targets_found += cost.target_found;
     const Budget forp_budget(budget);
     const ReachabilityResult reach = planReachability(robot, map, grasps, ReachabilityOptions{}, forp_budget);
     forp_time.push_back(forp_budget.elapsed());
-    std::printf("%-6llu %-6s %-8zu %-10.3f", static_cast<unsigned long long>(s), size == SceneSize::kSmall ? "small" : "large",
+    std::printf("%-6llu %-6s %-8zu %-10.3f", static_cast<unsigned long long>(s), small ? "small" : "large",
                 reach.blocking.size(), forp_budget.elapsed());
     // The oracle always plans on the fully known true scene (our lower bound).
     const WorldModel truth = WorldModel::fromScene(scene, 0.01);
