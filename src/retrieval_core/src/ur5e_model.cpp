@@ -230,7 +230,7 @@ std::vector<Eigen::Isometry3d> UR5eModel::shapePoses(const JointVector& q) const
 
 JointVector UR5eModel::homeConfiguration() const {
   // Camera 0.60 m above the base, looking forward 40 deg down, image upright: from there it sees
-  // into a cabinet whose opening stands about 0.3 m in front of the base. (A camera level with the
+  // into a cabinet whose opening stands 0.25-0.30 m in front of the base. (A camera level with the
   // opening and on the base's axis would need the wrist centre inside the radius-d4 cylinder
   // around the base axis, which the UR5e cannot reach.)
   const double pitch = 40.0 * M_PI / 180.0;

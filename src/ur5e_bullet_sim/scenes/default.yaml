@@ -1,5 +1,6 @@
 # The driver's default scene: generated small scene 9 (retrieval_core::generateScene(9, kSmall), paper
-# §IV sizes), saved at the default placement (no cabinet.pose: opening 0.30 m in front of the base).
+# §IV sizes), saved without cabinet.pose: at the default placement (opening 0.25 m in front of the
+# base, floor 0.15 m above it; generated when it was 0.30 m / 0.05 m).
 # The target, apple_5, cannot be retrieved without moving another object (the generator checks this
 # on the true scene; OR-MCTS moves chips_can_0). 95 cells of 1 cm across.
 name: default_small
