@@ -59,10 +59,15 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>&
   for (size_t i = 1; i < all.size(); ++i) tracker.add(all[i]);
   if (tracker.firstFree() != tracker.size()) return false;
   const ReachabilityParams loose = blockingCheckParams(SceneStyle::kPaper);
+  // What a pick must keep clear of: the target and the objects the jaws hold in no direction, grown
+  // as the planner grows what never moves.
+  std::vector<SceneObject> fixed{grownBy(target, kArmSweepMargin)};
+  for (size_t i = 1; i < all.size(); ++i)
+    if (sampleGrasps(all[i], grasps.grasps).empty()) fixed.push_back(grownBy(all[i], kArmSweepMargin));
   std::map<size_t, bool> pickable;
   auto pickableBesideTarget = [&](size_t i) {
     auto it = pickable.find(i);
-    if (it == pickable.end()) it = pickable.emplace(i, retrievableBeside(cabinet, all[i], target, grasps)).first;
+    if (it == pickable.end()) it = pickable.emplace(i, retrievableBeside(cabinet, all[i], fixed, grasps)).first;
     return it->second;
   };
   bool solvable = false;

@@ -50,13 +50,15 @@ bool retrievableAlone(const Cabinet& cabinet, const SceneObject& o, const Reacha
   return reachableAlone(alone, 0, params);
 }
 
-bool retrievableBeside(const Cabinet& cabinet, const SceneObject& o, const SceneObject& obstacle,
+bool retrievableBeside(const Cabinet& cabinet, const SceneObject& o, const std::vector<SceneObject>& obstacles,
                        const ReachabilityParams& params) {
   for (const ReachableGrasp& g : reachableGrasps(model(), cabinet, o, params)) {
-    if (reachCorridorHits(cabinet, g.waypoints, obstacle)) continue;
-    if (armClearsObject(model(), cabinet, g.q_grasp, obstacle, obstacle.pose.yaw, params.object_clearance) &&
-        armClearsObject(model(), cabinet, g.q_entry, obstacle, obstacle.pose.yaw, params.object_clearance))
-      return true;
+    bool clear = true;
+    for (const SceneObject& ob : obstacles)
+      clear = clear && !reachCorridorHits(cabinet, g.waypoints, ob) &&
+              armClearsObject(model(), cabinet, g.q_grasp, ob, ob.pose.yaw, params.object_clearance) &&
+              armClearsObject(model(), cabinet, g.q_entry, ob, ob.pose.yaw, params.object_clearance);
+    if (clear) return true;
   }
   return false;
 }

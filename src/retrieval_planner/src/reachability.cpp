@@ -231,6 +231,11 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   // a cell, one more cell sideways) and the hand's clearance, so that the volume of a path planned
   // around it keeps its cells out.
   const double margin = 2.0 * map.grid().resolution + options.motion.object_clearance;
+  // Objects the jaws fit around in no direction never move either: the blockers' picks keep clear
+  // of them too (the target's path meets them only as blockers without a pick).
+  std::vector<int> ungraspable;
+  for (size_t i = 0; i < models.size(); ++i)
+    if (static_cast<int>(i) != target && grasps.grasps(models[i]).empty()) ungraspable.push_back(static_cast<int>(i));
   auto fixWorld = [&](const std::vector<int>& also_fixed) {
     std::vector<retrieval_core::SceneObject> shapes = models;
     std::vector<int> fixed = r.unpickable;
@@ -268,15 +273,17 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     // wait for the other).
     r.picks.clear();
     std::vector<int> unpickable;
+    std::vector<int> pick_fixed = ungraspable;
+    pick_fixed.push_back(target);
     for (int b : r.blocking) {
       auto known = picks.find(b);  // a pick does not depend on the target's path: plan it once
       if (known == picks.end()) {
-        fixWorld({target});
+        fixWorld(pick_fixed);
         auto pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
         const std::vector<int> in_way = pick ? objectsIn(map, pick->swept, b) : std::vector<int>{};
         if (!in_way.empty() && !budget.stopRequested()) {
           std::vector<int> fixed = in_way;
-          fixed.push_back(target);
+          fixed.insert(fixed.end(), pick_fixed.begin(), pick_fixed.end());
           fixWorld(fixed);
           GraspChoice cartesian_only = options.choice;  // a way around is a straight or bent reach
           cartesian_only.ompl_fallback = false;
@@ -298,9 +305,9 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
                     r.unpickable_why[std::find(r.unpickable.begin(), r.unpickable.end(), u) - r.unpickable.begin()];
         return r;
       }
-      r.unpickable.push_back(u);
-      fixWorld({target});
+      fixWorld(pick_fixed);  // as its pick was planned (u itself not yet fixed)
       r.unpickable_why.push_back(diagnoseNoMotion(planner, grasps, map.objects[u].model, name(u)).message);
+      r.unpickable.push_back(u);
     }
     picks.clear();  // the picks planned so far may pass through what is now fixed
   }
