@@ -31,8 +31,12 @@ add_executable(retrieval_bench_run tools/retrieval_bench_run.cpp)
 target_include_directories(retrieval_bench_run PRIVATE ${OMPL_INCLUDE_DIRS})
 target_link_libraries(retrieval_bench_run retrieval_bench_core ${OMPL_LIBRARIES})
 
+# Where an object alone is retrievable per cabinet mount (f_orp's path replayed in the simulator).
+add_executable(retrieval_reach_survey tools/retrieval_reach_survey.cpp tools/reach_survey.cpp)
+target_link_libraries(retrieval_reach_survey retrieval_bench_core ${OMPL_LIBRARIES})
+
 catkin_install_python(PROGRAMS scripts/bench DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
-install(TARGETS retrieval_bench_core retrieval_bench_run ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+install(TARGETS retrieval_bench_core retrieval_bench_run retrieval_reach_survey ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION} RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 

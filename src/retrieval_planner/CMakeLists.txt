@@ -40,9 +40,6 @@ find_package(retrieval_sim_adapters REQUIRED)
 target_include_directories(retrieval_planner_bench PRIVATE ${retrieval_sim_adapters_INCLUDE_DIRS})
 target_link_libraries(retrieval_planner_bench ${retrieval_sim_adapters_LIBRARIES})
 # Where an object alone is retrievable (f_orp + the simulator's replay), per cabinet mount.
-add_executable(retrieval_reach_survey tools/retrieval_reach_survey.cpp tools/reach_survey.cpp)
-target_include_directories(retrieval_reach_survey PRIVATE ${retrieval_sim_adapters_INCLUDE_DIRS})
-target_link_libraries(retrieval_reach_survey retrieval_planner_core ${retrieval_sim_adapters_LIBRARIES})
 
 # The ROS shell (src/ros/, not globbed into the core): the /retrieve_object action server. Only
 # this target links ROS.
@@ -60,7 +57,7 @@ add_dependencies(retrieval_server ${retrieval_msgs_EXPORTED_TARGETS})
 install(TARGETS retrieval_server RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS retrieval_planner_core retrieval_planner_bench retrieval_reach_survey
+install(TARGETS retrieval_planner_core retrieval_planner_bench
         RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
