@@ -68,7 +68,7 @@ class BenchRun(unittest.TestCase):
             self.assertTrue(path.is_file() and path.stat().st_size > 0, name)
         table = rows(self.single)
         self.assertEqual(sorted((r["scene"], r["method"]) for r in table),
-                         sorted((f"gen:benchmark:{size}:{seed}", m) for seed, size in ((1, "small"), (2, "large"), (3, "small"))
+                         sorted((f"gen:paper:{size}:{seed}", m) for seed, size in ((1, "small"), (2, "large"), (3, "small"))
                                 for m in METHODS.split(",")))
         for r in table:
             self.assertNotEqual(r["failure_reason"], "crashed", r["message"])
@@ -94,8 +94,8 @@ class BenchRun(unittest.TestCase):
         for i, folder in enumerate(shards):
             r = bench("--n", "3", "--out", str(folder), "--shard", f"{i}/2", *COMMON)
             self.assertEqual(r.returncode, 0, r.stderr[-2000:])
-        self.assertEqual({r["scene"] for r in rows(shards[0])}, {"gen:benchmark:small:1", "gen:benchmark:small:3"})
-        self.assertEqual({r["scene"] for r in rows(shards[1])}, {"gen:benchmark:large:2"})
+        self.assertEqual({r["scene"] for r in rows(shards[0])}, {"gen:paper:small:1", "gen:paper:small:3"})
+        self.assertEqual({r["scene"] for r in rows(shards[1])}, {"gen:paper:large:2"})
         merged = pathlib.Path(self.tmp.name) / "merged"
         m = bench("merge", "--out", str(merged), *map(str, shards))
         self.assertEqual(m.returncode, 0, m.stderr[-2000:])

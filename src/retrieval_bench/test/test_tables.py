@@ -11,13 +11,13 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "python"))
 from retrieval_bench import tables  # noqa: E402
 
 CSV = """scene,method,seed,objects,cabinet_width,cabinet_depth,plan_success,success,failure_reason,time,planner_time,total_time,viewpoints,ias_views,sas_views,fas_views,attempts,objects_moved,relocation_distance_cm,coverage,route_fallbacks,max_rss_mb,cpu_time,budget,time_limit,message
-gen:benchmark:small:1,mas/or_mcts,1,7,0.9,0.6,1,1,,2.0,1.0,10,4,1,3,0,1,2,40,0.5,0,100,1.5,30,120,ok
-gen:benchmark:large:2,mas/or_mcts,2,8,1.1,0.8,1,0,execution_failed,4.0,3.0,20,6,1,4,1,2,3,60,0.6,1,110,1.5,30,120,"planned, execution failed: x"
-gen:benchmark:small:3,mas/or_mcts,3,7,0.9,0.6,0,0,scene_exhausted,9.0,5.0,30,9,1,4,4,3,0,0,0.7,0,120,1.5,30,120,no
-gen:benchmark:small:1,oracle,1,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,30,0,0,90,1.5,30,120,
-gen:benchmark:large:2,oracle,2,8,1.1,0.8,1,1,,0.5,0.5,1,0,0,0,0,0,2,50,0,0,90,1.5,30,120,
-gen:benchmark:small:3,oracle,3,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,20,0,0,90,1.5,30,120,
-gen:benchmark:small:1,mas/or_mcts,1,7,0.9,0.6,0,0,duplicate,0,0,0,0,0,0,0,0,0,0,0,0,0,1.5,30,120,a repeated row is ignored
+gen:easy:small:1,mas/or_mcts,1,7,0.9,0.6,1,1,,2.0,1.0,10,4,1,3,0,1,2,40,0.5,0,100,1.5,30,120,ok
+gen:easy:large:2,mas/or_mcts,2,8,1.1,0.8,1,0,execution_failed,4.0,3.0,20,6,1,4,1,2,3,60,0.6,1,110,1.5,30,120,"planned, execution failed: x"
+gen:easy:small:3,mas/or_mcts,3,7,0.9,0.6,0,0,scene_exhausted,9.0,5.0,30,9,1,4,4,3,0,0,0.7,0,120,1.5,30,120,no
+gen:easy:small:1,oracle,1,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,30,0,0,90,1.5,30,120,
+gen:easy:large:2,oracle,2,8,1.1,0.8,1,1,,0.5,0.5,1,0,0,0,0,0,2,50,0,0,90,1.5,30,120,
+gen:easy:small:3,oracle,3,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,20,0,0,90,1.5,30,120,
+gen:easy:small:1,mas/or_mcts,1,7,0.9,0.6,0,0,duplicate,0,0,0,0,0,0,0,0,0,0,0,0,0,1.5,30,120,a repeated row is ignored
 """
 
 

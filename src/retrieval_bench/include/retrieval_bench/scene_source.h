@@ -1,5 +1,5 @@
 // Where a benchmark scene comes from, written as one string (the CSV's `scene` column):
-//   gen:<style>:<small|large>:<seed>   the seeded generator (style "benchmark": generateScene)
+//   gen:<style>:<small|large>:<seed>   the seeded generator (styles "paper", "easy": generateScene)
 //   file:<path>                        a scene file in the documented format (retrieval_core/scene_file.h)
 // ROS-free.
 #pragma once
@@ -11,7 +11,7 @@
 
 namespace retrieval_bench {
 
-// The generator styles a spec may name; "benchmark" is retrieval_core::generateScene.
+// The generator styles a spec may name (retrieval_core::SceneStyle): "paper", "easy".
 const std::vector<std::string>& generatorStyles();
 
 // The scene of `spec`; throws std::invalid_argument naming what is wrong (unknown style or size,
