@@ -16,7 +16,7 @@
 // (transport, (de)serialisation, waiting for the map's conversion): measured within one call, so it
 // does not drown in the noise between two selections on a shared machine. Start the nodelet at the
 // bench's priority (both under the same `nice`), or the in-process figures are not comparable.
-//   --scenes N   generated scenes, alternately small and large, seeds 1..N (default 4)
+//   --scenes N   generated scenes (paper style), alternately small and large, seeds 1..N (default 4)
 //   --views K    views per scene (default 6: the first K/2 coverage, the rest region)
 // RESULT: per-view medians in ms: service (the adapter's whole call), inprocess (selectCoverage /
 // selectRegion), their ratio; the overhead (median, mean, worst, region views only); the bare ROS
@@ -116,8 +116,10 @@ int main(int argc, char** argv) {
   std::printf("%-5s %-4s %-8s %8s %11s %13s %11s %5s\n", "scene", "view", "mode", "region", "service ms",
               "in-process ms", "overhead ms", "same");  // overhead: the call less the nodelet's own selection
   for (int n = 1; n <= scenes; ++n) {
+    // The driver's default generator style.
     const auto scene =
-        retrieval_core::generateScene(n, n % 2 ? retrieval_core::SceneSize::kSmall : retrieval_core::SceneSize::kLarge);
+        retrieval_core::generateScene(n, n % 2 ? retrieval_core::SceneSize::kSmall : retrieval_core::SceneSize::kLarge,
+                                      retrieval_core::SceneStyle::kPaper);
     viewpoint_selection::SimFusionSensing backend(scene, robot);
     viewpoint_selection::SelectorParams params;  // the nodelet's defaults (config/viewpoint_selection.yaml)
     params.seed = static_cast<uint64_t>(n);
