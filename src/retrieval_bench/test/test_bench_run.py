@@ -13,10 +13,11 @@ import unittest
 
 HERE = pathlib.Path(__file__).resolve().parent
 BENCH = HERE.parent / "scripts" / "bench"
-# One planner call each and no FAS: short runs whose decisions no wall-clock budget cuts, even on a
-# loaded machine (a run that hits a budget may decide differently when run again).
+# One planner call each and no FAS, on easy-style scenes: short runs whose decisions no wall-clock
+# budget cuts, even on a loaded machine (a run that hits a budget may decide differently when run
+# again; on paper-style scenes f_orp's own budget cut some at load 8).
 METHODS = "ias/or_mcts,dias/or_mcts"
-COMMON = ["--seed", "1", "--methods", METHODS, "--budget", "30", "--time-limit", "300"]
+COMMON = ["--seed", "1", "--style", "easy", "--methods", METHODS, "--budget", "30", "--time-limit", "300"]
 # What a run decides (its times are wall clock and differ between runs).
 DECIDED = ["plan_success", "success", "failure_reason", "viewpoints", "ias_views", "sas_views", "fas_views",
            "attempts", "objects_moved", "relocation_distance_cm"]
@@ -68,7 +69,7 @@ class BenchRun(unittest.TestCase):
             self.assertTrue(path.is_file() and path.stat().st_size > 0, name)
         table = rows(self.single)
         self.assertEqual(sorted((r["scene"], r["method"]) for r in table),
-                         sorted((f"gen:paper:{size}:{seed}", m) for seed, size in ((1, "small"), (2, "large"), (3, "small"))
+                         sorted((f"gen:easy:{size}:{seed}", m) for seed, size in ((1, "small"), (2, "large"), (3, "small"))
                                 for m in METHODS.split(",")))
         for r in table:
             self.assertNotEqual(r["failure_reason"], "crashed", r["message"])
@@ -94,8 +95,8 @@ class BenchRun(unittest.TestCase):
         for i, folder in enumerate(shards):
             r = bench("--n", "3", "--out", str(folder), "--shard", f"{i}/2", *COMMON)
             self.assertEqual(r.returncode, 0, r.stderr[-2000:])
-        self.assertEqual({r["scene"] for r in rows(shards[0])}, {"gen:paper:small:1", "gen:paper:small:3"})
-        self.assertEqual({r["scene"] for r in rows(shards[1])}, {"gen:paper:large:2"})
+        self.assertEqual({r["scene"] for r in rows(shards[0])}, {"gen:easy:small:1", "gen:easy:small:3"})
+        self.assertEqual({r["scene"] for r in rows(shards[1])}, {"gen:easy:large:2"})
         merged = pathlib.Path(self.tmp.name) / "merged"
         m = bench("merge", "--out", str(merged), *map(str, shards))
         self.assertEqual(m.returncode, 0, m.stderr[-2000:])

@@ -4,6 +4,7 @@
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>
   <arg name="seed" default="0"/>
+  <arg name="style" default="paper"/>
   <arg name="time_scale" default="1.0"/>
   <arg name="rviz" default="false"/>
 
@@ -12,6 +13,7 @@
     <arg name="scene_file" value="$(arg scene_file)"/>
     <arg name="size" value="$(arg size)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="style" value="$(arg style)"/>
     <arg name="time_scale" value="$(arg time_scale)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../../../rviz/retrieval.rviz"/>

@@ -27,8 +27,8 @@ SceneObject makeObject(const ObjectClass& cls, double x, double y, double yaw);
 const ObjectClass& randomClass(Random& rng, SceneStyle style);
 // Some grasp of `params` reaches `o` standing alone in the cabinet.
 bool retrievableAlone(const Cabinet& cabinet, const SceneObject& o, const ReachabilityParams& params);
-// Some grasp of `params` reaches `o` with only `obstacles` beside it: the hand's corridor misses
-// each and, at the grasp and at the entry, the arm keeps clear of each.
+// Some grasp of `params` reaches `o` with only `obstacles` beside it, the arm clear of each along
+// the whole reach.
 bool retrievableBeside(const Cabinet& cabinet, const SceneObject& o, const std::vector<SceneObject>& obstacles,
                        const ReachabilityParams& params);
 

@@ -70,10 +70,13 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>&
     if (it == pickable.end()) it = pickable.emplace(i, retrievableBeside(cabinet, all[i], fixed, grasps)).first;
     return it->second;
   };
+  // The promised reach keeps the arm clear of what never moves.
+  ReachabilityParams loose_beside = loose;
+  loose_beside.obstacles.assign(fixed.begin() + 1, fixed.end());
   bool solvable = false;
   for (size_t g = 0; g < tracker.size() && !solvable; ++g) {
     const auto& waypoints = tracker.reach(g).waypoints;
-    if (!reachFollowable(model(), cabinet, target, waypoints, loose)) continue;
+    if (!reachFollowable(model(), cabinet, target, waypoints, loose_beside)) continue;
     solvable = true;
     // Near the reach (the arm's volume is wider than the hand's corridor) counts as in it.
     for (size_t i = 1; i < all.size() && solvable; ++i)

@@ -75,7 +75,12 @@ bool reachFollowable(const UR5eModel& model, const Cabinet& cabinet, const Scene
   OrientedBox carried = objectBox(cabinet, object, yaw, params.carry_lift, 0.0);
   carried.pose = (cabinet.pose() * grasp).inverse() * carried.pose;
   const OrientedBox* carried_ptr = params.carry ? &carried : nullptr;
-  auto clear = [&](const JointVector& q) { return configurationClear(model, q, walls, params, carried_ptr); };
+  auto clear = [&](const JointVector& q) {
+    if (!configurationClear(model, q, walls, params, carried_ptr)) return false;
+    for (const SceneObject& ob : params.obstacles)
+      if (!armClearsObject(model, cabinet, q, ob, ob.pose.yaw, params.object_clearance)) return false;
+    return true;
+  };
   auto clear_of_object = [&](const JointVector& q) {
     return !params.seat || armClearsObject(model, cabinet, q, object, yaw, params.object_clearance);
   };

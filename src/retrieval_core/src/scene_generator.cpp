@@ -52,15 +52,9 @@ bool retrievableAlone(const Cabinet& cabinet, const SceneObject& o, const Reacha
 
 bool retrievableBeside(const Cabinet& cabinet, const SceneObject& o, const std::vector<SceneObject>& obstacles,
                        const ReachabilityParams& params) {
-  for (const ReachableGrasp& g : reachableGrasps(model(), cabinet, o, params)) {
-    bool clear = true;
-    for (const SceneObject& ob : obstacles)
-      clear = clear && !reachCorridorHits(cabinet, g.waypoints, ob) &&
-              armClearsObject(model(), cabinet, g.q_grasp, ob, ob.pose.yaw, params.object_clearance) &&
-              armClearsObject(model(), cabinet, g.q_entry, ob, ob.pose.yaw, params.object_clearance);
-    if (clear) return true;
-  }
-  return false;
+  ReachabilityParams beside = params;
+  beside.obstacles = obstacles;
+  return !reachableGrasps(model(), cabinet, o, beside, true).empty();
 }
 
 BlockingTracker::BlockingTracker(const Cabinet& cabinet, const SceneObject& target, SceneStyle style)

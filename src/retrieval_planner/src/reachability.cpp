@@ -267,10 +267,9 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     }
     r.target = std::move(*t);
     r.blocking = objectsIn(map, r.target.swept, target);
-    // A blocker's pick keeps clear of the target and of what cannot be picked, and ignores the
-    // other movable objects (their blocking is the search's dependency); when the pick found meets
-    // some, a pick around those is preferred if it meets fewer (so that two objects do not each
-    // wait for the other).
+    // A blocker's pick keeps clear of the target and ignores the other movable objects (their
+    // blocking is the search's dependency). When its volume still meets what never moves (the
+    // target, the unpickable, the ungraspable), it is planned again around those, grown.
     r.picks.clear();
     std::vector<int> unpickable;
     std::vector<int> pick_fixed = ungraspable;
@@ -278,17 +277,21 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     for (int b : r.blocking) {
       auto known = picks.find(b);  // a pick does not depend on the target's path: plan it once
       if (known == picks.end()) {
-        fixWorld(pick_fixed);
+        world.setObjects(models);
+        world.setAllEnabled(false);
+        world.setEnabled(target, true);
         auto pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
-        const std::vector<int> in_way = pick ? objectsIn(map, pick->swept, b) : std::vector<int>{};
-        if (!in_way.empty() && !budget.stopRequested()) {
-          std::vector<int> fixed = in_way;
-          fixed.insert(fixed.end(), pick_fixed.begin(), pick_fixed.end());
-          fixWorld(fixed);
-          GraspChoice cartesian_only = options.choice;  // a way around is a straight or bent reach
-          cartesian_only.ompl_fallback = false;
-          auto around = bestGraspMotion(planner, sweeper, grasps, map, b, cartesian_only, budget);
-          if (around && objectsIn(map, around->swept, b).size() < in_way.size()) pick = std::move(around);
+        auto meetsFixed = [&](const GraspMotion& m) {
+          const std::vector<int> in = objectsIn(map, m.swept, b);
+          for (int i : in)
+            if (std::find(pick_fixed.begin(), pick_fixed.end(), i) != pick_fixed.end() ||
+                std::find(r.unpickable.begin(), r.unpickable.end(), i) != r.unpickable.end())
+              return true;
+          return false;
+        };
+        if (pick && meetsFixed(*pick) && !budget.stopRequested()) {
+          fixWorld(pick_fixed);
+          pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
         }
         if (budget.stopRequested()) return stopped("every blocker's pick was planned");
         known = picks.emplace(b, std::move(pick)).first;

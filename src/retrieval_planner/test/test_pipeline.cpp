@@ -27,11 +27,11 @@ const GraspGenerator& grasps() {
   return generator;
 }
 
-// Scenes of the first generator, found by running its bench and frozen in test/data: small scene 1
-// is solved at the first attempt; on large scene 4 MAS's first OR-MCTS call fails (no free space)
-// and FAS's views make a later one succeed. Each also seeds its run.
+// Scenes of the easy generator, found by running its bench and frozen in test/data: small scene 1
+// is solved at the first attempt; on small scene 7 (at issue 9's mount) IAS + SAS's one OR-MCTS
+// call fails and MAS's FAS views make a later one succeed. Each also seeds its run.
 constexpr uint64_t kEasySeed = 1;
-constexpr uint64_t kFasSeed = 4;
+constexpr uint64_t kFasSeed = 7;
 
 Scene frozen(uint64_t seed, SceneSize size) {
   return retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/easy_" + std::string(size == SceneSize::kSmall ? "small" : "large") +
@@ -109,14 +109,14 @@ TEST(Pipeline, MasSucceedsWithAPlanThatClearsTheTargetPath) {
 }
 
 TEST(Pipeline, FasReplansAfterAFailedAttempt) {
-  SensedScene with(kFasSeed, SceneSize::kLarge);
+  SensedScene with(kFasSeed);
   const PipelineResult r = with.go(options(SensingVariant::kMas, "or_mcts", kFasSeed));
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_GT(r.attempts, 1);
   EXPECT_GE(r.fas_views, 1);
   expectClears(r);
   // Without FAS the same scene fails after its one attempt.
-  SensedScene without(kFasSeed, SceneSize::kLarge);
+  SensedScene without(kFasSeed);
   const PipelineResult n = without.go(options(SensingVariant::kIasSas, "or_mcts", kFasSeed));
   EXPECT_FALSE(n.success);
   EXPECT_EQ(n.reason, PipelineFailure::kPlanningFailed) << n.message;

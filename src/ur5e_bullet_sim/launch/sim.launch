@@ -9,6 +9,7 @@
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>            <!-- "small" / "large": generate a scene from `seed` instead -->
   <arg name="seed" default="0"/>
+  <arg name="style" default="paper"/>      <!-- generator style: paper / easy -->
   <arg name="time_scale" default="1.0"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
@@ -23,6 +24,7 @@
     <param name="scene_file" value="$(arg scene_file)"/>
     <param name="size" value="$(arg size)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="style" value="$(arg style)"/>
     <param name="time_scale" value="$(arg time_scale)"/>
   </node>
 </launch>

@@ -50,6 +50,12 @@ GraspResult SimWorld::grasp(uint32_t label) {
   const retrieval_core::JawVerdict jaws = retrieval_core::jawsHold(o, grasp_in_cabinet);
   if (!jaws.holds) {
     result.message = o.name + ": " + jaws.why;
+    if (jaws.contact <= 0.0) {  // nothing of it between the pads: say how far it is
+      const Eigen::Vector3d centre = o.poseInCabinet() * Eigen::Vector3d(0.0, 0.0, 0.5 * o.height());
+      const double d = (centre - grasp_in_cabinet.translation()).norm();
+      result.message += "; too far: its centre is " + std::to_string(static_cast<int>(std::lround(d * 1000.0))) +
+                        " mm from the grasp point";
+    }
     return result;
   }
   const Eigen::Isometry3d object_in_base = primitives_[first_object_ + index].pose;  // centre

@@ -32,6 +32,9 @@ struct ReachabilityParams {
   double object_clearance = 0.003; // that far from the object
   double seat_step = 0.005;        // seating moves back along the approach in these steps
   CartesianFollowParams follow;
+  // Objects every configuration of the reach keeps object_clearance from (the arm's link shapes;
+  // cylinders as their bounding boxes). None by default: the object stands alone.
+  std::vector<SceneObject> obstacles;
 };
 
 struct ReachableGrasp {

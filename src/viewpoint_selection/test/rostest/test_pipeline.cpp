@@ -63,22 +63,32 @@ TEST(PipelineWithSimulator, ASelectedRegionViewRaisesTheRegionsCoverage) {
     ASSERT_TRUE(fused) << "no capture was fused";
     ros::WallDuration(0.5).sleep();  // the nodelet's subscriber gets the same map
   };
-  // The back half of the cabinet, low: where the first view from home sees least.
-  const geometry_msgs::Point lo = point(0.5 * cabinet->depth, -0.35 * cabinet->width, 0.0);
-  const geometry_msgs::Point hi = point(cabinet->depth, 0.35 * cabinet->width, 0.15);
-  const auto coverage = [&] {
+  geometry_msgs::Point lo, hi;
+  const auto coverageOf = [&](const geometry_msgs::Point& a, const geometry_msgs::Point& b) {
     retrieval_msgs::RegionCoverage c;
     c.request.whole_cabinet = false;
-    c.request.min = lo;
-    c.request.max = hi;
+    c.request.min = a;
+    c.request.max = b;
     EXPECT_TRUE(ros::service::call("/octomap_fusion/coverage", c));
     EXPECT_TRUE(c.response.success) << c.response.message;
     return c.response.coverage;
   };
+  const auto coverage = [&] { return coverageOf(lo, hi); };
 
   capture();  // the view from home
-  const double c0 = coverage();
-  ASSERT_LT(c0, 0.95) << "the region is already observed from home";
+  // The region: the quarter of the cabinet's low layer (front/back x left/right) the view from home
+  // sees least.
+  double c0 = 2.0;
+  for (int front = 0; front < 2; ++front) {
+    for (int left = 0; left < 2; ++left) {
+      const double y0 = (left - 1) * 0.35 * cabinet->width;  // -0.35 w .. 0, or 0 .. 0.35 w
+      const geometry_msgs::Point a = point(0.5 * front * cabinet->depth, y0, 0.0);
+      const geometry_msgs::Point b = point(0.5 * (front + 1) * cabinet->depth, y0 + 0.35 * cabinet->width, 0.15);
+      const double c = coverageOf(a, b);
+      if (c < c0) c0 = c, lo = a, hi = b;
+    }
+  }
+  ASSERT_LT(c0, 0.95) << "every quarter of the low layer is already observed from home";
 
   actionlib::SimpleActionClient<retrieval_msgs::FollowJointTrajectoryAction> arm("/arm/follow_joint_trajectory", true);
   ASSERT_TRUE(arm.waitForServer(ros::Duration(30.0)));
