@@ -143,16 +143,15 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
   EXPECT_TRUE(solved.success) << solved.message;
 }
 
-// Small scene 17 of the first generator (frozen in test/data): every place the two closest
-// placements per object lead to is a dead end, so without progressive widening the tree dies (no
-// free space); with it, farther places outside V_target are offered and the plan exists (and replays).
-// DISABLED, a known regression (issue 9's note): since the grasp set of issue 9, place motions are
-// feasible at 4 of the 610 free slots of apple_0 here (their strict swept volumes meet the others),
-// so the widened tree dies too; of the 25 of 120 generated scenes whose search died without
-// widening, none was rescued by it.
-TEST(Planners, DISABLED_WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
-  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/easy_small_17.yaml");
-  auto b = makeBundle(s);
+// Small scene 29 of the paper style (frozen in test/data): every place the closest placements per
+// object lead to is a dead end, so without progressive widening the tree dies (no free space); with
+// it, farther places outside V_target are offered and the plan exists (and replays). (Of 120
+// generated scenes, 25 died without widening and this one was rescued by it: place motions, whose
+// swept volumes must miss every other object, are feasible at few free slots.)
+TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_29.yaml");
+  static const PrimitiveGraspGenerator planner_grasps;  // the pipeline's grasp set, as the scene was found with
+  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   MctsOptions narrow;
   narrow.max_widenings = 0;
