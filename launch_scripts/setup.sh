@@ -45,7 +45,8 @@ packages=(
   python3-visualization-msgs
   liboctomap-dev libpcl-dev libpcl-conversions-dev libompl-dev libfcl-dev libbullet-dev
   liburdfdom-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-  libosmesa6-dev librviz-dev rviz python3-matplotlib xvfb x11-apps imagemagick
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core librviz-dev rviz python3-matplotlib python3-pil python3-numpy
+  xvfb x11-apps imagemagick
 )
 
 if [ "$install" = 1 ]; then

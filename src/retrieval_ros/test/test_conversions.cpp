@@ -1,0 +1,195 @@
+// Messages <-> core types: yaw and quaternions, the cabinet and its check, detected objects in the
+// cabinet and the world frame, and fusion's octomap through the wire format.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/object_conversion.h"
+#include "retrieval_ros/octomap_conversion.h"
+#include "retrieval_ros/octree_conversion.h"
+#include "retrieval_ros/pose_conversion.h"
+
+using retrieval_core::CellState;
+using retrieval_core::WorldModel;
+using namespace retrieval_ros;
+
+namespace {
+
+retrieval_core::Cabinet cabinet() {
+  retrieval_core::Cabinet c;
+  c.x = 0.3, c.y = -0.05, c.z = 0.05, c.yaw = 0.4;
+  c.depth = 0.2, c.width = 0.3, c.height = 0.1;
+  return c;
+}
+
+std::vector<int8_t> bytesOf(const WorldModel& map) {
+  std::ostringstream s;
+  ocTreeFromWorldModel(map)->writeBinaryData(s);
+  const std::string b = s.str();
+  return std::vector<int8_t>(b.begin(), b.end());
+}
+
+WorldModel mixedMap() {
+  WorldModel map(cabinet(), 0.02);
+  for (uint32_t c = 0; c < map.grid().size(); ++c) map.setState(c, static_cast<CellState>(c % 3));
+  return map;
+}
+
+retrieval_core::ObjectEstimate can() {
+  retrieval_core::ObjectEstimate e;
+  e.label = 2;
+  e.model.name = "can_1";
+  e.model.cls = "soup_can";
+  e.model.shape = retrieval_core::ShapeType::kCylinder;
+  e.model.size = {0.06, 0.06, 0.1};
+  e.model.pose = {0.1, 0.02, -0.3};
+  e.model.target = true;
+  e.seen_fraction = 0.5;
+  e.num_points = 40;
+  return e;
+}
+
+}  // namespace
+
+TEST(PoseConversion, YawSurvivesTheQuaternion) {
+  for (double yaw = -3.1; yaw < 3.14; yaw += 0.37) {
+    const auto q = yawToQuaternion(yaw);
+    EXPECT_NEAR(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w, 1.0, 1e-12);
+    EXPECT_NEAR(quaternionToYaw(q), yaw, 1e-12);
+  }
+  // Roll and pitch are ignored: a quaternion with some roll keeps its yaw.
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(0.8, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  geometry_msgs::Quaternion m;
+  m.x = q.x(), m.y = q.y(), m.z = q.z(), m.w = q.w();
+  EXPECT_NEAR(quaternionToYaw(m), 0.8, 1e-12);
+  Eigen::Isometry3d pose;
+  geometry_msgs::Pose bad;
+  bad.orientation.w = std::nan("");
+  EXPECT_FALSE(fromPoseMsg(bad, &pose));
+}
+
+TEST(CabinetConversion, RoundTripAndTheCheck) {
+  const auto msg = toCabinetMsg(cabinet(), ros::Time(2.0));
+  EXPECT_EQ(msg.header.frame_id, "cabinet");
+  EXPECT_EQ(checkCabinetMsg(msg), "");
+  const retrieval_core::Cabinet back = fromCabinetMsg(msg);
+  EXPECT_DOUBLE_EQ(back.x, 0.3);
+  EXPECT_NEAR(back.yaw, 0.4, 1e-12);
+  EXPECT_DOUBLE_EQ(back.width, 0.3);
+  auto bad = msg;
+  bad.depth = 0.0;
+  EXPECT_NE(checkCabinetMsg(bad).find("sizes must be > 0"), std::string::npos);
+  bad = msg;
+  bad.wall_thickness = -0.01;
+  EXPECT_NE(checkCabinetMsg(bad), "");
+  bad = msg;
+  bad.height = std::numeric_limits<double>::infinity();
+  EXPECT_NE(checkCabinetMsg(bad), "");
+  bad = msg;
+  bad.pose.position.x = std::nan("");
+  EXPECT_NE(checkCabinetMsg(bad).find("pose"), std::string::npos);
+  bad = msg;
+  bad.header.frame_id = "";
+  EXPECT_EQ(cabinetFrame(bad), "cabinet");
+  bad.header.frame_id = "shelf";
+  EXPECT_EQ(cabinetFrame(bad), "shelf");
+}
+
+TEST(ObjectConversion, RoundTripInTheCabinetFrameAndFromTheWorldFrame) {
+  std_msgs::Header header;
+  header.frame_id = "cabinet";
+  const auto msg = toDetectedObjectArray({can()}, header);
+  ASSERT_EQ(msg.objects.size(), 1u);
+  EXPECT_EQ(msg.objects[0].shape, "cylinder");
+  EXPECT_TRUE(msg.objects[0].is_target);
+  std::vector<retrieval_core::ObjectEstimate> back;
+  std::string error;
+  ASSERT_TRUE(fromDetectedObjectArray(msg, Eigen::Isometry3d::Identity(), &back, &error)) << error;
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].label, 2);
+  EXPECT_EQ(back[0].model.cls, "soup_can");
+  EXPECT_NEAR(back[0].model.pose.yaw, -0.3, 1e-12);
+  EXPECT_EQ(back[0].num_points, 40u);
+  // The same object given in the world frame lands where it was in the cabinet frame.
+  const retrieval_core::Cabinet cab = cabinet();
+  auto world = msg;
+  const Eigen::Vector3d p = cab.pose() * Eigen::Vector3d(0.1, 0.02, 0.0);
+  world.objects[0].pose.position.x = p.x();
+  world.objects[0].pose.position.y = p.y();
+  world.objects[0].pose.orientation = yawToQuaternion(-0.3 + cab.yaw);
+  ASSERT_TRUE(fromDetectedObjectArray(world, cab.pose().inverse(), &back, &error)) << error;
+  EXPECT_NEAR(back[0].model.pose.x, 0.1, 1e-12);
+  EXPECT_NEAR(back[0].model.pose.y, 0.02, 1e-12);
+  EXPECT_NEAR(back[0].model.pose.yaw, -0.3, 1e-12);
+  auto odd = msg;
+  odd.objects[0].shape = "torus";
+  EXPECT_FALSE(fromDetectedObjectArray(odd, Eigen::Isometry3d::Identity(), &back, &error));
+  EXPECT_NE(error.find("torus"), std::string::npos);
+}
+
+TEST(OctomapConversion, MapSurvivesTheMessageInTheCabinetFrame) {
+  const WorldModel map = mixedMap();
+  MapFrames frames;
+  frames.cabinet = cabinet();
+  const auto msg = toOctomapMsg(bytesOf(map), 0.02, "cabinet", ros::Time(3.0));
+  EXPECT_TRUE(msg.binary);
+  EXPECT_EQ(msg.id, "OcTree");
+  WorldModel back;
+  std::string error;
+  ASSERT_TRUE(worldModelFromOctomapMsg(msg, frames, 0.02, &back, &error)) << error;
+  for (uint32_t c = 0; c < map.grid().size(); ++c) ASSERT_EQ(back.state(c), map.state(c)) << c;
+  // No bytes: nothing observed yet.
+  ASSERT_TRUE(worldModelFromOctomapMsg(toOctomapMsg({}, 0.02, "", ros::Time(3.0)), frames, 0.02, &back, &error))
+      << error;
+  EXPECT_EQ(back.count(CellState::kUnobserved), back.grid().size());
+}
+
+TEST(OctomapConversion, FramesAndBadTreesAreCheckedAndTheMapLeftAlone) {
+  MapFrames frames;
+  frames.cabinet = cabinet();
+  Eigen::Isometry3d in_cabinet;
+  std::string error;
+  ASSERT_TRUE(frameInCabinet("world", frames, &in_cabinet, &error));
+  EXPECT_TRUE(in_cabinet.isApprox(cabinet().pose().inverse()));
+  ASSERT_TRUE(frameInCabinet("base_link", frames, &in_cabinet, &error));
+  EXPECT_FALSE(frameInCabinet("camera_link", frames, &in_cabinet, &error));
+  EXPECT_NE(error.find("camera_link"), std::string::npos);
+
+  const WorldModel map = mixedMap();
+  WorldModel kept = map;
+  auto msg = toOctomapMsg(bytesOf(map), 0.02, "camera_link", ros::Time(1.0));
+  EXPECT_FALSE(worldModelFromOctomapMsg(msg, frames, 0.02, &kept, &error));
+  EXPECT_NE(error.find("octomap frame 'camera_link'"), std::string::npos) << error;
+  msg.header.frame_id = "cabinet";
+  msg.id = "ColorOcTree";
+  EXPECT_FALSE(worldModelFromOctomapMsg(msg, frames, 0.02, &kept, &error));
+  msg.id = "OcTree";
+  msg.binary = false;
+  EXPECT_FALSE(worldModelFromOctomapMsg(msg, frames, 0.02, &kept, &error));
+  msg.binary = true;
+  const std::string garbage = "# Octomap OcTree binary file\ngarbage";
+  msg.data.assign(garbage.begin(), garbage.end());
+  EXPECT_FALSE(worldModelFromOctomapMsg(msg, frames, 0.02, &kept, &error));
+  EXPECT_EQ(kept.cellsInState(CellState::kOccupied), map.cellsInState(CellState::kOccupied));
+}
+
+TEST(OctomapConversion, MapWithObjectsNeedsBothInOneFrame) {
+  const WorldModel map = mixedMap();
+  MapFrames frames;
+  frames.cabinet = cabinet();
+  const auto octo = toOctomapMsg(bytesOf(map), 0.02, "cabinet", ros::Time(1.0));
+  std_msgs::Header header = octo.header;
+  auto objects = toDetectedObjectArray({can()}, header);
+  WorldModel back;
+  std::string error;
+  ASSERT_TRUE(worldModelFromMapMsgs(octo, objects, frames, 0.02, &back, &error)) << error;
+  ASSERT_EQ(back.objects.size(), 1u);
+  EXPECT_EQ(back.objects[0].model.name, "can_1");
+  EXPECT_EQ(back.cellsInState(CellState::kFree), map.cellsInState(CellState::kFree));
+  objects.header.frame_id = "world";
+  EXPECT_FALSE(worldModelFromMapMsgs(octo, objects, frames, 0.02, &back, &error));
+  EXPECT_NE(error.find("differs"), std::string::npos);
+}
