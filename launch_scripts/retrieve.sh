@@ -6,7 +6,8 @@ set -euo pipefail
 usage() {
   cat <<'EOF'
 Usage: launch_scripts/retrieve.sh [--scene FILE | --seed N [--size small|large]] [--target NAME]
-         [--variant V] [--planner P] [--no-execute] [--time-scale X] [--rviz] [--no-install] [--help]
+         [--variant V] [--planner P] [--no-execute] [--time-scale X] [--strip-dir DIR | --no-strip] [--rviz]
+         [--no-install] [--help]
 
 Runs setup.sh (install when missing + Release build), then uses the roscore at $ROS_MASTER_URI
 (default http://localhost:11311) or starts one on loopback, brings up the simulator, map fusion,
@@ -14,8 +15,10 @@ viewpoint selection and the retrieval server (retrieval_bringup/retrieve.launch)
 scene, prints what the robot knows and sees (the cabinet box, the detector's class list, one
 wrist-camera capture summarised per object, what fusion made of it), then sends one
 /retrieve_object goal and prints its feedback, the paper's metrics, the plan and how its execution
-went. Exits 0 when the target was retrieved. Everything it started is stopped on exit; a roscore
-that was already running is left alone.
+went. The off-screen renderer (retrieval_viz) writes the goal's stage strip (initial scene, after IAS,
+SAS and each FAS, each relocation, the target retrieved) and its montage as PNGs; the script prints
+their folder. Exits 0 when the target was retrieved. Everything it started is stopped on exit; a
+roscore that was already running is left alone.
 
   --scene FILE     a scene file (YAML; README "Scene files"); default: the shipped default scene
   --seed N         generate a seeded scene instead (paper §IV distribution)
@@ -26,6 +29,8 @@ that was already running is left alone.
   --planner P      or_mcts (default), ss_mcts, tsad, wtl
   --no-execute     plan only; the arm does not carry the plan out
   --time-scale X   simulated motion runs X times faster than real time (default 2)
+  --strip-dir DIR  where the stage strip goes (default: out/strips/<date>-<time> in the repository)
+  --no-strip       no renderer, no pictures
   --rviz           also open RViz with rviz/retrieval.rviz (needs a display; see README)
   --no-install     skip the Debian package check
 EOF
@@ -39,6 +44,8 @@ execute=1
 target=""
 time_scale=2
 rviz=0
+strip_dir="$root/out/strips/$(date +%Y%m%d-%H%M%S)"
+strip=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --scene) f="${2:?--scene needs a file}"; [ -f "$f" ] || { echo "retrieve.sh: no such scene file: $f" >&2; exit 2; }
@@ -53,6 +60,8 @@ while [ $# -gt 0 ]; do
     --no-execute) execute=0 ;;
     --time-scale) [[ "${2:-}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "retrieve.sh: --time-scale needs a positive number" >&2; exit 2; }
                   time_scale="$2"; shift ;;
+    --strip-dir) strip_dir="${2:?--strip-dir needs a folder}"; shift ;;
+    --no-strip) strip=0 ;;
     --rviz) rviz=1 ;;
     --no-install) setup_args+=(--no-install) ;;
     -h|--help) usage; exit 0 ;;
@@ -66,6 +75,11 @@ if [ -z "$target" ]; then
   target=apple
 fi
 launch_args+=("time_scale:=$time_scale")
+if [ "$strip" = 1 ]; then
+  mkdir -p "$strip_dir" || { echo "retrieve.sh: cannot make the strip folder $strip_dir" >&2; exit 2; }
+  strip_dir="$(cd "$strip_dir" && pwd)"
+  launch_args+=(viz:=true "viz_output_dir:=$strip_dir")
+fi
 
 "$root/launch_scripts/setup.sh" "${setup_args[@]}"
 
@@ -121,6 +135,24 @@ fail() {
 rosrun retrieval_bringup describe_scene.py || fail "describing the scene failed"
 echo "retrieve.sh: retrieving '$target'"
 if [ "$execute" = 1 ]; then client_args+=(--execute); fi
-rosrun retrieval_bringup retrieve_client.py "$target" "${client_args[@]}" ||
-  fail "the retrieval of '$target' did not succeed"
+retrieved=0
+rosrun retrieval_bringup retrieve_client.py "$target" "${client_args[@]}" && retrieved=1
+if [ "$strip" = 1 ]; then
+  # The renderer takes the goal's last picture a moment after the result and rewrites the montage
+  # after each picture: wait until no new picture has come for two seconds.
+  last=-1
+  for _ in $(seq 1 30); do
+    now=$(find "$strip_dir" -name '[0-9]*_*.png' 2>/dev/null | wc -l)
+    [ "$now" = "$last" ] && break
+    last=$now
+    sleep 2
+  done
+  montage="$(find "$strip_dir" -name montage.png | sort | tail -n 1)"
+  if [ -n "$montage" ]; then
+    echo "retrieve.sh: stage strip ($last pictures) in $(dirname "$montage"), montage $montage"
+  else
+    echo "retrieve.sh: no stage strip was written (see $logs/bringup.log)" >&2
+  fi
+fi
+[ "$retrieved" = 1 ] || fail "the retrieval of '$target' did not succeed"
 echo "retrieve.sh: done (logs in $logs)"

@@ -2,6 +2,7 @@
      viewpoint selection (a nodelet in its own manager), and (planner:=true) the /retrieve_object action
      server. Used by launch_scripts/retrieve.sh.
      roslaunch retrieval_bringup retrieve.launch [scene_file:=...] [size:=small|large seed:=N] [rviz:=true] [planner:=false]
+       [viz:=true viz_output_dir:=DIR] (the off-screen renderer writing each goal's stage strip into DIR)
      then: rosrun retrieval_bringup retrieve_client.py TARGET (see the script for options) -->
 <launch>
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
@@ -11,6 +12,8 @@
   <arg name="rviz" default="false"/>
   <arg name="target" default=""/>
   <arg name="planner" default="true"/>
+  <arg name="viz" default="false"/>
+  <arg name="viz_output_dir" default="/tmp/retrieval_viz"/>
 
   <include file="$(dirname)/sim.launch">
     <arg name="scene_file" value="$(arg scene_file)"/>
@@ -27,4 +30,8 @@
     <rosparam command="load" file="$(find retrieval_planner)/config/retrieval_server.yaml"/>
     <rosparam command="load" ns="viewpoints" file="$(find viewpoint_selection)/config/viewpoint_selection.yaml"/>
   </node>
+  <include if="$(arg viz)" file="$(find retrieval_viz)/launch/retrieval_viz.launch">
+    <arg name="output_dir" value="$(arg viz_output_dir)"/>
+    <arg name="auto_snapshot" value="true"/>
+  </include>
 </launch>
