@@ -15,11 +15,13 @@ find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters search kdtree segmentation)
 find_package(Threads REQUIRED)
+# The shell's message conversions and markers (the core never links it).
+find_package(retrieval_ros REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES octomap_fusion_core octomap_fusion_server
-  CATKIN_DEPENDS retrieval_core retrieval_msgs roscpp sensor_msgs
+  CATKIN_DEPENDS retrieval_core retrieval_msgs retrieval_ros roscpp sensor_msgs
   DEPENDS EIGEN3 OCTOMAP
 )
 
@@ -36,7 +38,8 @@ target_link_libraries(octomap_fusion_core ${catkin_LIBRARIES} ${OCTOMAP_LIBRARIE
 # ROS shell: one server class, used by the node and by the nodelet.
 add_library(octomap_fusion_server src/octomap_fusion_server.cpp src/cloud_conversion.cpp src/marker_builder.cpp)
 add_dependencies(octomap_fusion_server ${catkin_EXPORTED_TARGETS})
-target_link_libraries(octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
+target_include_directories(octomap_fusion_server PUBLIC ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(octomap_fusion_server octomap_fusion_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES})
 
 add_executable(octomap_fusion_node src/octomap_fusion_node.cpp)
 target_link_libraries(octomap_fusion_node octomap_fusion_server ${catkin_LIBRARIES})

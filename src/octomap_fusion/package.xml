@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>retrieval_core</depend>
   <depend>retrieval_msgs</depend>
+  <depend>retrieval_ros</depend>
   <depend>eigen</depend>
   <depend>liboctomap-dev</depend>
   <depend>libpcl-all-dev</depend>

@@ -13,7 +13,5 @@ add_service_files(DIRECTORY srv FILES ${srv_files})
 add_action_files(DIRECTORY action FILES ${action_files})
 generate_messages(DEPENDENCIES std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)
 
-# include/: header-only conversions between messages and retrieval_core types.
-catkin_package(INCLUDE_DIRS include CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)
-
-install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# Conversions between these messages and the cores' types live in retrieval_ros.
+catkin_package(CATKIN_DEPENDS message_runtime std_msgs geometry_msgs sensor_msgs trajectory_msgs actionlib_msgs)

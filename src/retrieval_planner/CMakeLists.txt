@@ -55,7 +55,7 @@ endif()
 
 # The ROS shell (src/ros/, not globbed into the core): the /retrieve_object action server. Only
 # this target links ROS.
-set(ROS_SHELL_DEPENDS roscpp actionlib retrieval_msgs std_srvs sensor_msgs trajectory_msgs visualization_msgs)
+set(ROS_SHELL_DEPENDS roscpp actionlib retrieval_msgs retrieval_ros std_srvs sensor_msgs trajectory_msgs visualization_msgs)
 foreach(dep ${ROS_SHELL_DEPENDS})
   find_package(${dep} REQUIRED)
   list(APPEND ROS_SHELL_INCLUDE_DIRS ${${dep}_INCLUDE_DIRS})

@@ -18,6 +18,7 @@
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>retrieval_msgs</depend>
+  <depend>retrieval_ros</depend>
   <depend>std_srvs</depend>
   <depend>sensor_msgs</depend>
   <depend>trajectory_msgs</depend>

@@ -15,6 +15,7 @@ find_package(Bullet REQUIRED)
 find_package(Threads REQUIRED)
 # Debian's BulletConfig gives its include dir relative to the root.
 set(BULLET_INCLUDE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
+find_package(retrieval_ros REQUIRED)  # the driver's /cabinet message (the core never links it)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -35,7 +36,8 @@ target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision L
 # The driver node: a thin ROS shell.
 add_executable(ur5e_bullet_sim_node src/sim_node.cpp src/sim_driver.cpp src/ros_conversions.cpp)
 add_dependencies(ur5e_bullet_sim_node ${catkin_EXPORTED_TARGETS})
-target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${catkin_LIBRARIES})
+target_include_directories(ur5e_bullet_sim_node PRIVATE ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES})
 
 add_executable(ur5e_bullet_sim_bench src/bench.cpp)
 target_link_libraries(ur5e_bullet_sim_bench ur5e_bullet_sim_core ${catkin_LIBRARIES})

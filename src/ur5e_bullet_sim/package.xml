@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>retrieval_core</depend>
   <depend>retrieval_msgs</depend>
+  <depend>retrieval_ros</depend>
   <depend>roscpp</depend>
   <depend>actionlib</depend>
   <depend>sensor_msgs</depend>

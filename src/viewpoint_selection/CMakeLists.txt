@@ -13,6 +13,9 @@ find_package(catkin REQUIRED COMPONENTS retrieval_core retrieval_msgs roscpp nod
 find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(Threads REQUIRED)
+# The shell's message conversions and markers, and the OcTree <-> grid sampling the benchmark and
+# the rostests use (the core never links it).
+find_package(retrieval_ros REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -37,14 +40,17 @@ set(SIM_FUSION_INCLUDE_DIRS ${ur5e_bullet_sim_INCLUDE_DIRS} ${octomap_fusion_INC
 set(SIM_FUSION_LIBRARIES ${ur5e_bullet_sim_LIBRARIES} ${octomap_fusion_LIBRARIES})
 add_executable(viewpoint_selection_bench bench/viewpoint_selection_bench.cpp)
 target_include_directories(viewpoint_selection_bench PRIVATE ${SIM_FUSION_INCLUDE_DIRS})
-target_link_libraries(viewpoint_selection_bench viewpoint_selection_core ${SIM_FUSION_LIBRARIES})
+target_include_directories(viewpoint_selection_bench PRIVATE ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(viewpoint_selection_bench viewpoint_selection_core ${SIM_FUSION_LIBRARIES} ${retrieval_ros_LIBRARIES})
 
 # The ROS shell: one server class, a nodelet and a node around it.
 add_library(viewpoint_selection_nodelet src/ros/viewpoint_selection_server.cpp src/ros/viewpoint_selection_nodelet.cpp)
-target_link_libraries(viewpoint_selection_nodelet viewpoint_selection_core ${catkin_LIBRARIES})
+target_include_directories(viewpoint_selection_nodelet PRIVATE ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(viewpoint_selection_nodelet viewpoint_selection_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES})
 add_dependencies(viewpoint_selection_nodelet ${catkin_EXPORTED_TARGETS})
 add_executable(viewpoint_selection_node src/ros/viewpoint_selection_node.cpp src/ros/viewpoint_selection_server.cpp)
-target_link_libraries(viewpoint_selection_node viewpoint_selection_core ${catkin_LIBRARIES})
+target_include_directories(viewpoint_selection_node PRIVATE ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(viewpoint_selection_node viewpoint_selection_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES})
 add_dependencies(viewpoint_selection_node ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS viewpoint_selection_core viewpoint_selection_nodelet viewpoint_selection_node viewpoint_selection_bench
@@ -67,7 +73,8 @@ if(CATKIN_ENABLE_TESTING)
   # rostests: the nodelet's service contract on its own.
   find_package(rostest REQUIRED)
   add_rostest_gtest(vs_nodelet_rostest test/rostest/nodelet.test test/rostest/test_nodelet.cpp)
-  target_link_libraries(vs_nodelet_rostest viewpoint_selection_core ${catkin_LIBRARIES} gtest)
+  target_include_directories(vs_nodelet_rostest PRIVATE ${retrieval_ros_INCLUDE_DIRS})
+  target_link_libraries(vs_nodelet_rostest viewpoint_selection_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES} gtest)
   add_dependencies(vs_nodelet_rostest viewpoint_selection_nodelet)
   # With the simulator and fusion in one manager: select, move, capture, coverage grows.
   find_package(actionlib REQUIRED)

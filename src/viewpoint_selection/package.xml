@@ -10,6 +10,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>retrieval_core</depend>
   <depend>retrieval_msgs</depend>
+  <depend>retrieval_ros</depend>
   <depend>octomap</depend>
   <depend>eigen</depend>
   <depend>roscpp</depend>

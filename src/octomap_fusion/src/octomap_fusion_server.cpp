@@ -10,8 +10,10 @@
 #include "octomap_fusion/marker_builder.h"
 #include "octomap_fusion/octree_export.h"
 #include "retrieval_msgs/DetectedObjectArray.h"
-#include "retrieval_msgs/cabinet_conversion.h"
 #include "retrieval_msgs/Octomap.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/object_conversion.h"
+#include "retrieval_ros/octomap_conversion.h"
 
 namespace octomap_fusion {
 
@@ -168,7 +170,11 @@ void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPt
            a.pose.orientation.w == b.pose.orientation.w;
   };
   if (fusion_ && cabinet_msg_ && same(*msg, *cabinet_msg_)) return;  // a repeat of the latched message
-  const retrieval_core::Cabinet c = retrieval_msgs::fromCabinetMsg(*msg);
+  if (const std::string bad = retrieval_ros::checkCabinetMsg(*msg); !bad.empty()) {
+    ROS_ERROR("octomap_fusion: /cabinet refused, map %s: %s", fusion_ ? "kept" : "not created", bad.c_str());
+    return;
+  }
+  const retrieval_core::Cabinet c = retrieval_ros::fromCabinetMsg(*msg);
   try {
     auto fusion = std::make_unique<Fusion>(c, params_);
     fusion_ = std::move(fusion);
@@ -299,35 +305,11 @@ void OctomapFusionServer::markerTimer(const ros::TimerEvent&) {
 
 void OctomapFusionServer::publishAll(const ros::Time& stamp) {
   const auto& map = fusion_->map();
-  auto octo = boost::make_shared<retrieval_msgs::Octomap>();
-  octo->header.frame_id = cabinet_frame_;
-  octo->header.stamp = stamp;
-  octo->binary = true;
-  octo->id = "OcTree";
-  octo->resolution = map.grid().resolution;
-  octo->data = binaryData(*toOcTree(map));
+  auto octo = boost::make_shared<retrieval_msgs::Octomap>(
+      retrieval_ros::toOctomapMsg(binaryData(*toOcTree(map)), map.grid().resolution, cabinet_frame_, stamp));
+  auto objs = boost::make_shared<retrieval_msgs::DetectedObjectArray>(
+      retrieval_ros::toDetectedObjectArray(map.objects, octo->header));
   octomap_pub_.publish(octo);
-
-  auto objs = boost::make_shared<retrieval_msgs::DetectedObjectArray>();
-  objs->header = octo->header;
-  for (const auto& e : map.objects) {
-    retrieval_msgs::DetectedObject o;
-    o.label = static_cast<uint32_t>(e.label);
-    o.name = e.model.name;
-    o.object_class = e.model.cls;
-    o.shape = retrieval_core::shapeName(e.model.shape);
-    o.pose.position.x = e.model.pose.x;
-    o.pose.position.y = e.model.pose.y;
-    o.pose.orientation.z = std::sin(0.5 * e.model.pose.yaw);
-    o.pose.orientation.w = std::cos(0.5 * e.model.pose.yaw);
-    o.size.x = e.model.size.x();
-    o.size.y = e.model.size.y();
-    o.size.z = e.model.size.z();
-    o.seen_fraction = e.seen_fraction;
-    o.num_points = static_cast<uint32_t>(e.num_points);
-    o.is_target = e.model.target;
-    objs->objects.push_back(o);
-  }
   objects_pub_.publish(objs);
   stats_.coverage = map.coverage();
   stats_.objects = static_cast<uint32_t>(map.objects.size());

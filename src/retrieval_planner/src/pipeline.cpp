@@ -33,9 +33,8 @@ std::string joined(const std::vector<std::string>& names) {
 // current stage, keeps the time spent capturing (not robot computation), and reports progress.
 class MeteredBackend : public SensingBackend {
  public:
-  MeteredBackend(SensingBackend& inner, const Budget& run, const ProgressCallback& progress, const int& attempts,
-                 std::vector<TakenView>* views)
-      : inner_(inner), run_(run), progress_(progress), attempts_(attempts), views_(views) {}
+  MeteredBackend(SensingBackend& inner, const Budget& run, const ProgressCallback& progress, PipelineResult* result)
+      : inner_(inner), run_(run), progress_(progress), result_(result) {}
 
   bool moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) override {
     if (run_.stopRequested()) {
@@ -46,7 +45,7 @@ class MeteredBackend : public SensingBackend {
     const bool ok = inner_.moveAndCapture(v, error);
     capture_seconds_ += seconds(t);
     if (ok) {
-      views_->push_back({stage_, v});
+      result_->views.push_back({stage_, v});
       report();
     }
     return ok;
@@ -68,10 +67,11 @@ class MeteredBackend : public SensingBackend {
     const Clock::time_point t = Clock::now();
     PipelineProgress p;
     p.stage = stage_;
-    p.views = static_cast<int>(views_->size());
+    p.views = static_cast<int>(result_->views.size());
     p.coverage = inner_.map().coverage();
-    p.attempts = attempts_;
+    p.attempts = result_->attempts;
     p.elapsed = run_.elapsed();
+    p.run = result_;
     progress_(p);
     callback_seconds_ += seconds(t);
   }
@@ -79,8 +79,7 @@ class MeteredBackend : public SensingBackend {
   SensingBackend& inner_;
   const Budget& run_;
   const ProgressCallback& progress_;
-  const int& attempts_;
-  std::vector<TakenView>* views_;
+  PipelineResult* result_;  // views are recorded here; attempts read from it
   Stage stage_ = Stage::kIas;
   double capture_seconds_ = 0.0, callback_seconds_ = 0.0;
 };
@@ -214,7 +213,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
     return res;
   }
   const Budget total(options.time_limit, cancel);
-  MeteredBackend metered(backend, total, progress, res.attempts, &res.views);
+  MeteredBackend metered(backend, total, progress, &res);
 
   auto finish = [&](PipelineFailure reason, const std::string& message) -> PipelineResult {
     res.success = reason == PipelineFailure::kNone;
@@ -299,6 +298,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
     std::vector<UnobservedCluster> clusters =
         rankClusters(robot_, problem, state, grasps_, options.fas, callBudget(options.call_budget, total));
     if (total.stopRequested()) return stopped("FAS ranking");
+    res.fas_clusters = clusters;
     // The regions to sense, in order: clusters meeting the unknown cells of V_target or of a needed
     // pick (while those are unobserved no opened place can help: the paper's FAS weighs the
     // complete robot motion), then those cells where no cluster holds them (above the objects'

@@ -9,7 +9,8 @@
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
-#include "retrieval_msgs/cabinet_conversion.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/pose_conversion.h"
 #include "ur5e_bullet_sim/ros_conversions.h"
 
 namespace ur5e_bullet_sim {
@@ -125,7 +126,7 @@ void SimDriver::publishSceneTopics() {
   header.stamp = stamp;
   header.frame_id = "cabinet";
   label_pub_.publish(toLabelTable(scene, header));
-  cabinet_pub_.publish(retrieval_msgs::toCabinetMsg(scene.cabinet, stamp));
+  cabinet_pub_.publish(retrieval_ros::toCabinetMsg(scene.cabinet, stamp));
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = "world";
@@ -133,8 +134,7 @@ void SimDriver::publishSceneTopics() {
   t.transform.translation.x = scene.cabinet.x;
   t.transform.translation.y = scene.cabinet.y;
   t.transform.translation.z = scene.cabinet.z;
-  t.transform.rotation.z = std::sin(0.5 * scene.cabinet.yaw);
-  t.transform.rotation.w = std::cos(0.5 * scene.cabinet.yaw);
+  t.transform.rotation = retrieval_ros::yawToQuaternion(scene.cabinet.yaw);
   static_tf_.sendTransform(t);
 }
 

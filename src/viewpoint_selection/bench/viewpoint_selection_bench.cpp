@@ -15,7 +15,7 @@
 #include "../test/fake_sensing.h"
 #include "../test/sim_fusion_sensing.h"
 #include "retrieval_core/scene_generator.h"
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/octree_conversion.h"
 #include "viewpoint_selection/sensing.h"
 
 using namespace viewpoint_selection;
@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
       selector.scorer().score(fake.map(), cams, nullptr, 1);
       ours1_s = std::min(ours1_s, cpuNow() - c);
     }
-    const auto tree = ocTreeFromWorldModel(fake.map());
+    const auto tree = retrieval_ros::ocTreeFromWorldModel(fake.map());
     const double t = cpuNow();
     const std::vector<double> stock = octomapScores(*tree, fake.map(), selector.scorer(), cams);
     const double stock_s = cpuNow() - t;

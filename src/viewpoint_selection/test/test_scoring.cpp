@@ -4,7 +4,6 @@
 
 #include "retrieval_core/random.h"
 #include "viewpoint_selection/candidate_sampler.h"
-#include "viewpoint_selection/octree_conversion.h"
 #include "viewpoint_selection/ray_scorer.h"
 
 using namespace viewpoint_selection;
@@ -207,69 +206,4 @@ TEST(LookAt, OpticalAxisPointsAtTheTargetImageUpright) {
   EXPECT_TRUE(D.linear().col(2).isApprox(Eigen::Vector3d(0, 0, -1)));
   EXPECT_NEAR(D.linear().determinant(), 1.0, 1e-12);
   EXPECT_TRUE((D.linear().transpose() * D.linear()).isIdentity(1e-12));
-}
-
-TEST(OctreeConversion, RoundTripKeepsAllThreeStates) {
-  const WorldModel map = mixedMap();
-  const auto tree = ocTreeFromWorldModel(map);
-  const WorldModel back = worldModelFromOcTree(*tree, map.cabinet(), Eigen::Isometry3d::Identity(), 0.02);
-  for (uint32_t c = 0; c < map.grid().size(); ++c) ASSERT_EQ(map.state(c), back.state(c)) << "cell " << c;
-  // Through the wire format, bare node stream and whole file alike.
-  std::ostringstream data, file;
-  tree->writeBinaryData(data);
-  tree->writeBinary(file);
-  for (const std::string& bytes : {data.str(), file.str()}) {
-    std::string error;
-    const auto read = readBinaryTree(bytes, 0.02, &error);
-    ASSERT_TRUE(read) << error;
-    const WorldModel again = worldModelFromOcTree(*read, map.cabinet(), Eigen::Isometry3d::Identity(), 0.02);
-    EXPECT_EQ(again.cellsInState(CellState::kOccupied), map.cellsInState(CellState::kOccupied));
-    EXPECT_EQ(again.cellsInState(CellState::kFree), map.cellsInState(CellState::kFree));
-  }
-  std::string error;
-  EXPECT_FALSE(readBinaryTree("", -1.0, &error));
-  EXPECT_NE(error.find("resolution"), std::string::npos);
-}
-
-// Widths of an odd number of cells put the cell centres on octree cell borders, widths of no whole
-// number of cells put the grid off the octree's lattice: still one octree cell per grid cell.
-TEST(OctreeConversion, RoundTripHoldsForAnyCabinetWidth) {
-  retrieval_core::Random rng(3);
-  for (const double width : {0.50, 0.51, 0.515}) {
-    Cabinet cabinet = testCabinet();
-    cabinet.width = width;
-    WorldModel map(cabinet, 0.02);
-    for (uint32_t c = 0; c < map.grid().size(); ++c)
-      map.setState(c, static_cast<CellState>(rng.uniformInt(0, 2)));
-    const auto tree = ocTreeFromWorldModel(map);
-    const WorldModel back = worldModelFromOcTree(*tree, cabinet, Eigen::Isometry3d::Identity(), 0.02);
-    size_t differ = 0;
-    for (uint32_t c = 0; c < map.grid().size(); ++c) differ += map.state(c) != back.state(c);
-    EXPECT_EQ(differ, 0u) << "width " << width;
-  }
-  // Fusion's map before its first capture is published as no bytes: an empty tree, all unobserved.
-  std::string error;
-  const auto empty = readBinaryTree("", 0.02, &error);
-  ASSERT_TRUE(empty) << error;
-  const WorldModel none = worldModelFromOcTree(*empty, testCabinet(), Eigen::Isometry3d::Identity(), 0.02);
-  EXPECT_EQ(none.cellsInState(CellState::kUnobserved).size(), none.grid().size());
-}
-
-TEST(OctreeConversion, GarbageBytesNeverCrashAndAWrongHeaderIsRefused) {
-  retrieval_core::Random rng(5);
-  for (size_t n : {1u, 7u, 100u, 5000u}) {
-    std::string bytes(n, '\0');
-    for (char& c : bytes) c = static_cast<char>(rng.uniformInt(0, 255));
-    std::string error;
-    const auto tree = readBinaryTree(bytes, 0.01, &error);
-    if (tree) {  // some byte strings are valid node streams; the tree must still be usable
-      const WorldModel m = worldModelFromOcTree(*tree, testCabinet(), Eigen::Isometry3d::Identity(), 0.02);
-      EXPECT_EQ(m.grid().size(), retrieval_core::CabinetGrid::forCabinet(testCabinet(), 0.02).size());
-    } else {
-      EXPECT_FALSE(error.empty());
-    }
-  }
-  std::string error;
-  EXPECT_FALSE(readBinaryTree("# Octomap OcTree binary file\ngarbage", 0.01, &error));
-  EXPECT_FALSE(error.empty());
 }

@@ -70,6 +70,8 @@ const char* pipelineFailureName(PipelineFailure reason);
 enum class Stage { kIas, kDias, kReachability, kSas, kPlanning, kFas, kDone };
 const char* stageName(Stage stage);
 
+struct PipelineResult;
+
 // What the progress callback receives (the action server's feedback).
 struct PipelineProgress {
   Stage stage = Stage::kIas;
@@ -77,6 +79,9 @@ struct PipelineProgress {
   double coverage = 0.0;  // cabinet coverage of the map now
   int attempts = 0;       // planner calls so far
   double elapsed = 0.0;   // s of wall clock since the run began
+  // The run so far (views taken, the last f_orp and its map, the last FAS ranking), for pictures
+  // of it (the server's markers); valid during the call only.
+  const PipelineResult* run = nullptr;
 };
 using ProgressCallback = std::function<void(const PipelineProgress&)>;
 
@@ -93,6 +98,7 @@ struct PipelineResult {
   ReachabilityResult reachability;       // f_orp of the last attempt (V_target, O, picks)
   retrieval_core::WorldModel map;        // the map the last planner call saw
   std::vector<TakenView> views;          // every capture, in order
+  std::vector<UnobservedCluster> fas_clusters;  // the last FAS ranking, best first
   int ias_views = 0, sas_views = 0, fas_views = 0;  // IAS counts DIAS's views too
   int totalViews() const { return ias_views + sas_views + fas_views; }
   int attempts = 0;                      // planner calls made

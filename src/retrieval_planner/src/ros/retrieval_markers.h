@@ -1,6 +1,7 @@
-// /retrieval/markers of a retrieval run: V_target's swept cells, the blockers' pick volumes, the
-// plan's moves (pick -> place arrows with the object's name) and the views taken (camera arrows,
-// coloured by stage). All in the cabinet frame.
+// /retrieval/markers of a retrieval run (retrieval_ros's builders, cabinet frame): V_target's swept
+// cells and each blocker's pick volume V^i in a colour of its own, the plan's moves (numbered pick ->
+// place arrows with the object's name), the views taken as camera frusta coloured by stage (cyan
+// IAS/DIAS, orange SAS, magenta FAS) and the last FAS ranking's clusters coloured by score.
 #pragma once
 
 #include <ros/time.h>
@@ -8,11 +9,13 @@
 
 #include <string>
 
+#include "retrieval_core/camera_model.h"
 #include "retrieval_planner/pipeline.h"
 
 namespace retrieval_planner {
 
 visualization_msgs::MarkerArray buildRetrievalMarkers(const PipelineResult& result, const std::string& frame,
-                                                      const ros::Time& stamp);
+                                                      const ros::Time& stamp,
+                                                      const retrieval_core::CameraIntrinsics& camera);
 
 }  // namespace retrieval_planner

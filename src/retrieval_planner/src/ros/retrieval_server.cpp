@@ -3,21 +3,18 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "retrieval_core/camera_model.h"
 #include "plan_runner.h"
+#include "retrieval_core/camera_model.h"
 #include "retrieval_markers.h"
+#include "retrieval_ros/params.h"
 
 namespace retrieval_planner {
 
 namespace {
 
-template <class T>
-T positive(ros::NodeHandle& pnh, const std::string& name, T fallback) {
-  T value = fallback;
-  pnh.param(name, value, fallback);
-  if (!(value > 0)) throw std::invalid_argument("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
+using retrieval_ros::paramAtLeast;
+using retrieval_ros::paramInRange;
+using retrieval_ros::positiveParam;
 
 geometry_msgs::Pose2D toPose2D(const Pose2D& p) {
   geometry_msgs::Pose2D m;
@@ -30,50 +27,39 @@ geometry_msgs::Pose2D toPose2D(const Pose2D& p) {
 }  // namespace
 
 RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  defaults_.call_budget = positive(pnh_, "call_budget", 30.0);
-  defaults_.time_limit = positive(pnh_, "time_limit", 300.0);
-  int seed = 1, sas_rounds = defaults_.max_sas_rounds, max_views = defaults_.sensing.max_views;
-  pnh_.param("seed", seed, seed);
-  pnh_.param("max_sas_rounds", sas_rounds, sas_rounds);
-  pnh_.param("max_views", max_views, max_views);
-  if (seed < 1) throw std::invalid_argument("~seed must be >= 1 (got " + std::to_string(seed) + ")");
-  if (sas_rounds < 0) throw std::invalid_argument("~max_sas_rounds must be >= 0");
-  if (max_views < 1) throw std::invalid_argument("~max_views must be >= 1");
-  defaults_.seed = static_cast<uint64_t>(seed);
-  defaults_.max_sas_rounds = sas_rounds;
-  defaults_.sensing.max_views = max_views;
+  defaults_.call_budget = positiveParam(pnh_, "call_budget", 30.0);
+  defaults_.time_limit = positiveParam(pnh_, "time_limit", 300.0);
+  defaults_.seed = static_cast<uint64_t>(paramAtLeast(pnh_, "seed", 1, 1));
+  defaults_.max_sas_rounds = paramAtLeast(pnh_, "max_sas_rounds", defaults_.max_sas_rounds, 0);
+  defaults_.sensing.max_views = paramAtLeast(pnh_, "max_views", defaults_.sensing.max_views, 1);
 
-  link_params_.speed_scale = positive(pnh_, "speed_scale", link_params_.speed_scale);
+  link_params_.speed_scale = positiveParam(pnh_, "speed_scale", link_params_.speed_scale);
   if (link_params_.speed_scale > 1.0) throw std::invalid_argument("~speed_scale must be in (0, 1]");
-  link_params_.resolution = positive(pnh_, "resolution", link_params_.resolution);
-  link_params_.fusion_timeout = positive(pnh_, "fusion_timeout", link_params_.fusion_timeout);
-  link_params_.capture_attempts = positive(pnh_, "capture_attempts", link_params_.capture_attempts);
+  link_params_.resolution = positiveParam(pnh_, "resolution", link_params_.resolution);
+  link_params_.fusion_timeout = positiveParam(pnh_, "fusion_timeout", link_params_.fusion_timeout);
+  link_params_.capture_attempts = positiveParam(pnh_, "capture_attempts", link_params_.capture_attempts);
   pnh_.param("sim_ns", link_params_.sim_ns, link_params_.sim_ns);
   pnh_.param("fusion_ns", link_params_.fusion_ns, link_params_.fusion_ns);
   pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
-  sensing_options_.plan_time = positive(pnh_, "view_plan_time", sensing_options_.plan_time);
-  pnh_.param("settle_time", sensing_options_.settle_time, sensing_options_.settle_time);
-  if (!(sensing_options_.settle_time >= 0.0 && sensing_options_.settle_time <= 10.0))
-    throw std::invalid_argument("~settle_time must be in [0, 10] s");
-  transit_time_ = positive(pnh_, "transit_time", transit_time_);
-  system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
+  sensing_options_.plan_time = positiveParam(pnh_, "view_plan_time", sensing_options_.plan_time);
+  sensing_options_.settle_time = paramInRange(pnh_, "settle_time", sensing_options_.settle_time, 0.0, 10.0);
+  transit_time_ = positiveParam(pnh_, "transit_time", transit_time_);
+  system_timeout_ = positiveParam(pnh_, "system_timeout", system_timeout_);
   pnh_.param("start_from_home", start_from_home_, start_from_home_);
 
   // The viewpoint selector with the viewpoint_selection nodelet's parameters (its config file is
   // loaded into ~viewpoints by the launch file).
   auto& sp = selector_params_;
-  sp.sampler.candidates = positive(pnh_, "viewpoints/candidates", sp.sampler.candidates);
-  sp.sampler.max_attempts = positive(pnh_, "viewpoints/max_attempts", sp.sampler.max_attempts);
-  sp.sampler.threads = positive(pnh_, "viewpoints/threads", sp.sampler.threads);
+  sp.sampler.candidates = positiveParam(pnh_, "viewpoints/candidates", sp.sampler.candidates);
+  sp.sampler.max_attempts = positiveParam(pnh_, "viewpoints/max_attempts", sp.sampler.max_attempts);
+  sp.sampler.threads = positiveParam(pnh_, "viewpoints/threads", sp.sampler.threads);
   pnh_.param("viewpoints/collision_margin", sp.sampler.collision_margin, sp.sampler.collision_margin);
-  sp.ray_cols = positive(pnh_, "viewpoints/ray_cols", sp.ray_cols);
-  sp.ray_rows = positive(pnh_, "viewpoints/ray_rows", sp.ray_rows);
-  int min_cluster = static_cast<int>(sp.min_frontier_cluster);
-  pnh_.param("viewpoints/min_frontier_cluster", min_cluster, min_cluster);
-  if (min_cluster < 1) throw std::invalid_argument("~viewpoints/min_frontier_cluster must be >= 1");
-  sp.min_frontier_cluster = static_cast<size_t>(min_cluster);
+  sp.ray_cols = positiveParam(pnh_, "viewpoints/ray_cols", sp.ray_cols);
+  sp.ray_rows = positiveParam(pnh_, "viewpoints/ray_rows", sp.ray_rows);
+  sp.min_frontier_cluster = static_cast<size_t>(
+      paramAtLeast(pnh_, "viewpoints/min_frontier_cluster", static_cast<int>(sp.min_frontier_cluster), 1));
   if (const std::string e = sp.validate(); !e.empty()) throw std::invalid_argument("~viewpoints: " + e);
-  camera_scale_ = positive(pnh_, "viewpoints/camera_resolution_scale", camera_scale_);
+  camera_scale_ = positiveParam(pnh_, "viewpoints/camera_resolution_scale", camera_scale_);
   if (const std::string e = defaults_.validate(); !e.empty()) throw std::invalid_argument(e);
 
   link_ = std::make_unique<SystemLink>(nh_, link_params_);
@@ -219,8 +205,16 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   sp.seed = options.seed;
   viewpoint_selection::ViewpointSelector selector(robot_, retrieval_core::CameraIntrinsics::wristCamera(camera_scale_), sp);
 
+  std::string cabinet_frame = "cabinet";
+  retrieval_core::Cabinet cabinet;
+  link_->cabinet(&cabinet, &cabinet_frame);
+  const retrieval_core::CameraIntrinsics camera = retrieval_core::CameraIntrinsics::wristCamera(camera_scale_);
   retrieval_msgs::RetrieveObjectFeedback feedback;
   const auto progress = [&](const PipelineProgress& p) {
+    // The markers of the run so far at each stage change (before the feedback that announces it,
+    // so that a viewer of the stages sees them with it); the first one clears the last goal's.
+    if (feedback.stage != stageName(p.stage) && p.run != nullptr)
+      marker_pub_.publish(buildRetrievalMarkers(*p.run, cabinet_frame, ros::Time::now(), camera));
     feedback.stage = stageName(p.stage);
     feedback.views = static_cast<uint32_t>(p.views);
     feedback.coverage = p.coverage;
@@ -230,10 +224,7 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   };
   const PipelineResult r = RetrievalPipeline(robot_, grasps_).run(options, backend, selector, &cancel_, progress);
   fillPlanResult(r, &result);
-  std::string cabinet_frame = "cabinet";
-  retrieval_core::Cabinet cabinet;
-  link_->cabinet(&cabinet, &cabinet_frame);
-  marker_pub_.publish(buildRetrievalMarkers(r, cabinet_frame, ros::Time::now()));
+  marker_pub_.publish(buildRetrievalMarkers(r, cabinet_frame, ros::Time::now(), camera));
   const std::string summary = std::to_string(r.totalViews()) + " views (" + std::to_string(r.ias_views) + " IAS, " +
                               std::to_string(r.sas_views) + " SAS, " + std::to_string(r.fas_views) + " FAS), " +
                               std::to_string(r.attempts) + " planner calls, " + std::to_string(r.objects_moved) +

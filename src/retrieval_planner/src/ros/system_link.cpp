@@ -11,9 +11,9 @@
 #include "retrieval_msgs/ObjectPlaced.h"
 #include "retrieval_msgs/Release.h"
 #include "retrieval_msgs/SetFusionTarget.h"
-#include "retrieval_msgs/cabinet_conversion.h"
 #include "retrieval_planner/plan_execution.h"
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/octomap_conversion.h"
 
 namespace retrieval_planner {
 
@@ -99,8 +99,8 @@ void SystemLink::onStats(const retrieval_msgs::FusionStats::ConstPtr& msg) {
 }
 
 void SystemLink::onCabinet(const retrieval_msgs::Cabinet::ConstPtr& msg) {
-  if (!(msg->depth > 0 && msg->width > 0 && msg->height > 0 && msg->wall_thickness >= 0)) {
-    ROS_ERROR("retrieval_server: /cabinet refused: sizes must be > 0");
+  if (const std::string bad = retrieval_ros::checkCabinetMsg(*msg); !bad.empty()) {
+    ROS_ERROR("retrieval_server: /cabinet refused: %s", bad.c_str());
     return;
   }
   {
@@ -175,8 +175,8 @@ bool SystemLink::joints(JointVector* q) const {
 bool SystemLink::cabinet(retrieval_core::Cabinet* cabinet, std::string* frame) const {
   std::lock_guard<std::mutex> lock(mutex_);
   if (!cabinet_) return false;
-  *cabinet = retrieval_msgs::fromCabinetMsg(*cabinet_);
-  *frame = cabinet_->header.frame_id.empty() ? "cabinet" : cabinet_->header.frame_id;
+  *cabinet = retrieval_ros::fromCabinetMsg(*cabinet_);
+  *frame = retrieval_ros::cabinetFrame(*cabinet_);
   return true;
 }
 
@@ -213,61 +213,10 @@ bool SystemLink::latestMap(retrieval_core::WorldModel* map, std::string* error) 
     objs = objects_;
     cab = cabinet_;
   }
-  const retrieval_core::Cabinet cabinet = retrieval_msgs::fromCabinetMsg(*cab);
-  const std::string cabinet_frame = cab->header.frame_id.empty() ? "cabinet" : cab->header.frame_id;
-  Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
-  const std::string& frame = octo->header.frame_id;
-  if (frame == "world" || frame == "base_link") {
-    tree_in_cabinet = cabinet.pose().inverse();
-  } else if (!frame.empty() && frame != cabinet_frame) {
-    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame + "' nor 'world'";
-    return false;
-  }
-  if (objs->header.frame_id != frame) {
-    *error = "/detected_objects frame '" + objs->header.frame_id + "' differs from the map's '" + frame + "'";
-    return false;
-  }
-  if (!octo->binary || (octo->id != "OcTree" && !octo->id.empty())) {
-    *error = "octomap must be a binary OcTree (got id '" + octo->id + "')";
-    return false;
-  }
-  if (octo->data.empty()) {
-    // An empty tree (nothing observed, e.g. after ~reset) is an empty stream; readBinaryData would
-    // read garbage nodes from it.
-    *map = retrieval_core::WorldModel(cabinet, params_.resolution);
-  } else {
-    const std::string bytes(octo->data.begin(), octo->data.end());
-    const auto tree = viewpoint_selection::readBinaryTree(bytes, octo->resolution, error);
-    if (!tree) return false;
-    *map = viewpoint_selection::worldModelFromOcTree(*tree, cabinet, tree_in_cabinet, params_.resolution);
-  }
-  map->objects.clear();
-  const Eigen::Isometry3d objects_in_cabinet = tree_in_cabinet;
-  for (const auto& o : objs->objects) {
-    retrieval_core::ObjectEstimate e;
-    e.label = static_cast<int>(o.label);
-    e.model.name = o.name;
-    e.model.cls = o.object_class;
-    if (o.shape == "box") {
-      e.model.shape = retrieval_core::ShapeType::kBox;
-    } else if (o.shape == "cylinder") {
-      e.model.shape = retrieval_core::ShapeType::kCylinder;
-    } else {
-      *error = "/detected_objects: object " + std::to_string(o.label) + " has unknown shape '" + o.shape + "'";
-      return false;
-    }
-    e.model.size = Eigen::Vector3d(o.size.x, o.size.y, o.size.z);
-    const auto& q = o.pose.orientation;
-    const double yaw = std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
-    const Eigen::Vector3d p = objects_in_cabinet * Eigen::Vector3d(o.pose.position.x, o.pose.position.y, 0.0);
-    const double frame_yaw = std::atan2(objects_in_cabinet.linear()(1, 0), objects_in_cabinet.linear()(0, 0));
-    e.model.pose = {p.x(), p.y(), yaw + frame_yaw};
-    e.model.target = o.is_target;
-    e.seen_fraction = o.seen_fraction;
-    e.num_points = o.num_points;
-    map->objects.push_back(e);
-  }
-  return true;
+  retrieval_ros::MapFrames frames;
+  frames.cabinet = retrieval_ros::fromCabinetMsg(*cab);
+  frames.cabinet_frame = retrieval_ros::cabinetFrame(*cab);
+  return retrieval_ros::worldModelFromMapMsgs(*octo, *objs, frames, params_.resolution, map, error);
 }
 
 bool SystemLink::captureAndFuse(std::string* error) {

@@ -2,53 +2,37 @@
 
 #include <visualization_msgs/MarkerArray.h>
 
-#include <cmath>
 #include <stdexcept>
 
-#include "retrieval_msgs/cabinet_conversion.h"
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/marker_builders.h"
+#include "retrieval_ros/marker_conversion.h"
+#include "retrieval_ros/octomap_conversion.h"
+#include "retrieval_ros/params.h"
+#include "retrieval_ros/pose_conversion.h"
 
 namespace viewpoint_selection {
 
 using retrieval_core::CellState;
 using retrieval_core::VoxelSet;
 
-namespace {
-
-template <class T>
-T positive(ros::NodeHandle& pnh, const std::string& name, T fallback) {
-  T value = fallback;
-  pnh.param(name, value, fallback);
-  if (!(value > 0)) throw std::invalid_argument("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
-
-geometry_msgs::Point toPoint(const Eigen::Vector3d& p) {
-  geometry_msgs::Point m;
-  m.x = p.x();
-  m.y = p.y();
-  m.z = p.z();
-  return m;
-}
-
-}  // namespace
+using retrieval_ros::positiveParam;
+using retrieval_ros::toPointMsg;
 
 ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
   SelectorParams p;
-  p.sampler.candidates = positive(pnh_, "candidates", p.sampler.candidates);
-  p.sampler.max_attempts = positive(pnh_, "max_attempts", p.sampler.max_attempts);
-  p.sampler.threads = positive(pnh_, "threads", p.sampler.threads);
+  p.sampler.candidates = positiveParam(pnh_, "candidates", p.sampler.candidates);
+  p.sampler.max_attempts = positiveParam(pnh_, "max_attempts", p.sampler.max_attempts);
+  p.sampler.threads = positiveParam(pnh_, "threads", p.sampler.threads);
   pnh_.param("collision_margin", p.sampler.collision_margin, p.sampler.collision_margin);
-  p.ray_cols = positive(pnh_, "ray_cols", p.ray_cols);
-  p.ray_rows = positive(pnh_, "ray_rows", p.ray_rows);
-  int seed = static_cast<int>(p.seed), min_cluster = static_cast<int>(p.min_frontier_cluster);
-  pnh_.param("seed", seed, seed);
-  pnh_.param("min_frontier_cluster", min_cluster, min_cluster);
-  if (seed < 0 || min_cluster < 1) throw std::invalid_argument("~seed must be >= 0 and ~min_frontier_cluster >= 1");
+  p.ray_cols = positiveParam(pnh_, "ray_cols", p.ray_cols);
+  p.ray_rows = positiveParam(pnh_, "ray_rows", p.ray_rows);
+  const int seed = retrieval_ros::paramAtLeast(pnh_, "seed", static_cast<int>(p.seed), 0);
   p.seed = static_cast<uint64_t>(seed);
-  p.min_frontier_cluster = static_cast<size_t>(min_cluster);
-  resolution_ = positive(pnh_, "resolution", resolution_);
-  const double scale = positive(pnh_, "camera_resolution_scale", 0.25);
+  p.min_frontier_cluster = static_cast<size_t>(
+      retrieval_ros::paramAtLeast(pnh_, "min_frontier_cluster", static_cast<int>(p.min_frontier_cluster), 1));
+  resolution_ = positiveParam(pnh_, "resolution", resolution_);
+  const double scale = positiveParam(pnh_, "camera_resolution_scale", 0.25);
   pnh_.param("world_frame", world_frame_, world_frame_);
   // Throws with the offending parameter named (SelectorParams::validate).
   selector_ = std::make_unique<ViewpointSelector>(model_, retrieval_core::CameraIntrinsics::wristCamera(scale), p);
@@ -63,15 +47,14 @@ ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::Node
 }
 
 void ViewpointSelectionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
-  if (!(msg->depth > 0 && msg->width > 0 && msg->height > 0 && msg->wall_thickness >= 0)) {
-    ROS_ERROR("viewpoint_selection: /cabinet refused: sizes must be > 0 (depth %.3f width %.3f height %.3f)",
-              msg->depth, msg->width, msg->height);
+  if (const std::string bad = retrieval_ros::checkCabinetMsg(*msg); !bad.empty()) {
+    ROS_ERROR("viewpoint_selection: /cabinet refused: %s", bad.c_str());
     return;
   }
-  const retrieval_core::Cabinet c = retrieval_msgs::fromCabinetMsg(*msg);
+  const retrieval_core::Cabinet c = retrieval_ros::fromCabinetMsg(*msg);
   std::lock_guard<std::mutex> lock(mutex_);
   cabinet_ = c;
-  cabinet_frame_ = msg->header.frame_id.empty() ? "cabinet" : msg->header.frame_id;
+  cabinet_frame_ = retrieval_ros::cabinetFrame(*msg);
   have_cabinet_ = true;
   map_dirty_ = octomap_ != nullptr;
 }
@@ -101,22 +84,13 @@ bool ViewpointSelectionServer::refreshMap(std::string* error) {
     return false;
   }
   if (!map_dirty_) return true;
-  Eigen::Isometry3d tree_in_cabinet = Eigen::Isometry3d::Identity();
-  const std::string& frame = octomap_->header.frame_id;
-  if (frame == world_frame_ || frame == "base_link") {
-    tree_in_cabinet = cabinet_.pose().inverse();
-  } else if (!frame.empty() && frame != cabinet_frame_) {
-    *error = "octomap frame '" + frame + "' is neither the cabinet frame '" + cabinet_frame_ + "' nor '" + world_frame_ + "'";
-    return false;
-  }
-  if (!octomap_->binary || (octomap_->id != "OcTree" && !octomap_->id.empty())) {
-    *error = "octomap must be a binary OcTree (got id '" + octomap_->id + "', binary " + (octomap_->binary ? "true" : "false") + ")";
-    return false;
-  }
-  const std::string bytes(octomap_->data.begin(), octomap_->data.end());
-  const auto tree = readBinaryTree(bytes, octomap_->resolution, error);
-  if (!tree) return false;
-  map_ = std::make_unique<retrieval_core::WorldModel>(worldModelFromOcTree(*tree, cabinet_, tree_in_cabinet, resolution_));
+  retrieval_ros::MapFrames frames;
+  frames.cabinet = cabinet_;
+  frames.cabinet_frame = cabinet_frame_;
+  frames.world_frame = world_frame_;
+  auto map = std::make_unique<retrieval_core::WorldModel>();
+  if (!retrieval_ros::worldModelFromOctomapMsg(*octomap_, frames, resolution_, map.get(), error)) return false;
+  map_ = std::move(map);
   map_dirty_ = false;
   return true;
 }
@@ -187,15 +161,10 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
   if (!s.ok) return true;
   res.success = true;
   res.predicted_gain = s.best.gain;
-  res.focus = toPoint(s.best.focus);
+  res.focus = toPointMsg(s.best.focus);
   res.camera_pose.header.stamp = ros::Time::now();
   res.camera_pose.header.frame_id = world_frame_;
-  res.camera_pose.pose.position = toPoint(s.best.camera_in_base.translation());
-  const Eigen::Quaterniond q(s.best.camera_in_base.linear());
-  res.camera_pose.pose.orientation.x = q.x();
-  res.camera_pose.pose.orientation.y = q.y();
-  res.camera_pose.pose.orientation.z = q.z();
-  res.camera_pose.pose.orientation.w = q.w();
+  res.camera_pose.pose = retrieval_ros::toPoseMsg(s.best.camera_in_base);
   res.joint_solution.header.stamp = res.camera_pose.header.stamp;
   for (int j = 0; j < retrieval_core::kNumJoints; ++j) {
     res.joint_solution.name.push_back(retrieval_core::UR5eModel::jointNames()[j]);
@@ -205,52 +174,23 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
 }
 
 void ViewpointSelectionServer::publishMarkers(const Selection& s, const std::string& mode) {
-  auto array = boost::make_shared<visualization_msgs::MarkerArray>();
-  visualization_msgs::Marker clear;
-  clear.action = visualization_msgs::Marker::DELETEALL;
-  array->markers.push_back(clear);
-  const ros::Time stamp = ros::Time::now();
-  auto base = [&](const std::string& ns, int id, int type) {
-    visualization_msgs::Marker m;
-    m.header.frame_id = cabinet_frame_;
-    m.header.stamp = stamp;
-    m.ns = ns;
-    m.id = id;
-    m.type = type;
-    m.action = visualization_msgs::Marker::ADD;
-    m.pose.orientation.w = 1.0;
-    return m;
-  };
-  const double res = map_->grid().resolution;
-  for (size_t i = 0; i < s.frontiers.size(); ++i) {
-    visualization_msgs::Marker m = base("frontiers", static_cast<int>(i), visualization_msgs::Marker::CUBE_LIST);
-    m.scale.x = m.scale.y = m.scale.z = res;
-    // Golden-ratio hues keep neighbouring cluster colours apart.
-    const double h = std::fmod(0.618034 * i, 1.0);
-    m.color.r = static_cast<float>(0.5 + 0.5 * std::cos(2 * M_PI * h));
-    m.color.g = static_cast<float>(0.5 + 0.5 * std::cos(2 * M_PI * (h - 1.0 / 3)));
-    m.color.b = static_cast<float>(0.5 + 0.5 * std::cos(2 * M_PI * (h - 2.0 / 3)));
-    m.color.a = 0.8f;
-    for (uint32_t c : s.frontiers[i].cells.cells()) m.points.push_back(toPoint(map_->grid().centre(c)));
-    array->markers.push_back(m);
-  }
-  visualization_msgs::Marker cands = base("candidates", 0, visualization_msgs::Marker::SPHERE_LIST);
-  cands.scale.x = cands.scale.y = cands.scale.z = 0.01;
-  cands.color.g = cands.color.b = 0.8f;
-  cands.color.a = 0.6f;
-  for (const Viewpoint& v : s.candidates) cands.points.push_back(toPoint(v.camera_in_cabinet.translation()));
-  if (!cands.points.empty()) array->markers.push_back(cands);
+  using retrieval_ros::MarkerData;
+  std::vector<MarkerData> markers;
+  for (size_t i = 0; i < s.frontiers.size(); ++i)
+    markers.push_back(retrieval_ros::cellCubes("frontiers", static_cast<int>(i), map_->grid(), s.frontiers[i].cells,
+                                               retrieval_ros::distinctColour(i, 0.8f)));
+  std::vector<Eigen::Vector3d> candidates;
+  for (const Viewpoint& v : s.candidates) candidates.push_back(v.camera_in_cabinet.translation());
+  if (!candidates.empty())
+    markers.push_back(retrieval_ros::pointList("candidates", 0, retrieval_ros::MarkerType::kSphereList, candidates, 0.01,
+                                               {0.0f, 0.8f, 0.8f, 0.6f}));
   if (s.ok) {
-    visualization_msgs::Marker view = base("viewpoint_" + mode, 0, visualization_msgs::Marker::ARROW);
-    view.scale.x = 0.01;
-    view.scale.y = 0.02;
-    view.color.r = view.color.a = 1.0f;
     const Eigen::Vector3d o = s.best.camera_in_cabinet.translation();
-    view.points.push_back(toPoint(o));
-    view.points.push_back(toPoint(o + 0.15 * s.best.camera_in_cabinet.linear().col(2)));
-    array->markers.push_back(view);
+    markers.push_back(retrieval_ros::arrowMarker("viewpoint_" + mode, 0, o, o + 0.15 * s.best.camera_in_cabinet.linear().col(2),
+                                                 {0.01, 0.02, 0.0}, {1.0f, 0.0f, 0.0f, 1.0f}));
   }
-  marker_pub_.publish(array);
+  marker_pub_.publish(
+      boost::make_shared<visualization_msgs::MarkerArray>(retrieval_ros::toMarkerArray(markers, cabinet_frame_, ros::Time::now())));
 }
 
 }  // namespace viewpoint_selection

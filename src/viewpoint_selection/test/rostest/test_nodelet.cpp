@@ -12,7 +12,7 @@
 #include "retrieval_msgs/Cabinet.h"
 #include "retrieval_msgs/Octomap.h"
 #include "retrieval_msgs/SelectViewpoint.h"
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/octree_conversion.h"
 
 using retrieval_core::CellState;
 using retrieval_msgs::SelectViewpoint;
@@ -98,7 +98,7 @@ TEST_F(NodeletTest, SelectsReachableViewsOnAPublishedMap) {
   retrieval_core::WorldModel map(c, 0.02);
   for (uint32_t i = 0; i < map.grid().size(); ++i)
     if (map.grid().centre(i).x() < 0.4) map.setState(i, CellState::kFree);
-  const auto tree = viewpoint_selection::ocTreeFromWorldModel(map);
+  const auto tree = retrieval_ros::ocTreeFromWorldModel(map);
   std::ostringstream data;
   tree->writeBinaryData(data);
   retrieval_msgs::Octomap octo;
