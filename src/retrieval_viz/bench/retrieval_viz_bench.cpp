@@ -61,9 +61,7 @@ BenchScene makeScene(const RobotModel& robot) {
   for (uint32_t c = 0; c < g.size(); ++c)
     if (g.centre(c).x() > 0.66 * scene.cabinet.depth && map.state(c) == CellState::kFree)
       map.setState(c, CellState::kUnobserved);
-  b.markers = retrieval_ros::mapCellMarkers(map, 4);
-  const auto objects = retrieval_ros::objectMarkers(map.objects);
-  b.markers.insert(b.markers.end(), objects.begin(), objects.end());
+  b.markers = mapMarkers(map, 4);
   std::vector<VoxelSet> picks;
   std::vector<retrieval_ros::MoveArrow> moves;
   for (size_t i = 0; i < scene.objects.size() && picks.size() < 4; ++i) {

@@ -5,8 +5,8 @@ height: 720
 supersample: 1                       # 2: anti-aliased, about 3x the drawing time
 view: front                          # front | top | camera
 fov_deg: 40.0                        # front and top views
-front_azimuth_deg: 25.0
-front_elevation_deg: 50.0
+front_azimuth_deg: -30.0
+front_elevation_deg: 55.0
 background: [1.0, 1.0, 1.0]
 font: /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf   # "" draws no labels
 geometry: visual                     # or collision: which URDF elements draw the robot

@@ -32,8 +32,11 @@ MarkerData pointList(const std::string& ns, int id, MarkerType type, const std::
 MarkerData textMarker(const std::string& ns, int id, const Eigen::Vector3d& position, double height,
                       const std::string& text, const Rgba& colour);
 
-// The map: "occupied" (every occupied cell) and "unobserved" (blocks of stride^3 cells, drawn
-// where more than half of a block is unobserved), one CUBE_LIST each.
+// The map: "occupied" (the occupied cells but `hidden`, blue) and "unobserved" (blocks of stride^3
+// cells, drawn where more than half of a block is unobserved; orange, translucent), one CUBE_LIST
+// each; mapCellMarkers gives both with every occupied cell.
+MarkerData occupiedCells(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& hidden = {});
+MarkerData unobservedBlocks(const retrieval_core::WorldModel& map, int stride);
 std::vector<MarkerData> mapCellMarkers(const retrieval_core::WorldModel& map, int unobserved_stride);
 
 // Detected objects: "objects" (a CUBE or CYLINDER per object, id = label; the target red, the

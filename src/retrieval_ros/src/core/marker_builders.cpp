@@ -79,12 +79,13 @@ MarkerData textMarker(const std::string& ns, int id, const Eigen::Vector3d& posi
   return m;
 }
 
-std::vector<MarkerData> mapCellMarkers(const retrieval_core::WorldModel& map, int stride) {
-  const CabinetGrid& g = map.grid();
-  std::vector<MarkerData> out;
-  MarkerData occ = cellCubes("occupied", 0, g, map.cellsInState(CellState::kOccupied), rgba(0.1f, 0.4f, 0.9f, 1.0f));
-  out.push_back(std::move(occ));
+MarkerData occupiedCells(const retrieval_core::WorldModel& map, const VoxelSet& hidden) {
+  return cellCubes("occupied", 0, map.grid(), map.cellsInState(CellState::kOccupied).minus(hidden),
+                   rgba(0.1f, 0.4f, 0.9f, 1.0f));
+}
 
+MarkerData unobservedBlocks(const retrieval_core::WorldModel& map, int stride) {
+  const CabinetGrid& g = map.grid();
   stride = std::max(1, stride);
   MarkerData unk = base("unobserved", 0, MarkerType::kCubeList);
   unk.scale = Eigen::Vector3d::Constant(g.resolution * stride * 0.9);
@@ -103,8 +104,11 @@ std::vector<MarkerData> mapCellMarkers(const retrieval_core::WorldModel& map, in
                                Eigen::Vector3d(i0 * g.resolution + h, j0 * g.resolution + h, k0 * g.resolution + h));
         }
       }
-  out.push_back(std::move(unk));
-  return out;
+  return unk;
+}
+
+std::vector<MarkerData> mapCellMarkers(const retrieval_core::WorldModel& map, int stride) {
+  return {occupiedCells(map), unobservedBlocks(map, stride)};
 }
 
 std::vector<MarkerData> objectMarkers(const std::vector<retrieval_core::ObjectEstimate>& objects) {

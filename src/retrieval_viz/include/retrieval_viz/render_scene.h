@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "retrieval_core/scene.h"
+#include "retrieval_core/world_model.h"
 #include "retrieval_ros/marker_data.h"
 #include "retrieval_viz/robot_model.h"
 
@@ -66,5 +67,10 @@ void addCabinet(const retrieval_core::Cabinet& cabinet, RenderScene* scene);
 // (retrieval_ros::checkMarker) and nothing is added.
 std::string addMarker(const retrieval_ros::MarkerData& marker, const Eigen::Isometry3d& frame_in_world,
                       RenderScene* scene);
+
+// Fusion's map as the pictures show it (cabinet frame): the unobserved blocks, the objects (the
+// target red) with their labels, and only the occupied cells no object explains (within a cell of
+// its primitive), so that the objects' own colours show.
+std::vector<retrieval_ros::MarkerData> mapMarkers(const retrieval_core::WorldModel& map, int unobserved_stride);
 
 }  // namespace retrieval_viz

@@ -41,8 +41,8 @@ const std::vector<std::string>& viewPresetNames();  // "front", "top", "camera"
 struct ViewOptions {
   int width = 1280, height = 720;
   double fov_y_deg = 40.0;
-  double front_azimuth_deg = 25.0;    // from straight in front of the opening, towards +y
-  double front_elevation_deg = 50.0;  // above the horizontal
+  double front_azimuth_deg = -30.0;   // from straight in front of the opening, towards +y
+  double front_elevation_deg = 55.0;  // above the horizontal
   double margin = 1.15;               // the framed box's size times this fills the picture
   std::string validate() const;       // "" when usable
 };

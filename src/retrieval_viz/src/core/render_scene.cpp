@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "retrieval_core/arm_clearance.h"
+#include "retrieval_ros/marker_builders.h"
 
 namespace retrieval_viz {
 
@@ -128,6 +129,16 @@ std::string addMarker(const MarkerData& m, const Eigen::Isometry3d& frame_in_wor
       break;
   }
   return "";
+}
+
+std::vector<MarkerData> mapMarkers(const retrieval_core::WorldModel& map, int unobserved_stride) {
+  retrieval_core::VoxelSet explained;
+  for (const auto& o : map.objects) explained = explained.unionWith(map.objectCells(o.model, map.grid().resolution));
+  std::vector<MarkerData> markers = {retrieval_ros::occupiedCells(map, explained),
+                                     retrieval_ros::unobservedBlocks(map, unobserved_stride)};
+  const std::vector<MarkerData> objects = retrieval_ros::objectMarkers(map.objects);
+  markers.insert(markers.end(), objects.begin(), objects.end());
+  return markers;
 }
 
 }  // namespace retrieval_viz

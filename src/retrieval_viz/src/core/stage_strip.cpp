@@ -45,6 +45,8 @@ Image montage(const std::vector<std::pair<std::string, Image>>& pictures, int co
   for (size_t i = 0; i < pictures.size(); ++i) {
     const int c = static_cast<int>(i) % cols, r = static_cast<int>(i) / cols;
     const int x = gap + c * (tile_width + gap), y = gap + r * (tile_height + caption + gap);
+    // A grey frame one pixel outside the tile tells white pictures from the white sheet.
+    paste(Image(tile_width + 2, tile_height + 2, {0.75f, 0.75f, 0.75f, 1.0f}), x - 1, y - 1, &canvas);
     paste(resized(pictures[i].second, tile_width, tile_height), x, y, &canvas);
     if (text) {
       std::string name = pictures[i].first;

@@ -25,34 +25,53 @@ std::vector<Eigen::Vector3d> framedPoints(const retrieval_core::Cabinet& cabinet
   return points;
 }
 
-// The nearest camera along `direction` (from the centre of the points' bounding box outwards) that shows every point
-// within the central 1/margin of the picture.
+// The nearest camera looking along -`direction` that shows every point within the central 1/margin
+// of the picture, with the points' projected bounding box centred in it.
 ViewCamera framing(const std::vector<Eigen::Vector3d>& points, const Eigen::Vector3d& direction,
                    const Eigen::Vector3d& up, const ViewOptions& o) {
   Eigen::Vector3d lo = points.front(), hi = points.front();
   for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  const Eigen::Vector3d centre = 0.5 * (lo + hi);
-  auto fits = [&](double distance, ViewCamera* camera) {
-    *camera = ViewCamera::lookAt(centre + distance * direction, centre, up, o.fov_y_deg * kDeg, o.width, o.height);
+  Eigen::Vector3d centre = 0.5 * (lo + hi);
+  const auto camera = [&](double distance) {
+    return ViewCamera::lookAt(centre + distance * direction, centre, up, o.fov_y_deg * kDeg, o.width, o.height);
+  };
+  // The projected bounding box (pixels); false when a point lies behind the camera.
+  const auto extent = [&](const ViewCamera& c, Eigen::Vector2d* min, Eigen::Vector2d* max) {
+    *min = Eigen::Vector2d::Constant(1e18), *max = Eigen::Vector2d::Constant(-1e18);
     for (const auto& p : points) {
       Eigen::Vector2d px;
-      if (!camera->project(p, &px)) return false;
-      if (std::abs(px.x() - 0.5 * o.width) * o.margin > 0.5 * o.width ||
-          std::abs(px.y() - 0.5 * o.height) * o.margin > 0.5 * o.height)
-        return false;
+      if (!c.project(p, &px)) return false;
+      *min = min->cwiseMin(px), *max = max->cwiseMax(px);
     }
     return true;
   };
-  ViewCamera camera;
-  double far = 0.5;
-  while (!fits(far, &camera) && far < 100.0) far *= 2.0;
-  double near = 0.0;
-  for (int i = 0; i < 30; ++i) {
-    const double mid = 0.5 * (near + far);
-    (fits(mid, &camera) ? far : near) = mid;
+  const auto fits = [&](double distance) {
+    Eigen::Vector2d min, max;
+    if (!extent(camera(distance), &min, &max)) return false;
+    const Eigen::Vector2d half(0.5 * o.width, 0.5 * o.height);
+    return ((min - half).cwiseAbs().array() * o.margin <= half.array()).all() &&
+           ((max - half).cwiseAbs().array() * o.margin <= half.array()).all();
+  };
+  double distance = 0.5;
+  for (int round = 0; round < 4; ++round) {
+    double far = 0.5;
+    while (!fits(far) && far < 100.0) far *= 2.0;
+    double near = 0.0;
+    for (int i = 0; i < 30; ++i) {
+      const double mid = 0.5 * (near + far);
+      (fits(mid) ? far : near) = mid;
+    }
+    distance = far;
+    if (round == 3) break;
+    // Move the aim point so that the box's centre comes to the picture's centre, then fit again.
+    const ViewCamera c = camera(distance);
+    Eigen::Vector2d min, max;
+    if (!extent(c, &min, &max)) break;
+    const Eigen::Vector2d off = 0.5 * (min + max) - Eigen::Vector2d(0.5 * o.width, 0.5 * o.height);
+    const Eigen::Matrix3d r = c.optical_in_world.linear();
+    centre += distance / c.focalPixels() * (off.x() * r.col(0) + off.y() * r.col(1));
   }
-  fits(far, &camera);
-  return camera;
+  return camera(distance);
 }
 
 }  // namespace

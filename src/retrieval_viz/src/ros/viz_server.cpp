@@ -9,7 +9,6 @@
 
 #include "retrieval_core/camera_model.h"
 #include "retrieval_ros/cabinet_conversion.h"
-#include "retrieval_ros/marker_builders.h"
 #include "retrieval_ros/marker_conversion.h"
 #include "retrieval_ros/octomap_conversion.h"
 #include "retrieval_ros/params.h"
@@ -59,7 +58,6 @@ VizServer::VizServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
 void VizServer::readParameters() {
   using retrieval_ros::nonEmptyParam;
   using retrieval_ros::paramInRange;
-  using retrieval_ros::positiveParam;
   output_dir_ = nonEmptyParam(pnh_, "output_dir", "/tmp/retrieval_viz");
   view_options_.width = paramInRange(pnh_, "width", 1280, 16, 8192);
   view_options_.height = paramInRange(pnh_, "height", 720, 16, 8192);
@@ -195,10 +193,7 @@ void VizServer::buildScene(RenderScene* scene, std::vector<std::string>* notes) 
       if (!ok) {
         notes->push_back("map left out: " + error);
       } else {
-        std::vector<MarkerData> markers = retrieval_ros::mapCellMarkers(map, unobserved_stride_);
-        const auto objects = retrieval_ros::objectMarkers(map.objects);
-        markers.insert(markers.end(), objects.begin(), objects.end());
-        for (const MarkerData& m : markers) addMarker(m, cabinet.pose(), scene);
+        for (const MarkerData& m : mapMarkers(map, unobserved_stride_)) addMarker(m, cabinet.pose(), scene);
       }
     }
   }

@@ -93,7 +93,9 @@ class SnapshotTest(unittest.TestCase):
         while not rospy.is_shutdown() and rospy.Time.now() < deadline and magenta < 500:
             _, picture = self.take("markers.png", "front")
             px = picture.astype(int)
-            magenta = int(np.count_nonzero((px[..., 0] > 100) & (px[..., 1] < 40) & (abs(px[..., 0] - px[..., 2]) < 8)))
+            # Red and blue alike, no green (seen through the cabinet's see-through top: a little wood).
+            magenta = int(np.count_nonzero((px[..., 0] > 100) & (px[..., 2] > 100) & (px[..., 1] < 60) &
+                                           (abs(px[..., 0] - px[..., 2]) < 40)))
             rospy.sleep(0.3)
         self.assertGreater(magenta, 500, "the cube marker is drawn")
         self.markers.publish(MarkerArray(markers=[Marker(action=Marker.DELETEALL)]))
