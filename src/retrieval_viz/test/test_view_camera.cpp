@@ -62,9 +62,13 @@ TEST(ViewPresets, FrontAndTopViewsFrameTheCabinetAndTheRobotBase) {
   // The front view looks in through the opening from above; the top view straight down with the
   // cabinet's depth pointing up the picture.
   const ViewCamera front = frontView(cabinet(), o), top = topView(cabinet(), o);
-  const Eigen::Vector3d into = cabinet().pose().linear() * Eigen::Vector3d::UnitX();
-  EXPECT_GT(front.optical_in_world.linear().col(2).dot(into), 0.5);
-  EXPECT_LT(front.optical_in_world.linear().col(2).z(), -0.3);
+  const double az = o.front_azimuth_deg * M_PI / 180, el = o.front_elevation_deg * M_PI / 180;
+  const Eigen::Vector3d axis = cabinet().pose().linear() * Eigen::Vector3d(std::cos(el) * std::cos(az),
+                                                                           -std::cos(el) * std::sin(az), -std::sin(el));
+  EXPECT_TRUE(front.optical_in_world.linear().col(2).isApprox(axis, 1e-9)) << front.optical_in_world.linear().col(2);
+  EXPECT_GT(axis.dot(cabinet().pose().linear() * Eigen::Vector3d::UnitX()), 0.0);  // into the opening
+  // Over the robot's right shoulder: the camera stands on the cabinet's -y side.
+  EXPECT_LT((cabinet().pose().inverse() * front.optical_in_world.translation()).y(), 0.0);
   EXPECT_NEAR(top.optical_in_world.linear().col(2).z(), -1.0, 1e-9);
   Eigen::Vector2d near, far;
   ASSERT_TRUE(top.project(cabinet().pose() * Eigen::Vector3d(0.0, 0.0, 0.0), &near));
