@@ -20,12 +20,14 @@ catkin_package(
 )
 
 # ROS-free part (src/core/): marker data and builders, OcTree <-> world model. It sees no ROS
-# include folder, so that ROS-free code (retrieval_viz's renderer) can link it.
+# include folder and links no ROS library (retrieval_ros_free), so that ROS-free code
+# (retrieval_viz's renderer) can link it.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(retrieval_ros_core ${CORE_SOURCES})
 target_include_directories(retrieval_ros_core PUBLIC include ${retrieval_core_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
                            ${OCTOMAP_INCLUDE_DIRS})
 target_link_libraries(retrieval_ros_core ${retrieval_core_LIBRARIES} ${OCTOMAP_LIBRARIES})
+retrieval_ros_free(retrieval_ros_core)
 
 # The ROS conversions (src/*.cpp).
 file(GLOB ROS_SOURCES CONFIGURE_DEPENDS src/*.cpp)

@@ -31,6 +31,7 @@ target_include_directories(retrieval_viz_core SYSTEM PRIVATE ${OSMESA_INCLUDE_DI
                            ${PNG_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(retrieval_viz_core retrieval_ros_core ${OSMESA_LIBRARIES} ${FREETYPE_LIBRARIES} ${PNG_LIBRARIES}
                       ${urdfdom_LIBRARIES})
+retrieval_ros_free(retrieval_viz_core)
 
 # The node (src/ros/).
 add_executable(retrieval_viz src/ros/retrieval_viz_node.cpp src/ros/viz_server.cpp)

@@ -1,4 +1,4 @@
-#include "octomap_fusion/marker_builder.h"
+#include "marker_builder.h"
 
 #include "retrieval_ros/marker_builders.h"
 #include "retrieval_ros/marker_conversion.h"

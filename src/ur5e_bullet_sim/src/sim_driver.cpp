@@ -1,4 +1,4 @@
-#include "ur5e_bullet_sim/sim_driver.h"
+#include "sim_driver.h"
 
 #include <geometry_msgs/TransformStamped.h>
 #include <ros/package.h>
@@ -11,7 +11,7 @@
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_ros/cabinet_conversion.h"
 #include "retrieval_ros/pose_conversion.h"
-#include "ur5e_bullet_sim/ros_conversions.h"
+#include "ros_conversions.h"
 
 namespace ur5e_bullet_sim {
 
