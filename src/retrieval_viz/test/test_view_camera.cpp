@@ -67,6 +67,7 @@ TEST(ViewPresets, FrontAndTopViewsFrameTheCabinetAndTheRobotBase) {
                                                                            -std::cos(el) * std::sin(az), -std::sin(el));
   EXPECT_TRUE(front.optical_in_world.linear().col(2).isApprox(axis, 1e-9)) << front.optical_in_world.linear().col(2);
   EXPECT_GT(axis.dot(cabinet().pose().linear() * Eigen::Vector3d::UnitX()), 0.0);  // into the opening
+  EXPECT_LT(axis.z(), -0.3);                                                       // from above
   // Over the robot's right shoulder: the camera stands on the cabinet's -y side.
   EXPECT_LT((cabinet().pose().inverse() * front.optical_in_world.translation()).y(), 0.0);
   EXPECT_NEAR(top.optical_in_world.linear().col(2).z(), -1.0, 1e-9);
