@@ -43,7 +43,8 @@ if(CATKIN_ENABLE_TESTING)
   foreach(py_test ${PY_TESTS})
     get_filename_component(name ${py_test} NAME_WE)
     catkin_run_tests_target(python ${name} rosunit-${name}.xml
-      COMMAND /usr/bin/python3 ${py_test} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml
+      # One string: catkin's run_tests.py takes each COMMAND argument as a shell command of its own.
+      COMMAND "/usr/bin/python3 ${py_test} --gtest_output=xml:${CATKIN_TEST_RESULTS_DIR}/${PROJECT_NAME}/rosunit-${name}.xml"
       DEPENDENCIES retrieval_bench_run)
   endforeach()
 endif()
