@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+
+#include "retrieval_planner/reach_diagnosis.h"
 
 namespace retrieval_planner {
 
@@ -68,11 +71,9 @@ VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGri
 
 }  // namespace
 
-std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
-                                           const WorldModel& map, int object_index,
-                                           const retrieval_core::SceneObject& object,
-                                           const Eigen::Isometry3d& nominal, bool ompl_fallback, const Budget& budget,
-                                           bool seat) {
+std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int object_index,
+                                         const retrieval_core::SceneObject& object, const Eigen::Isometry3d& nominal,
+                                         bool ompl_fallback, const Budget& budget, bool seat) {
   const JointVector home = planner.world().robot().homeConfiguration();
   const auto seated = seat ? planner.seatGrasp(nominal, object) : std::optional<Eigen::Isometry3d>(nominal);
   if (!seated) return std::nullopt;
@@ -82,68 +83,118 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
   m.grasp_in_cabinet = grasp;
   m.held.model = object;
   m.held.object_in_grasp = grasp.inverse() * object.poseInCabinet();
-  // The straight insertion is checked carrying the object: the retreat is the same line.
-  auto line = planner.straightInsertion(grasp, &m.held, home, &budget, &object);
-  if (line) {
-    m.reach = std::move(*line);
-  } else {
-    if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
-    const auto pre = planner.graspIK(planner.preGrasp(grasp, object.footprintRadius() + 0.01), home);
-    if (pre.empty()) return std::nullopt;
-    std::optional<JointPath> found;
-    for (const JointVector& goal : planner.graspIK(grasp, pre.front())) {
-      if (!planner.world().valid(goal, &m.held) ||
-          !planner.world().robotClearOf(goal, object, planner.options().object_clearance))
-        continue;
-      found = planner.plan(pre.front(), goal, &m.held, budget);
-      if (found) break;
-      if (budget.stopRequested()) return std::nullopt;
-    }
-    if (!found) return std::nullopt;
-    m.reach = std::move(*found);
-    m.straight = false;
+  // The reach is checked carrying the object: the retreat is the same path backwards.
+  auto path = planner.reach(grasp, object, &m.held, home, &budget, true);
+  if (path) {
+    m.reach = std::move(*path);
+    return m;
   }
+  if (!ompl_fallback || budget.stopRequested()) return std::nullopt;
+  // RRTConnect from outside the opening to the bent reach's pre-grasp (clear of the object, which
+  // the robot must not cut into on the way), then the Cartesian approach along the grasp axis.
+  const auto shapes = planner.reachWaypoints(grasp, object, &m.held);
+  if (shapes.empty() || shapes.back().size() < 3) return std::nullopt;
+  const std::vector<Eigen::Isometry3d>& bent = shapes.back();
+  const auto approach = planner.follow({bent[bent.size() - 2], bent.back()}, &m.held, home, &budget, &object);
+  if (!approach) return std::nullopt;
+  for (const JointVector& entry : planner.graspIK(bent.front(), home)) {
+    if (budget.stopRequested()) return std::nullopt;
+    if (!planner.world().valid(entry, &m.held)) continue;
+    auto found = planner.plan(entry, approach->front(), &m.held, budget, &object);
+    if (!found) continue;
+    m.reach = std::move(*found);
+    m.reach.insert(m.reach.end(), approach->begin() + 1, approach->end());
+    m.straight = false;
+    return m;
+  }
+  return std::nullopt;
+}
+
+bool sweepGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper, const WorldModel& map,
+                      const Budget& budget, GraspMotion* m) {
   // Robot along the reach and robot + object along the retreat: the same path, so one sweep carrying.
   bool complete = true;
-  m.swept = sweeper.sweep(m.reach, &m.held, &budget, &complete);
-  if (!complete) return std::nullopt;
+  m->swept = sweeper.sweep(m->reach, &m->held, &budget, &complete);
+  if (!complete) return false;
   // The sweep marks cells whose centres lie within half a cell of the moving shapes, and an object
   // meets a volume through its cells' centres, so an object the path grazes by a few millimetres
   // can slip between the two (the simulator takes 1 mm). The volume is one cell wider sideways, so
   // that objects placed outside it (a per-column test) keep a cell away from the exact path; an
   // object standing where the robot still comes within object_clearance joins it with its cells.
-  m.swept = grownByOneCell(m.swept, map.grid());
+  m->swept = grownByOneCell(m->swept, map.grid());
   for (size_t i = 0; i < map.objects.size(); ++i) {
-    if (static_cast<int>(i) == object_index) continue;
+    if (static_cast<int>(i) == m->object) continue;
     const retrieval_core::SceneObject& other = map.objects[i].model;
     const VoxelSet cells = map.objectCells(other);
-    if (!cells.intersects(m.swept) && !pathClearOf(planner, m.reach, other)) m.swept = m.swept.unionWith(cells);
+    if (!cells.intersects(m->swept) && !pathClearOf(planner, m->reach, other)) m->swept = m->swept.unionWith(cells);
   }
   std::vector<uint32_t> unknown;
-  for (uint32_t cell : m.swept.cells())
+  for (uint32_t cell : m->swept.cells())
     if (planner.world().unknownSpace(cell)) unknown.push_back(cell);
-  m.unobserved = VoxelSet(std::move(unknown));
+  m->unobserved = VoxelSet(std::move(unknown));
+  return true;
+}
+
+std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
+                                           const WorldModel& map, int object_index,
+                                           const retrieval_core::SceneObject& object,
+                                           const Eigen::Isometry3d& nominal, bool ompl_fallback, const Budget& budget,
+                                           bool seat) {
+  auto m = planGraspPath(planner, object_index, object, nominal, ompl_fallback, budget, seat);
+  if (!m || !sweepGraspMotion(planner, sweeper, map, budget, &*m)) return std::nullopt;
   return m;
 }
 
 std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                                            const GraspGenerator& grasps, const WorldModel& map, int object_index,
-                                           bool ompl_fallback, const Budget& budget) {
+                                           const GraspChoice& choice, const Budget& budget) {
   const auto& object = map.objects[object_index].model;
   const auto candidates = grasps.grasps(object);
-  // Straight insertions of every grasp first: cheap, deterministic, and what the scene generator
-  // promises; RRTConnect (up to max_time per grasp) only when none of them works.
-  for (bool rrt : {false, true}) {
-    if (rrt && !ompl_fallback) break;
-    std::optional<GraspMotion> best;
-    for (const auto& g : candidates) {
-      if (budget.stopRequested()) break;
-      auto m = planGraspMotion(planner, sweeper, map, object_index, object, g.grasp_in_cabinet, rrt, budget);
-      if (m && (!best || m->swept.size() < best->swept.size())) best = std::move(m);
-    }
-    if (best) return best;
+  // Cartesian reaches first, in the grasp set's order: cheap, deterministic, and what the scene
+  // generator promises. Of the first `choice.kept` that work the smallest swept volume wins (the
+  // authors keep 5); RRTConnect (up to max_time each) only when no reach works, for the first
+  // `choice.rrt_grasps` grasps whose end configuration is free.
+  std::vector<GraspMotion> kept;
+  for (const auto& g : candidates) {
+    if (budget.stopRequested() || static_cast<int>(kept.size()) >= choice.kept) break;
+    auto m = planGraspPath(planner, object_index, object, g.grasp_in_cabinet, false, budget, true);
+    if (m) kept.push_back(std::move(*m));
   }
-  return std::nullopt;
+  if (kept.empty() && choice.ompl_fallback) {
+    int tried = 0;
+    for (const auto& g : candidates) {
+      if (budget.stopRequested() || tried >= choice.rrt_grasps) break;
+      const auto seated = planner.seatGrasp(g.grasp_in_cabinet, object);
+      if (!seated) continue;
+      HeldObject held{object, seated->inverse() * object.poseInCabinet()};
+      bool free_end = false;
+      for (const JointVector& q : planner.graspIK(*seated, planner.world().robot().homeConfiguration()))
+        free_end = free_end || (planner.world().valid(q, &held) &&
+                                planner.world().robotClearOf(q, object, planner.options().object_clearance));
+      if (!free_end) continue;
+      ++tried;
+      auto m = planGraspPath(planner, object_index, object, *seated, true, budget, false);
+      if (m) {
+        kept.push_back(std::move(*m));
+        break;
+      }
+    }
+  }
+  if (kept.empty()) return std::nullopt;
+  // Ranked by the swept volume on a grid of twice the cell size (an eighth of the cells, a fraction
+  // of the sweep's cost); only the smallest is swept at the map's resolution.
+  size_t best = 0;
+  if (kept.size() > 1) {
+    const SweptVolumeBuilder coarse(planner.world().robot(), map.cabinet(),
+                                    retrieval_core::CabinetGrid::forCabinet(map.cabinet(), 2.0 * map.grid().resolution));
+    size_t best_size = SIZE_MAX;
+    for (size_t k = 0; k < kept.size() && !budget.stopRequested(); ++k) {
+      const size_t size = coarse.sweep(kept[k].reach, &kept[k].held, &budget).size();
+      if (size < best_size) best = k, best_size = size;
+    }
+  }
+  if (!sweepGraspMotion(planner, sweeper, map, budget, &kept[best])) return std::nullopt;
+  return std::move(kept[best]);
 }
 
 ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, const WorldModel& map,
@@ -152,6 +203,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   ReachabilityResult r;
   const int target = targetIndex(map);
   if (target < 0) {
+    r.failure = ReachFailure::kNoTarget;
     r.message = "the world model flags no target object, or more than one";
     return r;
   }
@@ -160,24 +212,106 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   CollisionWorld world(robot, map, wopt);
   MotionPlanner planner(world, options.motion);
   SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid());
-
-  world.setAllEnabled(!options.ignore_movable_for_target);
-  world.setEnabled(target, false);
-  auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.ompl_fallback, budget);
-  if (!t) {
-    r.message = budget.stopRequested() ? "stopped before a target path was found"
-                                       : "no collision-free reach-and-retrieve path to any target grasp";
+  auto name = [&](int i) { return map.objects[i].model.name; };
+  auto stopped = [&](const std::string& what) {
+    r.failure = ReachFailure::kStopped;
+    r.message = "stopped before " + what;
     return r;
-  }
-  r.target = std::move(*t);
-  r.blocking = objectsIn(map, r.target.swept, target);
+  };
 
-  // Blockers' picks ignore the other movable objects (their blocking is the search's dependency)
-  // but keep clear of the target, which never moves.
-  world.setAllEnabled(false);
-  world.setEnabled(target, true);
-  for (int b : r.blocking)
-    r.picks.push_back(bestGraspMotion(planner, sweeper, grasps, map, b, options.ompl_fallback, budget));
+  std::map<int, std::optional<GraspMotion>> picks;
+  // The target's path, and the picks of the objects in its swept volume. A blocker that has no
+  // pick motion can never leave: it becomes a fixed obstacle, the target's path is planned again
+  // around it (another grasp, another way in) and so are the picks, until every blocker can be
+  // picked.
+  std::vector<retrieval_core::SceneObject> models;
+  for (const auto& e : map.objects) models.push_back(e.model);
+  // What never moves (the target for the picks, the unpickable ones for every path) is grown by
+  // what the swept volume adds around the robot (half a cell, the subdivision's slack of up to half
+  // a cell, one more cell sideways) and the hand's clearance, so that the volume of a path planned
+  // around it keeps its cells out.
+  const double margin = 2.0 * map.grid().resolution + options.motion.object_clearance;
+  // Objects the jaws fit around in no direction never move either: the blockers' picks keep clear
+  // of them too (the target's path meets them only as blockers without a pick).
+  std::vector<int> ungraspable;
+  for (size_t i = 0; i < models.size(); ++i)
+    if (static_cast<int>(i) != target && grasps.grasps(models[i]).empty()) ungraspable.push_back(static_cast<int>(i));
+  auto fixWorld = [&](const std::vector<int>& also_fixed) {
+    std::vector<retrieval_core::SceneObject> shapes = models;
+    std::vector<int> fixed = r.unpickable;
+    fixed.insert(fixed.end(), also_fixed.begin(), also_fixed.end());
+    for (int u : fixed) shapes[u] = retrieval_core::grownBy(models[u], margin);
+    world.setObjects(shapes);
+    world.setAllEnabled(false);
+    for (int u : fixed) world.setEnabled(u, true);
+  };
+  for (;;) {
+    fixWorld({});
+    if (!options.ignore_movable_for_target) world.setAllEnabled(true);
+    for (int u : r.unpickable) world.setEnabled(u, true);
+    world.setEnabled(target, false);
+    auto t = bestGraspMotion(planner, sweeper, grasps, map, target, options.choice, budget);
+    if (!t) {
+      if (budget.stopRequested()) return stopped("a target path was found");
+      if (r.unpickable.empty()) {
+        const ReachDiagnosis d = diagnoseNoMotion(planner, grasps, map.objects[target].model, name(target));
+        r.failure = d.failure;
+        r.message = d.message;
+      } else {
+        r.failure = ReachFailure::kBlockedByUnpickable;
+        r.message = "every path to " + name(target) + " meets an object that cannot be picked:";
+        for (size_t k = 0; k < r.unpickable.size(); ++k) r.message += " " + r.unpickable_why[k] + ";";
+        r.message.pop_back();
+      }
+      return r;
+    }
+    r.target = std::move(*t);
+    r.blocking = objectsIn(map, r.target.swept, target);
+    // A blocker's pick keeps clear of the target and of what cannot be picked, and ignores the
+    // other movable objects (their blocking is the search's dependency); when the pick found meets
+    // some, a pick around those is preferred if it meets fewer (so that two objects do not each
+    // wait for the other).
+    r.picks.clear();
+    std::vector<int> unpickable;
+    std::vector<int> pick_fixed = ungraspable;
+    pick_fixed.push_back(target);
+    for (int b : r.blocking) {
+      auto known = picks.find(b);  // a pick does not depend on the target's path: plan it once
+      if (known == picks.end()) {
+        fixWorld(pick_fixed);
+        auto pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
+        const std::vector<int> in_way = pick ? objectsIn(map, pick->swept, b) : std::vector<int>{};
+        if (!in_way.empty() && !budget.stopRequested()) {
+          std::vector<int> fixed = in_way;
+          fixed.insert(fixed.end(), pick_fixed.begin(), pick_fixed.end());
+          fixWorld(fixed);
+          GraspChoice cartesian_only = options.choice;  // a way around is a straight or bent reach
+          cartesian_only.ompl_fallback = false;
+          auto around = bestGraspMotion(planner, sweeper, grasps, map, b, cartesian_only, budget);
+          if (around && objectsIn(map, around->swept, b).size() < in_way.size()) pick = std::move(around);
+        }
+        if (budget.stopRequested()) return stopped("every blocker's pick was planned");
+        known = picks.emplace(b, std::move(pick)).first;
+      }
+      r.picks.push_back(known->second);
+      if (!known->second) unpickable.push_back(b);
+    }
+    if (unpickable.empty()) break;
+    for (int u : unpickable) {
+      if (std::find(r.unpickable.begin(), r.unpickable.end(), u) != r.unpickable.end()) {
+        // Planned around, it still meets the path's volume: no path keeps clear of it.
+        r.failure = ReachFailure::kBlockedByUnpickable;
+        r.message = "every path to " + name(target) + " passes too close to an object that cannot be picked: " +
+                    r.unpickable_why[std::find(r.unpickable.begin(), r.unpickable.end(), u) - r.unpickable.begin()];
+        return r;
+      }
+      fixWorld(pick_fixed);  // as its pick was planned (u itself not yet fixed)
+      r.unpickable_why.push_back(diagnoseNoMotion(planner, grasps, map.objects[u].model, name(u)).message);
+      r.unpickable.push_back(u);
+    }
+    picks.clear();  // the picks planned so far may pass through what is now fixed
+  }
+  world.setObjects(models);
   r.ok = true;
   return r;
 }

@@ -22,21 +22,26 @@ namespace {
 
 const char* kOpticalFrame = "camera_depth_optical_frame";
 
-// Throws SceneError for an unknown size, as a broken scene file does.
-Scene generate(uint64_t seed, const std::string& size) {
-  if (size == "small") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall);
-  if (size == "large") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge);
+// Throws SceneError for an unknown size or style, as a broken scene file does. An empty style is
+// the paper's.
+Scene generate(uint64_t seed, const std::string& size, const std::string& style_name) {
+  retrieval_core::SceneStyle style = retrieval_core::SceneStyle::kPaper;
+  if (!style_name.empty() && !retrieval_core::parseSceneStyle(style_name, &style))
+    throw retrieval_core::SceneError("style: must be 'paper' or 'easy' (got '" + style_name + "')");
+  if (size == "small") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall, style);
+  if (size == "large") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge, style);
   throw retrieval_core::SceneError("size: must be 'small' or 'large' (got '" + size + "')");
 }
 
 }  // namespace
 
 SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), arm_(std::make_shared<UR5eArm>()) {
-  std::string scene_file, size;
+  std::string scene_file, size, style;
   int seed = 0;
   pnh_.param("scene_file", scene_file, ros::package::getPath("ur5e_bullet_sim") + "/scenes/default.yaml");
   pnh_.param("size", size, std::string());
   pnh_.param("seed", seed, 0);
+  pnh_.param("style", style, std::string("paper"));
   pnh_.param("resolution_scale", resolution_scale_, 0.25);
   pnh_.param("joint_state_rate", joint_state_rate_, 100.0);
   pnh_.param("time_scale", time_scale_, 1.0);
@@ -65,7 +70,7 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
 
   Scene scene;
   try {
-    scene = size.empty() ? retrieval_core::loadSceneFile(scene_file) : generate(static_cast<uint64_t>(seed), size);
+    scene = size.empty() ? retrieval_core::loadSceneFile(scene_file) : generate(static_cast<uint64_t>(seed), size, style);
   } catch (const retrieval_core::SceneError& e) {
     throw std::runtime_error(std::string("cannot load the first scene: ") + e.what());
   }
@@ -309,7 +314,7 @@ bool SimDriver::onLoadScene(retrieval_msgs::LoadScene::Request& req, retrieval_m
 bool SimDriver::onGenerateScene(retrieval_msgs::GenerateScene::Request& req,
                                 retrieval_msgs::GenerateScene::Response& res) {
   try {
-    const Scene scene = generate(req.seed, req.size);
+    const Scene scene = generate(req.seed, req.size, req.style);
     if (!req.save_path.empty()) retrieval_core::saveSceneFile(scene, req.save_path);
     res.success = setScene(scene, res.message);
     if (res.success) res.scene_name = scene.name;

@@ -24,9 +24,7 @@ def load(spec):
         r = rospy.ServiceProxy("/sim/load_scene", LoadScene)(spec[len("file:"):])
     else:
         _, style, size, seed = spec.split(":")
-        if style != "benchmark":
-            raise SystemExit(f"ros_goal: the driver generates the benchmark style only (got {style})")
-        r = rospy.ServiceProxy("/sim/generate_scene", GenerateScene)(int(seed), size, "")
+        r = rospy.ServiceProxy("/sim/generate_scene", GenerateScene)(int(seed), size, "", style)
     if not r.success:
         raise SystemExit(f"ros_goal: the driver refused the scene: {r.message}")
 

@@ -16,9 +16,8 @@ from concurrent.futures import ThreadPoolExecutor
 
 from . import tables
 
-# The generator style of the default scenes. The paper-style generator (issue 9) becomes the
-# default by changing this one line.
-DEFAULT_STYLE = "benchmark"
+# The generator style of the default scenes: the paper's distribution (retrieval_core::SceneStyle).
+DEFAULT_STYLE = "paper"
 
 
 def find_binary(name="retrieval_bench_run"):
