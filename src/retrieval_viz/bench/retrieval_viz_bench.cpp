@@ -53,7 +53,9 @@ struct BenchScene {
 };
 
 BenchScene makeScene(const RobotModel& robot) {
-  const retrieval_core::Scene scene = retrieval_core::generateScene(3, retrieval_core::SceneSize::kLarge);
+  // The easy style: the scene this bench was first measured on, so that its figures stay comparable.
+  const retrieval_core::Scene scene =
+      retrieval_core::generateScene(3, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);
   BenchScene b;
   b.cabinet = scene.cabinet;
   retrieval_core::WorldModel map = retrieval_core::WorldModel::fromScene(scene, 0.01);
