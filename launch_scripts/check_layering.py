@@ -5,8 +5,9 @@
    retrieval_sim_adapters), nor any header it includes from the workspace, includes a ROS header:
    the core targets' sources are read from the build tree (catkin_ws/build/<pkg>/CMakeFiles/
    <target>.dir/DependInfo.cmake), so the check follows whatever each CMakeLists puts into its core.
-2. Public headers (include/) of every package but retrieval_msgs (message conversions) are core
-   headers: the shells' headers are private.
+2. Public headers (include/) of every package but retrieval_msgs and retrieval_ros (the message
+   conversions every shell shares: ROS's by their job) are core headers: the shells' headers are
+   private.
 3. No file of retrieval_planner, octomap_fusion or viewpoint_selection outside tests and *_bench
    tools includes a ur5e_bullet_sim (or retrieval_sim_adapters) header.
 4. retrieval_core includes nothing of the other packages.
@@ -77,7 +78,7 @@ def check(root):
     src = root / "src"
     for header in sorted(src.glob("*/include/**/*")):
         package = header.relative_to(src).parts[0]
-        if header.suffix in SOURCE_SUFFIXES and package != "retrieval_msgs":  # message conversions are ROS's
+        if header.suffix in SOURCE_SUFFIXES and package not in ("retrieval_msgs", "retrieval_ros"):  # ROS's by job
             for inc in ros_includes(header.read_text(errors="replace")):
                 rules["public_headers_ros_free"].append(f"{header.relative_to(root)}: #include {inc}")
     for package in NO_SIM_PACKAGES:

@@ -1,20 +1,21 @@
-// Between the fusion node's OcTree (free/occupied only) and the three-state cabinet grid. ROS-free.
+// Between an octomap::OcTree (free/occupied only, as fusion publishes it) and the three-state
+// cabinet grid. ROS-free.
 #pragma once
+
+#include <octomap/OcTree.h>
 
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
 
-#include <octomap/OcTree.h>
-
 #include "retrieval_core/world_model.h"
 
-namespace viewpoint_selection {
+namespace retrieval_ros {
 
 // Samples the tree at every cell of a grid over `cabinet` (at CabinetGrid::octreeCellCentre, where
 // octomap_fusion::toOcTree puts it): occupied / free as the tree says, cells the tree does not know
-// are unobserved. `tree_in_cabinet` maps the tree's frame into the
-// cabinet frame (identity when the tree is kept in the cabinet frame).
+// are unobserved. `tree_in_cabinet` maps the tree's frame into the cabinet frame (identity when
+// the tree is kept in the cabinet frame).
 retrieval_core::WorldModel worldModelFromOcTree(const octomap::OcTree& tree, const retrieval_core::Cabinet& cabinet,
                                                 const Eigen::Isometry3d& tree_in_cabinet, double resolution);
 
@@ -28,4 +29,4 @@ std::unique_ptr<octomap::OcTree> ocTreeFromWorldModel(const retrieval_core::Worl
 // capture and after ~reset).
 std::unique_ptr<octomap::OcTree> readBinaryTree(const std::string& bytes, double resolution, std::string* error);
 
-}  // namespace viewpoint_selection
+}  // namespace retrieval_ros

@@ -1,8 +1,8 @@
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/octree_conversion.h"
 
 #include <sstream>
 
-namespace viewpoint_selection {
+namespace retrieval_ros {
 
 using retrieval_core::CellState;
 using retrieval_core::WorldModel;
@@ -49,4 +49,4 @@ std::unique_ptr<octomap::OcTree> readBinaryTree(const std::string& bytes, double
   return tree;
 }
 
-}  // namespace viewpoint_selection
+}  // namespace retrieval_ros
