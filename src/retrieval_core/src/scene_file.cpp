@@ -15,12 +15,17 @@ namespace {
   throw SceneError(source + ": " + field + ": " + what);
 }
 
+// Keys must be plain names, each allowed and given once (yaml-cpp keeps duplicates silently).
 void checkKeys(const YAML::Node& node, const std::set<std::string>& allowed, const std::string& source,
                const std::string& where) {
-  if (!node.IsMap()) fail(source, where, "must be a mapping");
+  if (!node.IsMap()) fail(source, where.empty() ? "<document>" : where, "must be a mapping");
+  std::set<std::string> seen;
   for (const auto& kv : node) {
-    const std::string key = kv.first.as<std::string>();
-    if (!allowed.count(key)) fail(source, where.empty() ? key : where + "." + key, "unknown key");
+    if (!kv.first.IsScalar()) fail(source, where.empty() ? "<root>" : where, "keys must be plain names");
+    const std::string key = kv.first.Scalar();
+    const std::string field = where.empty() ? key : where + "." + key;
+    if (!allowed.count(key)) fail(source, field, "unknown key");
+    if (!seen.insert(key).second) fail(source, field, "given twice");
   }
 }
 
@@ -45,7 +50,7 @@ std::string text(const YAML::Node& node, const std::string& key, const std::stri
   const std::string field = where + "." + key;
   if (!node[key]) fail(source, field, "missing");
   if (!node[key].IsScalar()) fail(source, field, "must be a string");
-  const std::string s = node[key].as<std::string>();
+  const std::string s = node[key].Scalar();
   if (s.empty()) fail(source, field, "must not be empty");
   return s;
 }
@@ -146,7 +151,11 @@ Scene parseScene(const std::string& yaml_text, const std::string& source) {
   }
   checkKeys(root, {"name", "cabinet", "objects"}, source, "");
   Scene s;
-  s.name = root["name"] ? root["name"].as<std::string>() : std::string("unnamed");
+  s.name = "unnamed";
+  if (root["name"]) {
+    if (!root["name"].IsScalar()) fail(source, "name", "must be a string");
+    s.name = root["name"].Scalar();
+  }
   if (!root["cabinet"]) fail(source, "cabinet", "missing");
   const YAML::Node cab = root["cabinet"];
   checkKeys(cab, {"pose", "depth", "width", "height", "wall_thickness"}, source, "cabinet");

@@ -125,6 +125,25 @@ TEST(SceneFile, EveryBrokenFileNamesItsField) {
   }
 }
 
+// Found by fuzz_scene_file: YAML that is no scene in shapes the field checks did not expect threw
+// yaml-cpp's BadConversion past the parser (the driver catches SceneError only). Each is a
+// SceneError naming the field now; keys given twice (yaml-cpp keeps them silently) are refused.
+TEST(SceneFile, NonScalarKeysAndNamesAndRepeatedKeysAreSceneErrors) {
+  const std::vector<BrokenCase> cases = {
+      {"sequence as a key", broken("{name: can_1,", "{name: can_1, [0.1, 0.05]: 1,"), "objects[1]: keys must be plain names"},
+      {"map key at the root", std::string("[a, b]: 1\n") + kValid, "<root>: keys must be plain names"},
+      {"name a mapping", broken("name: s000", "name: {first: a}"), "name: must be a string"},
+      {"object name a list", broken("name: can_1", "name: [can, 1]"), "objects[1].name: must be a string"},
+      {"class given twice", broken("class: soup_can,", "class: soup_can, class: apple,"), "objects[1].class: given twice"},
+      {"document a list", "- 1\n- 2\n", "<document>: must be a mapping"},
+      {"empty document", "", "<document>: must be a mapping"},
+  };
+  for (const auto& c : cases) {
+    const std::string err = errorOf(c.text);
+    EXPECT_NE(err.find(c.expected), std::string::npos) << c.what << ": got '" << err << "'";
+  }
+}
+
 TEST(SceneFile, ValidateSceneCatchesProgrammaticMistakes) {
   Scene s = parseScene(kValid);
   s.objects[1].pose.x = s.objects[0].pose.x;
