@@ -32,8 +32,13 @@ std::unique_ptr<octomap::OcTree> ocTreeFromWorldModel(const WorldModel& map) {
 }
 
 std::unique_ptr<octomap::OcTree> readBinaryTree(const std::string& bytes, double resolution, std::string* error) {
-  if (!(resolution > 0)) {
-    *error = "octomap resolution must be > 0 (got " + std::to_string(resolution) + ")";
+  // A tree's key arithmetic scales coordinates by 1 / resolution into 16-bit keys: a denormal or
+  // huge resolution (any double arrives over the wire) overflows it. Maps of a cabinet lie far inside.
+  if (!(resolution >= kMinTreeResolution && resolution <= kMaxTreeResolution)) {
+    std::ostringstream why;
+    why << "octomap resolution must be in [" << kMinTreeResolution << ", " << kMaxTreeResolution << "] m (got "
+        << resolution << ")";
+    *error = why.str();
     return nullptr;
   }
   auto tree = std::make_unique<octomap::OcTree>(resolution);

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
+#include <sstream>
 
 #include "retrieval_core/random.h"
 #include "viewpoint_selection/candidate_sampler.h"
@@ -272,4 +274,24 @@ TEST(OctreeConversion, GarbageBytesNeverCrashAndAWrongHeaderIsRefused) {
   std::string error;
   EXPECT_FALSE(readBinaryTree("# Octomap OcTree binary file\ngarbage", 0.01, &error));
   EXPECT_FALSE(error.empty());
+}
+
+// Found by fuzz_octomap: a denormal resolution (any double arrives in Octomap.resolution) made the
+// tree's key computation cast inf to int. Resolutions outside the key range are refused.
+TEST(OctreeConversion, ResolutionsOutsideTheTreeKeyRangeAreRefused) {
+  const std::string bytes = [] {
+    std::ostringstream data;
+    ocTreeFromWorldModel(WorldModel(testCabinet(), 0.02))->writeBinaryData(data);
+    return data.str();
+  }();
+  for (const double bad : {4.9e-323, 1e-300, 0.0, -0.02, 9e-4, 1.5, 1e300, std::numeric_limits<double>::infinity(),
+                           std::numeric_limits<double>::quiet_NaN()}) {
+    std::string error;
+    EXPECT_FALSE(readBinaryTree(bytes, bad, &error)) << bad;
+    EXPECT_NE(error.find("resolution must be in"), std::string::npos) << bad << ": " << error;
+  }
+  for (const double good : {kMinTreeResolution, 0.02, kMaxTreeResolution}) {
+    std::string error;
+    EXPECT_TRUE(readBinaryTree(bytes, good, &error)) << good << ": " << error;
+  }
 }

@@ -24,8 +24,9 @@ std::unique_ptr<octomap::OcTree> ocTreeFromWorldModel(const retrieval_core::Worl
 
 // A binary tree from retrieval_msgs/Octomap.data: the bare node stream of writeBinaryData (as
 // octomap_msgs::binaryMapToMsg fills it) or a whole writeBinary file; nullptr with `error` set when
-// the bytes are not a tree. Empty bytes are an empty tree (fusion publishes them before its first
-// capture and after ~reset).
+// the bytes are not a tree or `resolution` lies outside [kMinTreeResolution, kMaxTreeResolution].
+// Empty bytes are an empty tree (fusion publishes them before its first capture and after ~reset).
+constexpr double kMinTreeResolution = 1e-3, kMaxTreeResolution = 1.0;  // m
 std::unique_ptr<octomap::OcTree> readBinaryTree(const std::string& bytes, double resolution, std::string* error);
 
 }  // namespace viewpoint_selection
