@@ -27,7 +27,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 
 # ROS-free core: no ros/ include in these files.
 add_library(ur5e_bullet_sim_core
-  src/sim_world.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
+  src/sim_world.cpp src/camera_noise.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
   src/image_comparison.cpp src/mesh_ray_reference.cpp)
 target_include_directories(ur5e_bullet_sim_core PRIVATE ${BULLET_INCLUDE})
 target_link_libraries(ur5e_bullet_sim_core ${catkin_LIBRARIES} BulletCollision LinearMath Threads::Threads)
@@ -65,4 +65,7 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(sim_driver_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES} ${tf2_sensor_msgs_LIBRARIES})
   add_dependencies(sim_driver_rostest ur5e_bullet_sim_node)
   add_rostest(test/sim_hz.test DEPENDENCIES ur5e_bullet_sim_node)
+  add_rostest_gtest(sim_noise_rostest test/sim_noise.test test/noise_rostest.cpp)
+  target_link_libraries(sim_noise_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES})
+  add_dependencies(sim_noise_rostest ur5e_bullet_sim_node)
 endif()

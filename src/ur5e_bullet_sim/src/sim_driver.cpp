@@ -42,6 +42,11 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   pnh_.param("start_tolerance", start_tolerance_, 0.01);
   pnh_.param("path_resolution", path_resolution_, 0.005);
   pnh_.param("camera_threads", camera_threads_, 2);
+  int noise_seed = 0;
+  pnh_.param("noise/depth_sigma", noise_.depth_sigma, 0.0);
+  pnh_.param("noise/dropout", noise_.dropout, 0.0);
+  pnh_.param("noise/label_error", noise_.label_error, 0.0);
+  pnh_.param("noise/seed", noise_seed, 0);
   if (!(resolution_scale_ > 0.0 && resolution_scale_ <= 1.0))
     throw std::runtime_error("~resolution_scale must be in (0, 1] (got " + std::to_string(resolution_scale_) + ")");
   if (!(joint_state_rate_ >= 50.0 && joint_state_rate_ <= 1000.0))
@@ -54,6 +59,9 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
     throw std::runtime_error("~path_resolution must be in (0, 0.05] m");
   if (camera_threads_ < 1 || camera_threads_ > 16) throw std::runtime_error("~camera_threads must be in [1, 16]");
   if (seed < 0) throw std::runtime_error("~seed must be >= 0");
+  if (noise_seed < 0) throw std::runtime_error("~noise/seed must be >= 0");
+  noise_.seed = static_cast<uint64_t>(noise_seed);
+  if (const std::string error = validate(noise_); !error.empty()) throw std::runtime_error("~noise/" + error);
   intrinsics_ = retrieval_core::CameraIntrinsics::wristCamera(resolution_scale_);
 
   joint_state_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
@@ -93,6 +101,7 @@ bool SimDriver::setScene(const Scene& scene, std::string& message) {
   std::unique_ptr<SimWorld> world;
   try {
     world = std::make_unique<SimWorld>(scene, arm_);
+    world->setCameraNoise(noise_);  // the noise source restarts from ~noise/seed with each scene
   } catch (const std::exception& e) {  // SceneError from validation
     message = e.what();
     return false;

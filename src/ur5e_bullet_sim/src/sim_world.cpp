@@ -144,7 +144,16 @@ DepthImage SimWorld::render(const retrieval_core::CameraIntrinsics& k, int threa
 }
 
 retrieval_core::LabelledCloud SimWorld::capture(const retrieval_core::CameraIntrinsics& k, int threads) const {
-  return toCloud(render(k, threads), k, arm_->cameraPose(q_));
+  DepthImage image = render(k, threads);
+  if (noise_.any()) applyNoise(noise_, k, &noise_random_, &image);
+  return toCloud(image, k, arm_->cameraPose(q_));
+}
+
+void SimWorld::setCameraNoise(const CameraNoise& noise) {
+  const std::string error = validate(noise);
+  if (!error.empty()) throw std::invalid_argument("camera noise: " + error);
+  noise_ = noise;
+  noise_random_ = retrieval_core::Random(noise.seed);
 }
 
 DepthImage rayTestImage(const btCollisionWorld& world, const Eigen::Isometry3d& camera,

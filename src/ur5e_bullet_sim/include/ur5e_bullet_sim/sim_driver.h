@@ -61,6 +61,7 @@ class SimDriver {
   double start_tolerance_ = 0.01, path_resolution_ = 0.005;
   int camera_threads_ = 2;
   retrieval_core::CameraIntrinsics intrinsics_;
+  CameraNoise noise_;  // ~noise/*: none by default
 
   std::shared_ptr<const UR5eArm> arm_;
   std::mutex world_mutex_;  // guards world_ (joints, scene, held object)

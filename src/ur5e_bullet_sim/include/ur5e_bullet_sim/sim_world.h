@@ -12,6 +12,7 @@
 #include "retrieval_core/labelled_cloud.h"
 #include "retrieval_core/scene.h"
 #include "ur5e_bullet_sim/arm_kinematics.h"
+#include "ur5e_bullet_sim/camera_noise.h"
 #include "ur5e_bullet_sim/depth_image.h"
 #include "ur5e_bullet_sim/primitive.h"
 
@@ -62,9 +63,15 @@ class SimWorld {
   const std::vector<Primitive>& primitives() const { return primitives_; }
   int heldLabel() const { return held_ < 0 ? 0 : retrieval_core::Scene::labelOf(held_); }
 
-  // The fast camera (analytic ray casting, see ray_caster.h) at the current joints.
+  // The fast camera (analytic ray casting, see ray_caster.h) at the current joints: render() is the
+  // exact image, capture() the cloud with the camera noise applied (none by default).
   DepthImage render(const retrieval_core::CameraIntrinsics& k, int threads = 2) const;
   retrieval_core::LabelledCloud capture(const retrieval_core::CameraIntrinsics& k, int threads = 2) const;
+  // Noise for every later capture, drawn from a source seeded with `noise.seed` here: the same
+  // seed and sequence of captures give the same clouds. Throws std::invalid_argument when
+  // validate(noise) fails (the noise then stays as it was).
+  void setCameraNoise(const CameraNoise& noise);
+  const CameraNoise& cameraNoise() const { return noise_; }
   // The stock baseline: one btCollisionWorld::rayTest (ClosestRayResultCallback) per pixel.
   DepthImage renderWithRayTest(const retrieval_core::CameraIntrinsics& k) const;
 
@@ -99,6 +106,8 @@ class SimWorld {
   std::vector<Primitive> primitives_;  // cabinet parts first, then objects in scene order
   size_t first_object_ = 0;
   int held_ = -1;  // index into scene_.objects
+  CameraNoise noise_;
+  mutable retrieval_core::Random noise_random_{0};  // advanced by every noisy capture
   Eigen::Isometry3d grasp_to_object_ = Eigen::Isometry3d::Identity();
   std::unique_ptr<Bullet> bullet_;
 };
