@@ -171,3 +171,22 @@ TEST(Coverage, FullySeenAndUnseenRegions) {
   EXPECT_DOUBLE_EQ(map.coverage(Eigen::Vector3d(0.32, -0.2, 0.2), Eigen::Vector3d(0.5, 0.2, 0.4)), 0.0);
   EXPECT_NEAR(map.coverage(), 31.0 / map.grid().size(), 1e-12);
 }
+
+// Found by fuzz_cloud: a free-space ray ending ~1e30 m away (max_range unlimited keeps such a
+// point) made the end-key dedupe cast an out-of-range float to int64 (undefined), and on x86 every
+// such end got the same key, so all but the first far ray were skipped. Far ends are always cast.
+TEST(RayInserter, FreeRaysEndingFarBeyondTheKeyRangeAreEachCast) {
+  WorldModel map(smallCabinet(), 0.01);
+  RayInserter ins;
+  InsertParams params;
+  params.dedupe_subdivision = 1;
+  const Eigen::Vector3f origin(-0.3f, 0.0f, 0.205f);
+  const Eigen::Vector3f left = origin + 1e30f * Eigen::Vector3f(1.0f, 0.2f, 0.0f);
+  const Eigen::Vector3f right = origin + 1e30f * Eigen::Vector3f(1.0f, -0.2f, 0.0f);
+  const InsertStats s = ins.insert(rays(origin, {left, right}, false), map, params);
+  EXPECT_EQ(s.cast, 2u);
+  EXPECT_EQ(s.hit_cells, 0u);
+  // At x = 0.255 (a cell centre) both rays are 0.111 m off the middle: the cells they cross are free.
+  EXPECT_EQ(at(map, 0.255, 0.111, 0.205), CellState::kFree);
+  EXPECT_EQ(at(map, 0.255, -0.111, 0.205), CellState::kFree);
+}

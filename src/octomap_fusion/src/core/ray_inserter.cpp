@@ -10,6 +10,10 @@ namespace octomap_fusion {
 using retrieval_core::CabinetGrid;
 using retrieval_core::WorldModel;
 
+namespace {
+constexpr float kKeyHalfRange = 1 << 20;  // end keys hold 21 bits per axis
+}  // namespace
+
 InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, const InsertParams& params) {
   const CabinetGrid& grid = map.grid();
   InsertStats stats;
@@ -53,10 +57,12 @@ InsertStats RayInserter::insert(const FilteredCloud& cloud, WorldModel& map, con
   const Eigen::Vector3f grid_origin = grid.origin.cast<float>();
   for (size_t r = 0; r < cloud.ends.size(); ++r) {
     if (clips_[r].status != Clip::kInside) continue;
-    if (params.dedupe_subdivision > 0) {
-      // 21 bits per axis, offset so that keys are positive; +1 keeps 0 free for "empty".
-      const Eigen::Vector3f u = (cloud.ends[r] - grid_origin) * sub;
-      const auto axis = [](float v) { return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v)) + (1 << 20)) & 0x1FFFFF; };
+    // 21 bits per axis, offset so that keys are positive; +1 keeps 0 free for "empty". An end
+    // beyond the key range (a free-space ray kilometres long) is always cast: its key would alias.
+    const Eigen::Vector3f u = (cloud.ends[r] - grid_origin) * sub;
+    const auto in_range = [](float v) { return v >= -kKeyHalfRange && v < kKeyHalfRange; };
+    if (params.dedupe_subdivision > 0 && in_range(u.x()) && in_range(u.y()) && in_range(u.z())) {
+      const auto axis = [](float v) { return static_cast<uint64_t>(static_cast<int64_t>(std::floor(v)) + (1 << 20)); };
       const uint64_t key = ((axis(u.z()) << 42) | (axis(u.y()) << 21) | axis(u.x())) + 1;
       if (!firstEndIn(key)) continue;
     }
