@@ -35,7 +35,7 @@ done
 
 # One list, used by this script only: keep it the whole truth of what the workspace needs.
 packages=(
-  build-essential cmake git
+  build-essential cmake git clang-14 libclang-rt-14-dev
   ros-core-dev catkin python3-rostest librostest-dev libactionlib-dev python3-actionlib
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools libtf2-ros-dev libtf2-eigen-dev libtf2-sensor-msgs-dev
   librobot-state-publisher-dev ros-robot-state-publisher liburdf-dev libkdl-parser-dev
