@@ -1,0 +1,87 @@
+#!/usr/bin/env bash
+# Build the workspace's gtests with clang 14, AddressSanitizer and UndefinedBehaviorSanitizer, and run them.
+set -uo pipefail
+
+usage() {
+  cat <<'EOF2'
+Usage: launch_scripts/sanitize.sh [--package NAME] [--jobs N] [--no-build] [--help]
+
+Builds every gtest of the workspace (catkin_add_gtest; not the rostests, which need a master) in
+catkin_ws/build_sanitize with clang 14, -fsanitize=address,undefined (any UB is an error, leaks too),
+-O1 and assertions on, then runs each binary once. A binary fails when a test fails or a sanitizer
+reports; the reports are in catkin_ws/build_sanitize/sanitize_logs/. Ends with
+"sanitize: N binaries, N clean, N failed". Slow on 2 cores: the build runs under nice.
+
+  --package NAME  only this package's gtests
+  --jobs N        build jobs (default 2)
+  --no-build      run the binaries already built
+EOF2
+}
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+package=""
+jobs=2
+build=1
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --package) package="${2:?--package needs a name}"; shift ;;
+    --jobs) jobs="${2:?--jobs needs a number}"; shift ;;
+    --no-build) build=0 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "sanitize.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+unset LD_PRELOAD  # the sanitizers' runtime must be the first library loaded (test.sh preloads the loopback shim)
+# shellcheck source=clang_build.sh
+source "$root/launch_scripts/clang_build.sh"
+flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
+build_dir="$root/catkin_ws/build_sanitize"
+devel_dir="$root/catkin_ws/devel_sanitize"
+if [ "$build" = 1 ]; then
+  clang_build sanitize "$flags" "$jobs" -DCATKIN_ENABLE_TESTING=ON -- help > /dev/null ||
+    { echo "sanitize.sh: configuring failed" >&2; exit 1; }
+fi
+
+# The gtests catkin registered: build_sanitize/<package>/CMakeFiles/run_tests_<package>_gtest_<name>.dir
+gtests=()
+while IFS= read -r dir; do
+  pkg="$(basename "$(dirname "$(dirname "$dir")")")"
+  name="$(basename "$dir" .dir)"
+  name="${name#run_tests_"${pkg}"_gtest_}"
+  [ -z "$package" ] || [ "$pkg" = "$package" ] && gtests+=("$pkg/$name")
+done < <(find "$build_dir" -mindepth 3 -maxdepth 3 -type d -path '*/CMakeFiles/run_tests_*_gtest_*.dir' | sort)
+[ ${#gtests[@]} -gt 0 ] || { echo "sanitize.sh: no gtests found${package:+ for $package}" >&2; exit 1; }
+
+if [ "$build" = 1 ]; then
+  clang_build sanitize "$flags" "$jobs" -DCATKIN_ENABLE_TESTING=ON -- "${gtests[@]#*/}" ||
+    { echo "sanitize.sh: build failed" >&2; exit 1; }
+fi
+
+logs="$build_dir/sanitize_logs"
+rm -rf "$logs"
+mkdir -p "$logs"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/launch_scripts/lsan.supp:print_suppressions=0"
+clean=0 failed=0
+for t in "${gtests[@]}"; do
+  pkg="${t%%/*}" name="${t#*/}"
+  binary="$devel_dir/lib/$pkg/$name"
+  log="$logs/$name.log"
+  start=$(date +%s)
+  (cd "$root/catkin_ws/src/$pkg" && nice -n 10 timeout 3600 "$binary" --gtest_color=no) > "$log" 2>&1
+  rc=$?
+  tests=$(grep -oE '^\[==========\] [0-9]+ tests? from .* ran' "$log" | grep -oE '[0-9]+' | head -n 1)
+  reports=$(grep -cE 'ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:' "$log")
+  if [ "$rc" = 0 ] && [ "$reports" = 0 ]; then
+    clean=$((clean + 1)); verdict=clean
+  else
+    failed=$((failed + 1)); verdict="FAILED (exit $rc, $reports sanitizer reports; $log)"
+  fi
+  echo "sanitize: $pkg/$name: ${tests:-?} tests, $(( $(date +%s) - start )) s: $verdict"
+  [ "$verdict" = clean ] || grep -E 'ERROR: |runtime error:|SUMMARY|\[  FAILED  \]' "$log" | head -n 8
+done
+echo "sanitize: ${#gtests[@]} binaries, $clean clean, $failed failed"
+[ "$failed" = 0 ]
