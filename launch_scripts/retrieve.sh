@@ -6,10 +6,10 @@ set -euo pipefail
 usage() {
   cat <<'EOF'
 Usage: launch_scripts/retrieve.sh [--scene FILE | --seed N [--size small|large]] [--target NAME]
-         [--variant V] [--planner P] [--no-execute] [--time-scale X] [--rviz] [--no-install] [--help]
+         [--variant V] [--planner P] [--no-execute] [--time-scale X] [--rviz] [--host ADDRESS] [--no-install] [--help]
 
 Runs setup.sh (install when missing + Release build), then uses the roscore at $ROS_MASTER_URI
-(default http://localhost:11311) or starts one on loopback, brings up the simulator, map fusion,
+(default http://localhost:11311) or starts one, brings up the simulator, map fusion,
 viewpoint selection and the retrieval server (retrieval_bringup/retrieve.launch) on the default
 scene, prints what the robot knows and sees (the cabinet box, the detector's class list, one
 wrist-camera capture summarised per object, what fusion made of it), then sends one
@@ -27,6 +27,9 @@ that was already running is left alone.
   --no-execute     plan only; the arm does not carry the plan out
   --time-scale X   simulated motion runs X times faster than real time (default 2)
   --rviz           also open RViz with rviz/retrieval.rviz (needs a display; see README)
+  --host ADDRESS   make the master and the nodes reachable from the network at ADDRESS (this
+                   machine's address); default: loopback only (ROS 1 has no authentication, see
+                   README "Network")
   --no-install     skip the Debian package check
 EOF
 }
@@ -39,6 +42,7 @@ execute=1
 target=""
 time_scale=2
 rviz=0
+host=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --scene) f="${2:?--scene needs a file}"; [ -f "$f" ] || { echo "retrieve.sh: no such scene file: $f" >&2; exit 2; }
@@ -54,6 +58,7 @@ while [ $# -gt 0 ]; do
     --time-scale) [[ "${2:-}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "retrieve.sh: --time-scale needs a positive number" >&2; exit 2; }
                   time_scale="$2"; shift ;;
     --rviz) rviz=1 ;;
+    --host) host="${2:?--host needs an address of this machine}"; shift ;;
     --no-install) setup_args+=(--no-install) ;;
     -h|--help) usage; exit 0 ;;
     *) echo "retrieve.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -70,12 +75,14 @@ launch_args+=("time_scale:=$time_scale")
 "$root/launch_scripts/setup.sh" "${setup_args[@]}"
 
 export PATH="/usr/bin:$PATH"
-export ROS_HOSTNAME="${ROS_HOSTNAME:-localhost}"
 export ROS_MASTER_URI="${ROS_MASTER_URI:-http://localhost:11311}"
 set +u  # ROS's setup files read unset variables
 # shellcheck disable=SC1091
 source "$root/catkin_ws/devel/setup.bash"
 set -u
+# shellcheck source=ros_network.sh
+source "$root/launch_scripts/ros_network.sh"
+ros_network_setup retrieve.sh "$host" || exit 2
 
 logs="$(mktemp -d /tmp/retrieve.XXXXXX)"
 pids=()
@@ -98,7 +105,7 @@ if rosnode list >/dev/null 2>&1; then
 else
   port="${ROS_MASTER_URI##*:}"
   port="${port%%/*}"
-  echo "retrieve.sh: starting roscore on localhost:$port (log: $logs/roscore.log)"
+  echo "retrieve.sh: starting roscore on $ROS_HOSTNAME:$port (log: $logs/roscore.log)"
   roscore -p "$port" > "$logs/roscore.log" 2>&1 &
   pids+=($!)
   for _ in $(seq 1 50); do rosnode list >/dev/null 2>&1 && break; sleep 0.2; done

@@ -8,7 +8,8 @@ Usage: launch_scripts/test.sh [--no-install] [--package NAME] [--help]
 
 Runs setup.sh (install when missing + Release build), then `catkin_make run_tests` (all gtests and
 rostests of the packages), then the system rostests of test/ (the whole robot side brought up
-together), then counts the JUnit results of every test. Tests start their own ROS master on
+together), then each libFuzzer target for 10 s (launch_scripts/fuzz.sh), then counts the JUnit
+results of every test. Tests start their own ROS master on
 localhost:11322 (never a user's roscore on 11311). Exits non-zero on any failure or error.
 
   --no-install    skip the Debian package check
@@ -32,14 +33,16 @@ done
 "$root/launch_scripts/setup.sh" "${setup_args[@]}" || { echo "0 passed, 1 failed"; exit 1; }
 
 export PATH="/usr/bin:$PATH"
-export ROS_HOSTNAME=localhost
 export ROS_MASTER_URI=http://localhost:11322
-unset ROS_IP
 cd "$root/catkin_ws"
 set +u  # ROS's setup files read unset variables
 # shellcheck disable=SC1091
 source devel/setup.bash
 set -u
+# Master and nodes on loopback only, as retrieve.sh runs them (test/loopback.test checks it).
+# shellcheck source=ros_network.sh
+source "$root/launch_scripts/ros_network.sh"
+ros_network_setup test.sh || exit 2
 results="$root/catkin_ws/build/test_results"
 rm -rf "$results"
 
@@ -58,7 +61,11 @@ if [ "$target" = run_tests ] || [ "$target" = run_tests_retrieval_system_tests ]
       retrieval_system_tests "$(basename "$launch")" >> "$log" 2>&1 || make_status=$?
   done
 fi
-grep -E '^\[ *(RUN|  OK|  FAILED|  PASSED) *\]|\[ROSTEST\]|FAILURE|ERROR:|\]\[(passed|FAILURE|ERROR)\]' "$log" | tail -n 200
+# Each fuzz target for a few seconds (clang build in catkin_ws/build_fuzz; its replay gtests ran above).
+if [ "$target" = run_tests ] || [ "$target" = run_tests_retrieval_fuzz ]; then
+  "$root/launch_scripts/fuzz.sh" --time 10 --junit "$results/fuzz/fuzz.xml" >> "$log" 2>&1 || make_status=$?
+fi
+grep -E '^\[ *(RUN|  OK|  FAILED|  PASSED) *\]|\[ROSTEST\]|FAILURE|ERROR:|\]\[(passed|FAILURE|ERROR)\]|^fuzz ' "$log" | tail -n 200
 
 /usr/bin/python3 "$root/launch_scripts/count_test_results.py" "$results"
 count_status=$?
