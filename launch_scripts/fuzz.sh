@@ -68,7 +68,7 @@ for t in "${targets[@]}"; do
   rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -n 1)
-  last=$(grep -E '^#[0-9]+' "$log" | tail -n 1)
+  last=$(grep -aE '^#[0-9]+' "$log" | tail -n 1)
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
   corp=$(sed -n 's/.* corp: \([0-9]*\).*/\1/p' <<< "$last")
@@ -80,7 +80,7 @@ for t in "${targets[@]}"; do
     cases+="<failure message=\"$summary (exit $rc); log $log\"/>"
     status=1
     echo "fuzz.sh: $t failed (exit $rc); log $log, inputs in $artifacts:" >&2
-    grep -E 'ERROR|SUMMARY|invariant|#[0-9]+ in ' "$log" | head -n 20 >&2
+    grep -aE 'ERROR|SUMMARY|invariant|#[0-9]+ in ' "$log" | head -n 20 >&2
   fi
   cases+="</testcase>"$'\n'
 done

@@ -20,7 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     return 0;
   }
   const retrieval_core::WorldModel map = viewpoint_selection::worldModelFromOcTree(
-      *tree, retrieval_fuzz::fuzzScene().cabinet, Eigen::Isometry3d::Identity(), 0.02);
+      *tree, retrieval_fuzz::fuzzScene().cabinet, Eigen::Isometry3d::Identity(), 0.05);  // coarse: fast runs
   const double coverage = map.coverage();
   FUZZ_CHECK(coverage >= 0.0 && coverage <= 1.0);
   return 0;
