@@ -11,6 +11,7 @@
   <arg name="rviz" default="false"/>
   <arg name="target" default=""/>
   <arg name="planner" default="true"/>
+  <arg name="scene_roots" default=""/>  <!-- folders ~load_scene may read (YAML list); default: see ur5e_bullet_sim -->
 
   <include file="$(dirname)/sim.launch">
     <arg name="scene_file" value="$(arg scene_file)"/>
@@ -18,6 +19,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="time_scale" value="$(arg time_scale)"/>
     <arg name="rviz" value="$(arg rviz)"/>
+    <arg name="scene_roots" value="$(arg scene_roots)"/>
   </include>
   <include file="$(find octomap_fusion)/launch/octomap_fusion.launch">
     <arg name="target" value="$(arg target)"/>

@@ -184,11 +184,15 @@ Scene parseScene(const std::string& yaml_text, const std::string& source) {
 }
 
 Scene loadSceneFile(const std::string& path) {
-  std::ifstream in(path);
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw SceneError(path + ": cannot open scene file");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  return parseScene(buf.str(), path);
+  std::string text(kMaxSceneFileBytes + 1, '\0');
+  in.read(&text[0], static_cast<std::streamsize>(text.size()));
+  if (in.bad()) throw SceneError(path + ": cannot read scene file");
+  if (static_cast<size_t>(in.gcount()) > kMaxSceneFileBytes)
+    throw SceneError(path + ": larger than " + std::to_string(kMaxSceneFileBytes) + " bytes");
+  text.resize(static_cast<size_t>(in.gcount()));
+  return parseScene(text, path);
 }
 
 std::string sceneToYaml(const Scene& s) {

@@ -10,6 +10,8 @@
   <arg name="size" default=""/>            <!-- "small" / "large": generate a scene from `seed` instead -->
   <arg name="seed" default="0"/>
   <arg name="time_scale" default="1.0"/>
+  <!-- folders ~load_scene may read (a YAML list); default: scenes/ and the folder of scene_file -->
+  <arg name="scene_roots" default=""/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <!-- Every joint state becomes tf (publish_frequency is a cap: at 50 Hz it dropped every other
@@ -24,5 +26,6 @@
     <param name="size" value="$(arg size)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="time_scale" value="$(arg time_scale)"/>
+    <rosparam if="$(eval scene_roots != '')" param="scene_roots" subst_value="true">$(arg scene_roots)</rosparam>
   </node>
 </launch>

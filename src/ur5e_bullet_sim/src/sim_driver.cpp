@@ -5,10 +5,12 @@
 #include <sensor_msgs/JointState.h>
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
+#include "retrieval_core/scene_paths.h"
 #include "retrieval_msgs/cabinet_conversion.h"
 #include "ur5e_bullet_sim/ros_conversions.h"
 
@@ -33,7 +35,12 @@ Scene generate(uint64_t seed, const std::string& size) {
 SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), arm_(std::make_shared<UR5eArm>()) {
   std::string scene_file, size;
   int seed = 0;
-  pnh_.param("scene_file", scene_file, ros::package::getPath("ur5e_bullet_sim") + "/scenes/default.yaml");
+  const std::string shipped = ros::package::getPath("ur5e_bullet_sim") + "/scenes";
+  pnh_.param("scene_file", scene_file, shipped + "/default.yaml");
+  // ~load_scene and ~generate_scene's save_path reach only these folders (default: the shipped
+  // scenes and the folder of ~scene_file).
+  pnh_.param("scene_roots", scene_roots_,
+             std::vector<std::string>{shipped, std::filesystem::path(scene_file).parent_path().string()});
   pnh_.param("size", size, std::string());
   pnh_.param("seed", seed, 0);
   pnh_.param("resolution_scale", resolution_scale_, 0.25);
@@ -59,6 +66,9 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
     throw std::runtime_error("~path_resolution must be in (0, 0.05] m");
   if (camera_threads_ < 1 || camera_threads_ > 16) throw std::runtime_error("~camera_threads must be in [1, 16]");
   if (seed < 0) throw std::runtime_error("~seed must be >= 0");
+  if (scene_roots_.empty()) throw std::runtime_error("~scene_roots must name at least one folder");
+  for (const auto& root : scene_roots_)
+    if (!std::filesystem::is_directory(root)) throw std::runtime_error("~scene_roots: '" + root + "' is no folder");
   if (noise_seed < 0) throw std::runtime_error("~noise/seed must be >= 0");
   noise_.seed = static_cast<uint64_t>(noise_seed);
   if (const std::string error = validate(noise_); !error.empty()) throw std::runtime_error("~noise/" + error);
@@ -304,7 +314,7 @@ bool SimDriver::onRelease(retrieval_msgs::Release::Request&, retrieval_msgs::Rel
 
 bool SimDriver::onLoadScene(retrieval_msgs::LoadScene::Request& req, retrieval_msgs::LoadScene::Response& res) {
   try {
-    const Scene scene = retrieval_core::loadSceneFile(req.path);
+    const Scene scene = retrieval_core::loadSceneFile(retrieval_core::resolveScenePath(req.path, scene_roots_));
     res.success = setScene(scene, res.message);
     if (res.success) res.scene_name = scene.name;
   } catch (const retrieval_core::SceneError& e) {
@@ -319,7 +329,8 @@ bool SimDriver::onGenerateScene(retrieval_msgs::GenerateScene::Request& req,
                                 retrieval_msgs::GenerateScene::Response& res) {
   try {
     const Scene scene = generate(req.seed, req.size);
-    if (!req.save_path.empty()) retrieval_core::saveSceneFile(scene, req.save_path);
+    if (!req.save_path.empty())
+      retrieval_core::saveSceneFile(scene, retrieval_core::resolveSceneSavePath(req.save_path, scene_roots_));
     res.success = setScene(scene, res.message);
     if (res.success) res.scene_name = scene.name;
   } catch (const retrieval_core::SceneError& e) {

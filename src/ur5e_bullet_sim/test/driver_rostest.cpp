@@ -5,6 +5,7 @@
 #include <retrieval_msgs/Cabinet.h>
 #include <retrieval_msgs/Capture.h>
 #include <retrieval_msgs/FollowJointTrajectoryAction.h>
+#include <retrieval_msgs/GenerateScene.h>
 #include <retrieval_msgs/Grasp.h>
 #include <retrieval_msgs/GroundTruth.h>
 #include <retrieval_msgs/LabelTable.h>
@@ -16,6 +17,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <tf2_sensor_msgs/tf2_sensor_msgs.h>
 
+#include <fstream>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -304,6 +306,40 @@ TEST_F(SimDriverTest, ABrokenSceneIsRefusedAndTheOldOneKept) {
   srv.request.path = "/nonexistent/scene.yaml";
   ASSERT_TRUE(load.call(srv));
   EXPECT_FALSE(srv.response.success);
+  ASSERT_TRUE(truth.call(after));
+  EXPECT_EQ(before.response.scene_yaml, after.response.scene_yaml);
+}
+
+// ~load_scene reads, and ~generate_scene writes, only inside ~scene_roots (here test/data).
+TEST_F(SimDriverTest, ScenePathsOutsideTheSceneFoldersAreRefused) {
+  std::string outside;
+  ASSERT_TRUE(ros::param::get("~outside_yaml", outside));
+  ros::ServiceClient load = nh_.serviceClient<retrieval_msgs::LoadScene>("sim/load_scene");
+  ros::ServiceClient generate = nh_.serviceClient<retrieval_msgs::GenerateScene>("sim/generate_scene");
+  ros::ServiceClient truth = nh_.serviceClient<retrieval_msgs::GroundTruth>("sim/ground_truth");
+  retrieval_msgs::GroundTruth before, after;
+  ASSERT_TRUE(truth.call(before));
+  for (const std::string& path : {outside, std::string("../../../../../../../etc/hostname.yaml"),
+                                  std::string("/etc/passwd"), std::string("")}) {
+    retrieval_msgs::LoadScene srv;
+    srv.request.path = path;
+    ASSERT_TRUE(load.call(srv));
+    EXPECT_FALSE(srv.response.success) << path;
+    EXPECT_NE(srv.response.message.find("previous scene kept"), std::string::npos) << srv.response.message;
+  }
+  retrieval_msgs::LoadScene real_file;  // a YAML file that exists, outside the roots
+  real_file.request.path = outside;
+  ASSERT_TRUE(load.call(real_file));
+  EXPECT_NE(real_file.response.message.find("outside the scene folders"), std::string::npos)
+      << real_file.response.message;
+  retrieval_msgs::GenerateScene gen;
+  gen.request.seed = 3;
+  gen.request.size = "small";
+  gen.request.save_path = "/tmp/sim_driver_rostest_escape.yaml";
+  ASSERT_TRUE(generate.call(gen));
+  EXPECT_FALSE(gen.response.success);
+  EXPECT_NE(gen.response.message.find("outside the scene folders"), std::string::npos) << gen.response.message;
+  EXPECT_FALSE(std::ifstream(gen.request.save_path).good()) << "the driver wrote outside its scene folders";
   ASSERT_TRUE(truth.call(after));
   EXPECT_EQ(before.response.scene_yaml, after.response.scene_yaml);
 }

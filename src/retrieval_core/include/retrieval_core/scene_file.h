@@ -2,6 +2,7 @@
 // field that is wrong, e.g. "objects[2].radius: must be > 0 (got -0.01)".
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -16,6 +17,9 @@ class SceneError : public std::runtime_error {
 
 // The cabinet placement used when a scene file has no `cabinet.pose` (see ur5e_model.h).
 Cabinet defaultCabinetPlacement(Cabinet cabinet);
+
+// Scene files are small (a few kB); bigger ones are refused before they are read.
+constexpr size_t kMaxSceneFileBytes = 1 << 20;
 
 Scene parseScene(const std::string& yaml_text, const std::string& source_name = "<string>");
 Scene loadSceneFile(const std::string& path);

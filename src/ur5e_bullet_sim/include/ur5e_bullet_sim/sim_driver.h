@@ -16,6 +16,8 @@
 
 #include <memory>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "retrieval_core/camera_model.h"
 #include "ur5e_bullet_sim/sim_world.h"
@@ -62,6 +64,7 @@ class SimDriver {
   int camera_threads_ = 2;
   retrieval_core::CameraIntrinsics intrinsics_;
   CameraNoise noise_;  // ~noise/*: none by default
+  std::vector<std::string> scene_roots_;  // the only folders scene requests may name
 
   std::shared_ptr<const UR5eArm> arm_;
   std::mutex world_mutex_;  // guards world_ (joints, scene, held object)
