@@ -73,6 +73,8 @@ void OctomapFusionServer::readParameters() {
   pnh_.param("objects/target", target_, std::string());
   pnh_.param("cabinet_frame", cabinet_frame_, std::string("cabinet"));
   pnh_.param("max_cloud_age", max_cloud_age_, 10.0);
+  pnh_.param("max_cloud_points", max_cloud_points_, 2000000);
+  pnh_.param("objects/max_tracks", p.tracker.max_tracks, 256);
   pnh_.param("tf_queue_size", tf_queue_size_, 5);
   pnh_.param("marker_rate", marker_rate_, 1.0);
   pnh_.param("markers/unobserved_stride", unobserved_stride_, 4);
@@ -89,6 +91,7 @@ void OctomapFusionServer::readParameters() {
   }
   if (!(max_cloud_age_ >= 0.0)) err += "max_cloud_age must be >= 0 (0 = no limit); ";
   if (tf_queue_size_ < 1) err += "tf_queue_size must be >= 1; ";
+  if (max_cloud_points_ < 1) err += "max_cloud_points must be >= 1; ";
   if (!(marker_rate_ >= 0.0 && marker_rate_ <= 100.0)) err += "marker_rate must lie in [0, 100] Hz (0 = off); ";
   if (unobserved_stride_ < 1) err += "markers/unobserved_stride must be >= 1; ";
   if (!(warn_period_ >= 0.0)) err += "warn_period must be >= 0; ";
@@ -128,6 +131,10 @@ void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr
   if (max_cloud_age_ > 0.0 && (ros::Time::now() - msg->header.stamp).toSec() > max_cloud_age_)
     return refuse(stats_.refused_stale, "stamp " + std::to_string((ros::Time::now() - msg->header.stamp).toSec()) +
                                             " s old (max_cloud_age " + std::to_string(max_cloud_age_) + ")");
+  const uint64_t points = static_cast<uint64_t>(msg->width) * msg->height;
+  if (points > static_cast<uint64_t>(max_cloud_points_))
+    return refuse(stats_.refused_too_large, std::to_string(points) + " points (max_cloud_points " +
+                                                std::to_string(max_cloud_points_) + ")");
   retrieval_core::LabelledCloud cloud;
   std::string why;
   switch (toLabelledCloud(*msg, &cloud, &why)) {

@@ -192,6 +192,18 @@ TEST(FusionNode, SizeMismatchIsRefused) {
   g->expectRefused(c, &retrieval_msgs::FusionStats::refused_size_mismatch);
 }
 
+TEST(FusionNode, ACloudOverMaxCloudPointsIsRefused) {
+  g->setUp();
+  sensor_msgs::PointCloud2 c = g->goodCloud();
+  const int max_points = 100000;  // fusion_node.test's octomap_fusion/max_cloud_points
+  ASSERT_LE(static_cast<int>(c.width * c.height), max_points);
+  c.height = 1;
+  c.width = max_points + 1;
+  c.row_step = c.point_step * c.width;
+  c.data.assign(c.row_step, 0);
+  g->expectRefused(c, &retrieval_msgs::FusionStats::refused_too_large);
+}
+
 TEST(FusionNode, MissingXyzIsRefused) {
   g->setUp();
   sensor_msgs::PointCloud2 c = g->goodCloud();

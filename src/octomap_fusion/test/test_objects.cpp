@@ -197,3 +197,27 @@ TEST(ObjectTracker, ClustersWithoutLabelsJoinTheirTracks) {
     EXPECT_GE(e.label, ObjectTracker::kFirstClusterLabel);  // never mistaken for a camera label
   }
 }
+
+// A cloud whose every point carries its own label (a broken segmentation network, or a hostile
+// publisher) tracks at most max_tracks objects; the known ones keep being updated.
+TEST(ObjectTracker, TracksAtMostMaxTracksObjects) {
+  const Scene s = twoObjects();
+  TrackerParams params;
+  params.max_tracks = 3;
+  ObjectTracker t(params);
+  t.update(view(s));  // labels 1 and 2
+  FilteredCloud noisy = view(s);
+  ASSERT_GT(noisy.labels.size(), 1000u);
+  for (size_t i = 0; i < noisy.labels.size(); ++i) noisy.labels[i] = static_cast<uint32_t>(i + 10);
+  noisy.labels[0] = ObjectTracker::kFirstClusterLabel + 5;  // a camera label in the clustering range
+  t.update(noisy);
+  size_t tracked = 0;
+  for (uint32_t label = 1; label < noisy.labels.size() + 10; ++label) tracked += t.find(static_cast<int>(label)) != nullptr;
+  EXPECT_EQ(tracked, 3u);  // 1, 2 and the first new label
+  EXPECT_EQ(t.find(ObjectTracker::kFirstClusterLabel + 5), nullptr);
+  EXPECT_GT(t.untracked(), 1000u);
+  const size_t before = t.find(1)->num_points;
+  const Eigen::Isometry3d side = octomap_fusion_test::lookAt({-0.1, 0.35, 0.3}, {0.3, 0.1, 0.05});
+  t.update(filterCloud(octomap_fusion_test::render(s, side), side, s.cabinet, {}));
+  EXPECT_GT(t.find(1)->num_points, before);  // a known object still grows when the tracker is full
+}

@@ -10,6 +10,7 @@ uint64 refused_missing_fields    # no float32 x, y, z fields (or fields beyond p
 uint64 refused_label_type        # a label field that is not a 32-bit integer
 uint64 refused_unknown_frame     # empty frame id, or no transform into the cabinet frame
 uint64 refused_stale             # older than max_cloud_age, or older than the tf buffer
+uint64 refused_too_large         # more points than max_cloud_points
 uint64 refused_no_valid_points   # every point non-finite, out of range or away from the cabinet
 uint64 points_non_finite         # NaN/inf points filtered out of accepted clouds
 float64 coverage                 # of the whole cabinet after the last update

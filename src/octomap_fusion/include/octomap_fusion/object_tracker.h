@@ -30,6 +30,9 @@ struct TrackerParams {
   // behind the face, up to the face's width but at most max_box_depth (min_box_extent 0 = never).
   double min_box_extent = 0.02;         // m
   double max_box_depth = 0.15;          // m
+  // At most this many objects are tracked; points of further labels (or clusters) and of camera
+  // labels >= kFirstClusterLabel only mark the map (a cloud of random labels cannot exhaust memory).
+  int max_tracks = 256;
   ClusterParams clustering;
 };
 
@@ -61,6 +64,8 @@ class ObjectTracker {
   bool held(int label) const;
 
   void clear() { tracks_.clear(); next_cluster_label_ = kFirstClusterLabel; }
+  // Labelled segments and clusters not tracked since construction (over max_tracks, or bad labels).
+  size_t untracked() const { return untracked_; }
 
   // Objects found by clustering get labels from here on, clear of any camera label.
   static constexpr int kFirstClusterLabel = 1000000;
@@ -81,6 +86,7 @@ class ObjectTracker {
   void addSensor(Track& track, const Eigen::Vector3f& origin);
   void refit(Track& track, const retrieval_core::WorldModel* map);
   bool isTarget(const retrieval_core::ObjectEstimate& e) const;
+  bool full() const { return tracks_.size() >= static_cast<size_t>(params_.max_tracks); }
 
   TrackerParams params_;
   std::map<uint32_t, LabelInfo> table_;
@@ -88,6 +94,7 @@ class ObjectTracker {
   std::string target_;
   std::map<int, Track> tracks_;
   int next_cluster_label_ = kFirstClusterLabel;
+  size_t untracked_ = 0;
 };
 
 }  // namespace octomap_fusion

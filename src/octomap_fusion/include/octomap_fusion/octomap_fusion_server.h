@@ -57,6 +57,7 @@ class OctomapFusionServer {
   std::string target_;
   std::string cabinet_frame_ = "cabinet";
   double max_cloud_age_ = 10.0, marker_rate_ = 1.0, warn_period_ = 5.0;
+  int max_cloud_points_ = 2000000;  // bigger clouds are refused before conversion
   int tf_queue_size_ = 5, unobserved_stride_ = 4;
 
   std::unique_ptr<Fusion> fusion_;  // created when /cabinet arrives

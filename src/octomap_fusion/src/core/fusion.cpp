@@ -35,6 +35,7 @@ std::string validate(const FusionParams& p) {
   if (!(t.target_seen_fraction >= 0.0 && t.target_seen_fraction <= 1.0)) e << "target_seen_fraction must lie in [0, 1]; ";
   if (!(t.point_lattice > 0.0 && t.point_lattice <= 0.05)) e << "point_lattice must lie in (0, 0.05] m; ";
   if (t.min_points < 1) e << "min_points must be >= 1; ";
+  if (t.max_tracks < 1 || t.max_tracks > 100000) e << "max_tracks must lie in [1, 100000]; ";
   if (!(t.min_box_extent >= 0.0 && t.min_box_extent <= 0.2)) e << "min_box_extent must lie in [0, 0.2] m (0 = no prior); ";
   if (!(t.max_box_depth >= t.min_box_extent && t.max_box_depth <= 0.5))
     e << "max_box_depth must lie in [min_box_extent, 0.5] m; ";

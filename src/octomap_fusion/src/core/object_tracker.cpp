@@ -86,6 +86,11 @@ void ObjectTracker::update(const FilteredCloud& cloud, const retrieval_core::Wor
   };
   if (cloud.has_labels) {
     for (const auto& [label, pts] : segmentByLabel(cloud)) {
+      const bool known = tracks_.count(static_cast<int>(label)) > 0;
+      if (label >= static_cast<uint32_t>(kFirstClusterLabel) || (!known && full())) {
+        ++untracked_;
+        continue;
+      }
       Track& t = tracks_[static_cast<int>(label)];
       if (t.held) continue;  // an object in the gripper is not part of the scene
       t.estimate.label = static_cast<int>(label);
@@ -104,6 +109,10 @@ void ObjectTracker::update(const FilteredCloud& cloud, const retrieval_core::Wor
           owner = &t;
           break;
         }
+      if (!owner && full()) {
+        ++untracked_;
+        continue;
+      }
       if (!owner) {
         const int label = next_cluster_label_++;
         owner = &tracks_[label];
