@@ -49,6 +49,7 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   pnh_.param("start_tolerance", start_tolerance_, 0.01);
   pnh_.param("path_resolution", path_resolution_, 0.005);
   pnh_.param("camera_threads", camera_threads_, 2);
+  pnh_.param("max_trajectory_points", max_trajectory_points_, 10000);
   int noise_seed = 0;
   pnh_.param("noise/depth_sigma", noise_.depth_sigma, 0.0);
   pnh_.param("noise/dropout", noise_.dropout, 0.0);
@@ -65,6 +66,7 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   if (!(path_resolution_ > 0.0 && path_resolution_ <= 0.05))
     throw std::runtime_error("~path_resolution must be in (0, 0.05] m");
   if (camera_threads_ < 1 || camera_threads_ > 16) throw std::runtime_error("~camera_threads must be in [1, 16]");
+  if (max_trajectory_points_ < 2) throw std::runtime_error("~max_trajectory_points must be >= 2");
   if (seed < 0) throw std::runtime_error("~seed must be >= 0");
   if (scene_roots_.empty()) throw std::runtime_error("~scene_roots must name at least one folder");
   for (const auto& root : scene_roots_)
@@ -202,7 +204,8 @@ void SimDriver::onGoal(GoalHandle goal) {
   retrieval_msgs::FollowJointTrajectoryResult result;
   std::lock_guard<std::mutex> lock(world_mutex_);
   TrajectoryCheck check =
-      checkTrajectory(trajectory.joint_names, points, world_->joints(), arm_->model().limits(), start_tolerance_);
+      checkTrajectory(trajectory.joint_names, points, world_->joints(), arm_->model().limits(), start_tolerance_,
+                      static_cast<size_t>(max_trajectory_points_));
   if (check.ok()) {
     const PathCheckReport collision = world_->checkPath(check.path.points, path_resolution_);
     if (!collision.ok) {

@@ -30,7 +30,7 @@ std::string num(double v) {
 
 TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names,
                                 const std::vector<TrajectoryPointIn>& points, const JointVector& current,
-                                const retrieval_core::JointLimits& limits, double start_tolerance) {
+                                const retrieval_core::JointLimits& limits, double start_tolerance, size_t max_points) {
   const auto& model_names = UR5eModel::jointNames();
   // goal column -> model joint
   std::vector<int> to_model;
@@ -44,6 +44,9 @@ TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names,
   for (const auto& name : model_names)
     if (!seen.count(name)) return reject(kInvalidJoints, "joint '" + name + "' missing (all 6 joints are required)");
   if (points.empty()) return reject(kInvalidGoal, "empty trajectory (no points)");
+  if (points.size() > max_points)
+    return reject(kInvalidGoal, std::to_string(points.size()) + " points (more than " + std::to_string(max_points) +
+                                    ", ~max_trajectory_points)");
 
   TrajectoryCheck out;
   out.path.times.push_back(0.0);

@@ -111,3 +111,11 @@ TEST_F(TrajectoryCheckTest, AStartPointAtTimeZeroNearTheCurrentStateIsUsed) {
   EXPECT_TRUE(c.path.points[0].isApprox(near));
   EXPECT_DOUBLE_EQ(c.path.duration(), 1.0);
 }
+
+TEST_F(TrajectoryCheckTest, MoreThanMaxPointsIsRejected) {
+  std::vector<TrajectoryPointIn> pts;
+  for (int i = 1; i <= 101; ++i) pts.push_back(point(0.1 * i, q0));
+  expectRejected(checkTrajectory(names(), pts, q0, model.limits(), 0.01, 100), kInvalidGoal, "more than 100");
+  pts.pop_back();
+  EXPECT_TRUE(checkTrajectory(names(), pts, q0, model.limits(), 0.01, 100).ok());
+}

@@ -62,6 +62,7 @@ class SimDriver {
   double resolution_scale_ = 0.25, joint_state_rate_ = 100.0, time_scale_ = 1.0;
   double start_tolerance_ = 0.01, path_resolution_ = 0.005;
   int camera_threads_ = 2;
+  int max_trajectory_points_ = 10000;  // longer goals are rejected
   retrieval_core::CameraIntrinsics intrinsics_;
   CameraNoise noise_;  // ~noise/*: none by default
   std::vector<std::string> scene_roots_;  // the only folders scene requests may name

@@ -34,7 +34,8 @@ struct TrajectoryCheck {
 constexpr int kInvalidGoal = -1;
 constexpr int kInvalidJoints = -2;
 
-// Rejects: missing/unknown/duplicate joint names, an empty trajectory, NaN or infinite values,
+// Rejects: missing/unknown/duplicate joint names, an empty trajectory or one of more than
+// `max_points` points (each is checked, and its path collision-checked, on arrival), NaN or infinite values,
 // points with the wrong number of values, times not strictly increasing (or negative), positions
 // outside the joint limits, segment speeds or given velocities above the velocity limits, and a
 // first point at time 0 farther than `start_tolerance` (rad, any joint) from `current`. A first
@@ -42,7 +43,7 @@ constexpr int kInvalidJoints = -2;
 TrajectoryCheck checkTrajectory(const std::vector<std::string>& joint_names,
                                 const std::vector<TrajectoryPointIn>& points,
                                 const retrieval_core::JointVector& current, const retrieval_core::JointLimits& limits,
-                                double start_tolerance = 0.01);
+                                double start_tolerance = 0.01, size_t max_points = 10000);
 
 // Linear interpolation in joint space; clamps t to [0, duration].
 retrieval_core::JointVector interpolate(const TimedPath& path, double t);
