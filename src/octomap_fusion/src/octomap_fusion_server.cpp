@@ -168,8 +168,10 @@ void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr
 
 void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // The driver stamps /cabinet at each scene load: only the same message again (a latched repeat on
+  // reconnection) keeps the map; a new scene in a cabinet of the same size resets it too.
   const auto same = [](const retrieval_msgs::Cabinet& a, const retrieval_msgs::Cabinet& b) {
-    return a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
+    return a.header.stamp == b.header.stamp && a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
            a.pose.position.x == b.pose.position.x && a.pose.position.y == b.pose.position.y &&
            a.pose.position.z == b.pose.position.z && a.pose.orientation.z == b.pose.orientation.z &&
            a.pose.orientation.w == b.pose.orientation.w;
@@ -192,6 +194,7 @@ void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPt
   fusion_->setTarget(target_);
   fusion_->setLabelTable(label_table_);
   stats_.coverage = 0.0;
+  stats_.cabinet_stamp = msg->header.stamp;
   ROS_INFO("octomap_fusion: cabinet %.2f x %.2f x %.2f m in frame '%s': %d x %d x %d cells", c.depth, c.width, c.height,
            cabinet_frame_.c_str(), fusion_->map().grid().nx, fusion_->map().grid().ny, fusion_->map().grid().nz);
   publishAll(ros::Time::now());
@@ -209,7 +212,9 @@ void OctomapFusionServer::labelTableCallback(const retrieval_msgs::LabelTable::C
 
 bool OctomapFusionServer::resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time cabinet_stamp = stats_.cabinet_stamp;
   stats_ = retrieval_msgs::FusionStats();
+  stats_.cabinet_stamp = cabinet_stamp;  // still the map of that cabinet
   if (!fusion_) {
     res.success = true;
     res.message = "no map yet (waiting for /cabinet); counters reset";

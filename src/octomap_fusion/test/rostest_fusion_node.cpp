@@ -40,6 +40,7 @@ struct Graph {
   size_t maps = 0;
   retrieval_core::Scene scene = octomap_fusion_test::benchScene(false);
   Eigen::Isometry3d camera = octomap_fusion_test::lookAt({-0.15, 0.0, 0.35}, {0.35, 0.0, 0.05});
+  retrieval_msgs::Cabinet cabinet;  // as published
   bool ready = false;
 
   void setUp() {
@@ -67,6 +68,7 @@ struct Graph {
     c.height = scene.cabinet.height;
     c.wall_thickness = scene.cabinet.wall_thickness;
     cabinet_pub.publish(c);
+    cabinet = c;
     retrieval_msgs::LabelTable t;
     for (size_t i = 0; i < scene.objects.size(); ++i) {
       retrieval_msgs::ObjectLabel l;
@@ -320,6 +322,27 @@ TEST(FusionNode, ACloudWithoutLabelsIsClustered) {
     EXPECT_EQ(o.object_class, "unknown");
   }
   EXPECT_GE(g->objects->objects.size(), 4u);
+}
+
+// The driver stamps /cabinet at each scene load: a new scene in a cabinet of the same size resets
+// the map (it was kept, and a goal right after ~load_scene ran on the old scene's map), the same
+// message again (a latched repeat) keeps it, and ~stats names the cabinet the map is of.
+TEST(FusionNode, ANewSceneInACabinetOfTheSameSizeResetsTheMap) {
+  g->setUp();
+  const uint64_t inserted = g->stats->clouds_inserted;
+  g->cloud_pub.publish(g->goodCloud());
+  ASSERT_TRUE(g->waitFor([&] { return g->stats->clouds_inserted > inserted; }, 10.0));
+  ASSERT_GT(g->coverage(), 0.1);
+  EXPECT_EQ(g->stats->cabinet_stamp, g->cabinet.header.stamp);
+  const size_t maps = g->maps;
+  g->cabinet_pub.publish(g->cabinet);  // the same message again: nothing happens
+  retrieval_msgs::Cabinet next = g->cabinet;
+  next.header.stamp = ros::Time::now();
+  g->cabinet_pub.publish(next);
+  ASSERT_TRUE(g->waitFor([&] { return g->stats->cabinet_stamp == next.header.stamp; }, 10.0));
+  EXPECT_DOUBLE_EQ(g->coverage(), 0.0);
+  EXPECT_TRUE(g->waitFor([&] { return g->maps > maps; }, 5.0));
+  EXPECT_EQ(g->maps, maps + 1);  // the new cabinet's empty map; none for the repeat
 }
 
 int main(int argc, char** argv) {

@@ -1,6 +1,7 @@
 # octomap_fusion's counters since start (or since ~reset): what came in, what was used, what was
 # refused and why. A refused cloud leaves the map unchanged.
 Header header
+time cabinet_stamp               # header.stamp of the /cabinet the map is of (the driver stamps each scene load)
 uint64 clouds_received
 uint64 clouds_inserted
 uint64 refused_no_cabinet        # arrived before /cabinet

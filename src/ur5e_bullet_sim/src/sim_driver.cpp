@@ -100,6 +100,7 @@ void SimDriver::start() {
   services_.push_back(pnh_.advertiseService("load_scene", &SimDriver::onLoadScene, this));
   services_.push_back(pnh_.advertiseService("generate_scene", &SimDriver::onGenerateScene, this));
   services_.push_back(pnh_.advertiseService("ground_truth", &SimDriver::onGroundTruth, this));
+  services_.push_back(pnh_.advertiseService("cabinet", &SimDriver::onCabinet, this));
   const ros::WallDuration period(1.0 / joint_state_rate_);
   joint_state_timer_ = nh_.createWallTimer(period, &SimDriver::onJointStateTimer, this);
   control_timer_ = nh_.createWallTimer(period, &SimDriver::onControlTimer, this);
@@ -146,7 +147,12 @@ void SimDriver::publishSceneTopics() {
   header.stamp = stamp;
   header.frame_id = "cabinet";
   label_pub_.publish(toLabelTable(scene, header));
-  cabinet_pub_.publish(retrieval_msgs::toCabinetMsg(scene.cabinet, stamp));
+  const retrieval_msgs::Cabinet cabinet = retrieval_msgs::toCabinetMsg(scene.cabinet, stamp);
+  {
+    std::lock_guard<std::mutex> lock(cabinet_mutex_);
+    cabinet_msg_ = cabinet;
+  }
+  cabinet_pub_.publish(cabinet);
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = "world";
@@ -340,6 +346,12 @@ bool SimDriver::onGenerateScene(retrieval_msgs::GenerateScene::Request& req,
     res.success = false;
     res.message = std::string(e.what()) + " (previous scene kept)";
   }
+  return true;
+}
+
+bool SimDriver::onCabinet(retrieval_msgs::GetCabinet::Request&, retrieval_msgs::GetCabinet::Response& res) {
+  std::lock_guard<std::mutex> lock(cabinet_mutex_);
+  res.cabinet = cabinet_msg_;
   return true;
 }
 

@@ -6,6 +6,7 @@
 #include <retrieval_msgs/Capture.h>
 #include <retrieval_msgs/FollowJointTrajectoryAction.h>
 #include <retrieval_msgs/GenerateScene.h>
+#include <retrieval_msgs/GetCabinet.h>
 #include <retrieval_msgs/Grasp.h>
 #include <retrieval_msgs/GroundTruth.h>
 #include <retrieval_msgs/LabelTable.h>
@@ -351,6 +352,33 @@ TEST_F(SimDriverTest, GraspFarFromAnyObjectFailsWithAReason) {
   ASSERT_TRUE(grasp.call(srv));
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find("too far"), std::string::npos) << srv.response.message;
+}
+
+// ~cabinet answers with the cabinet of the scene loaded now, stamped with that load, as /cabinet
+// (latched) carries it: a node can ask which scene is current. Last: it loads another scene.
+TEST_F(SimDriverTest, TheCabinetServiceNamesTheSceneLoadedNow) {
+  ros::ServiceClient cabinet = nh_.serviceClient<retrieval_msgs::GetCabinet>("sim/cabinet");
+  ros::ServiceClient generate = nh_.serviceClient<retrieval_msgs::GenerateScene>("sim/generate_scene");
+  ASSERT_TRUE(waitFor([this] { std::lock_guard<std::mutex> lock(mutex_); return have_cabinet_; }, 10.0));
+  retrieval_msgs::GetCabinet before;
+  ASSERT_TRUE(cabinet.call(before));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_EQ(before.response.cabinet.header.stamp, cabinet_.header.stamp);
+    EXPECT_DOUBLE_EQ(before.response.cabinet.depth, cabinet_.depth);
+  }
+  retrieval_msgs::GenerateScene gen;
+  gen.request.seed = 4;
+  gen.request.size = "small";
+  ASSERT_TRUE(generate.call(gen));
+  ASSERT_TRUE(gen.response.success) << gen.response.message;
+  retrieval_msgs::GetCabinet after;
+  ASSERT_TRUE(cabinet.call(after));
+  EXPECT_GT(after.response.cabinet.header.stamp, before.response.cabinet.header.stamp);
+  EXPECT_TRUE(waitFor([&] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cabinet_.header.stamp == after.response.cabinet.header.stamp;
+  }, 5.0)) << "/cabinet does not carry the stamp ~cabinet reports";
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <retrieval_msgs/Capture.h>
 #include <retrieval_msgs/FollowJointTrajectoryAction.h>
 #include <retrieval_msgs/GenerateScene.h>
+#include <retrieval_msgs/GetCabinet.h>
 #include <retrieval_msgs/Grasp.h>
 #include <retrieval_msgs/GroundTruth.h>
 #include <retrieval_msgs/LoadScene.h>
@@ -56,6 +57,8 @@ class SimDriver {
   bool onLoadScene(retrieval_msgs::LoadScene::Request& req, retrieval_msgs::LoadScene::Response& res);
   bool onGenerateScene(retrieval_msgs::GenerateScene::Request& req, retrieval_msgs::GenerateScene::Response& res);
   bool onGroundTruth(retrieval_msgs::GroundTruth::Request&, retrieval_msgs::GroundTruth::Response& res);
+  // The cabinet of the current scene, as last published on /cabinet (its stamp names the load).
+  bool onCabinet(retrieval_msgs::GetCabinet::Request&, retrieval_msgs::GetCabinet::Response& res);
 
   ros::NodeHandle nh_, pnh_;
   // parameters
@@ -77,6 +80,8 @@ class SimDriver {
   ros::WallTime active_start_;
   std::mutex joints_mutex_;  // the last joint vector, for the joint-state timer (never blocked by the world)
   retrieval_core::JointVector published_q_;
+  std::mutex cabinet_mutex_;
+  retrieval_msgs::Cabinet cabinet_msg_;  // as last published
   std::mutex stamp_mutex_;
   ros::Time last_stamp_;
 
