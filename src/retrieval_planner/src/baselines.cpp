@@ -14,9 +14,10 @@ const std::vector<std::string>& plannerNames() {
   return names;
 }
 
-std::unique_ptr<RetrievalPlanner> makePlanner(const std::string& name, bool with_paths) {
+std::unique_ptr<RetrievalPlanner> makePlanner(const std::string& name, bool with_paths, size_t max_tree_nodes) {
   MctsOptions mcts;
   mcts.with_paths = with_paths;
+  mcts.max_nodes = max_tree_nodes;
   if (name == "or_mcts") return makeOrMcts(mcts);
   if (name == "ss_mcts") return makeSsMcts(mcts);
   if (name == "tsad") return std::make_unique<Tsad>(mcts);

@@ -173,6 +173,7 @@ std::string PipelineOptions::validate() const {
   if (!(call_budget > 0.0) || !std::isfinite(call_budget)) return "call_budget must be a positive number of seconds";
   if (!(time_limit >= 0.0)) return "time_limit must be a number of seconds >= 0";
   if (max_sas_rounds < 0) return "max_sas_rounds must be >= 0";
+  if (max_tree_nodes < 100 || max_tree_nodes > 10000000) return "max_tree_nodes must be in [100, 10000000]";
   if (sensing.max_views < 1) return "sensing.max_views must be >= 1";
   if (!(sensing.coverage_goal > 0.0 && sensing.coverage_goal <= 1.0)) return "sensing.coverage_goal must be in (0, 1]";
   return "";
@@ -280,7 +281,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
     metered.enter(Stage::kPlanning);
     const Clock::time_point call_start = Clock::now();
     const SearchProblem problem(robot_, res.map, res.reachability, grasps_, options.search);
-    const std::unique_ptr<RetrievalPlanner> planner = makePlanner(options.planner);
+    const std::unique_ptr<RetrievalPlanner> planner = makePlanner(options.planner, true, options.max_tree_nodes);
     res.plan = planner->plan(problem, callBudget(options.call_budget, total), options.seed + static_cast<uint64_t>(attempt));
     res.call_times.push_back(seconds(call_start));
     ++res.attempts;

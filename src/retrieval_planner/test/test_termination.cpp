@@ -82,3 +82,29 @@ TEST(Termination, CancelStopsEveryPlannerWithin50ms) {
     }
   }
 }
+
+// The search tree is bounded: at max_tree_nodes an MCTS search stops as a time-out does, with the
+// time budget far from spent. The cap is checked once per iteration, so the tree may pass it by one
+// iteration's growth: one expansion (every candidate's places, widened, inside moves too) and a rollout.
+TEST(Termination, AnMctsTreeNeverGrowsPastItsNodeCap) {
+  const size_t cap = 4;  // scenes 4 and 6 need more with these options
+  int capped = 0;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    auto b = makeBundle(s);
+    MctsOptions options;
+    options.max_nodes = cap;
+    options.rollout_depth = 0;  // no rollout solves a scene: only the tree can, so it grows
+    OrMcts mcts(options);
+    const PlanResult r = mcts.plan(*b->problem, Budget(30.0), seed);
+    const size_t one_iteration = 2 * b->problem->numObjects() * options.placements_per_object *
+                                     (1 + options.max_widenings) + options.rollout_depth;
+    EXPECT_LE(mcts.tree().size(), cap + one_iteration) << "seed " << seed;
+    EXPECT_LT(r.planning_time, 30.0);
+    if (!r.success && mcts.tree().size() >= cap) {
+      EXPECT_EQ(r.reason, FailureReason::kTimeOut) << "seed " << seed;
+      ++capped;
+    }
+  }
+  EXPECT_GT(capped, 0) << "no scene needed more than " << cap << " nodes: the cap was never reached";
+}

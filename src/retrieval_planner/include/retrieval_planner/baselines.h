@@ -6,7 +6,10 @@
 namespace retrieval_planner {
 
 // "or_mcts", "ss_mcts", "tsad", "wtl", "oracle" (nullptr for anything else); budgets come with plan().
-std::unique_ptr<RetrievalPlanner> makePlanner(const std::string& name, bool with_paths = true);
+// `max_tree_nodes` caps the search tree of the MCTS planners (or_mcts, ss_mcts, tsad): a search that
+// reaches it ends as a time-out would.
+std::unique_ptr<RetrievalPlanner> makePlanner(const std::string& name, bool with_paths = true,
+                                              size_t max_tree_nodes = MctsOptions().max_nodes);
 const std::vector<std::string>& plannerNames();
 
 // SS-MCTS: OR-MCTS without placements inside V_target.

@@ -47,6 +47,7 @@ struct PipelineOptions {
   double time_limit = 300.0;    // s, wall clock of the whole run (captures included)
   int max_sas_rounds = 3;
   uint64_t seed = 1;            // planner seeds: seed, seed + 1, ... per attempt
+  size_t max_tree_nodes = 100000;  // nodes of an MCTS planner's tree, per call (memory bound)
   viewpoint_selection::SensingParams sensing;  // IAS / DIAS / pi_rs
   ReachabilityOptions reachability;
   SearchOptions search;
