@@ -121,7 +121,6 @@ class SearchProblem {
   const MotionEntry& entry(int obj, const ObjectSlot& s) const;
   bool objectsOverlap(int a, const ObjectSlot& sa, int b, const ObjectSlot& sb) const;
 
-  const retrieval_core::UR5eModel& robot_;
   const retrieval_core::WorldModel& map_;
   ReachabilityResult reach_;
   SearchOptions options_;
