@@ -20,7 +20,8 @@ include_directories(fuzz ${catkin_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_
 # LLVMFuzzerTestOneInput and linked with what it exercises.
 set(FUZZ_TARGETS scene_file cloud octomap)
 set(FUZZ_LIBS_scene_file ${retrieval_core_LIBRARIES})
-set(FUZZ_LIBS_cloud ${octomap_fusion_LIBRARIES} ${catkin_LIBRARIES})
+# The cloud checks are octomap_fusion's shell (a private header): the target carries its include folder.
+set(FUZZ_LIBS_cloud octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
 set(FUZZ_LIBS_octomap ${viewpoint_selection_LIBRARIES} ${OCTOMAP_LIBRARIES})
 
 # launch_scripts/fuzz.sh configures a clang build with -DRETRIEVAL_FUZZ=ON (and fuzzer-no-link +
