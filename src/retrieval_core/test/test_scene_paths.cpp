@@ -26,7 +26,8 @@ class ScenePaths : public ::testing::Test {
     fs::create_directories(root_ / "sub");
     fs::create_directories(root_ / "dir.yaml");
     fs::create_directories(base_ / "outside");
-    for (const fs::path& f : {root_ / "ok.yaml", root_ / "sub" / "x.yaml", root_ / "notes.txt", base_ / "outside" / "evil.yaml"})
+    for (const fs::path& f :
+         {root_ / "ok.yaml", root_ / "sub" / "x.yaml", root_ / "notes.txt", base_ / "outside" / "evil.yaml"})
       std::ofstream(f) << "name: x\n";
     std::ofstream(root_ / "big.yaml") << std::string(kMaxSceneFileBytes + 1, '#');
     fs::create_symlink(base_ / "outside" / "evil.yaml", root_ / "link.yaml");
@@ -74,7 +75,8 @@ TEST_F(ScenePaths, EverythingElseIsRefusedWithTheReason) {
       {"big.yaml", "larger than"},
       {std::string(5000, 'a') + ".yaml", "longer than 4096"},
   };
-  for (const auto& c : cases) EXPECT_NE(refusal(c.path).find(c.expected), std::string::npos) << c.path << ": " << refusal(c.path);
+  for (const auto& c : cases)
+    EXPECT_NE(refusal(c.path).find(c.expected), std::string::npos) << c.path << ": " << refusal(c.path);
   roots_.clear();
   EXPECT_NE(refusal("ok.yaml").find("no scene folders are configured"), std::string::npos);
 }
@@ -83,7 +85,8 @@ TEST_F(ScenePaths, ScenesAreSavedOnlyInsideTheRoots) {
   EXPECT_EQ(resolveSceneSavePath("new.yaml", roots_), (root_ / "new.yaml").string());
   EXPECT_EQ(resolveSceneSavePath((root_ / "sub" / "new.yml").string(), roots_), (root_ / "sub" / "new.yml").string());
   EXPECT_EQ(resolveSceneSavePath("ok.yaml", roots_), (root_ / "ok.yaml").string());  // a file may be replaced
-  EXPECT_NE(refusal((base_ / "outside" / "new.yaml").string(), true).find("outside the scene folders"), std::string::npos);
+  EXPECT_NE(refusal((base_ / "outside" / "new.yaml").string(), true).find("outside the scene folders"),
+            std::string::npos);
   EXPECT_NE(refusal("link.yaml", true).find("outside the scene folders"), std::string::npos);
   EXPECT_NE(refusal("nofolder/new.yaml", true).find("folder does not exist"), std::string::npos);
   EXPECT_NE(refusal("dir.yaml", true).find("not a regular file"), std::string::npos);

@@ -43,9 +43,7 @@ inline sensor_msgs::PointCloud2 decodeCloud(FuzzInput* in) {
 // Fields must be named from kCloudFieldNames, at most 7 of them.
 inline std::string encodeCloud(const sensor_msgs::PointCloud2& msg) {
   std::string out;
-  const auto put = [&out](const auto& value) {
-    out.append(reinterpret_cast<const char*>(&value), sizeof(value));
-  };
+  const auto put = [&out](const auto& value) { out.append(reinterpret_cast<const char*>(&value), sizeof(value)); };
   put(msg.height);
   put(msg.width);
   put(msg.point_step);

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <string>
 
+#include "cloud_conversion.h"  // octomap_fusion's shell (private: through the octomap_fusion_server target)
 #include "cloud_layout.h"
 #include "fuzz_world.h"
-#include "cloud_conversion.h"  // octomap_fusion's shell (private: through the octomap_fusion_server target)
 #include "octomap_fusion/fusion.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

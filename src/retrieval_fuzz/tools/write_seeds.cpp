@@ -2,6 +2,8 @@
 // corpus/<target>/: clouds as the driver publishes them (x, y, z, label, unorganised) and in other
 // legal layouts, rendered by the simulator's camera from fuzz_world.h's pose; the map fusion makes
 // of them, as /octomap_binary carries it. Usage: retrieval_fuzz_write_seeds CORPUS_DIR
+#include <octomap/OcTree.h>
+
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -9,8 +11,6 @@
 #include <memory>
 #include <sstream>
 #include <string>
-
-#include <octomap/OcTree.h>
 
 #include "cloud_layout.h"
 #include "fuzz_world.h"

@@ -141,9 +141,13 @@ TEST(CameraNoise, NonsenseLevelsAreRefusedAndTheOldNoiseKept) {
   CameraNoise good;
   good.dropout = 0.2;
   world->setCameraNoise(good);
-  for (const auto& [sigma, dropout, label_error] :
-       {std::tuple{-0.001, 0.0, 0.0}, {0.5, 0.0, 0.0}, {NAN, 0.0, 0.0}, {0.0, 1.5, 0.0}, {0.0, -0.1, 0.0},
-        {0.0, 0.0, 2.0}, {0.0, 0.0, NAN}}) {
+  for (const auto& [sigma, dropout, label_error] : {std::tuple{-0.001, 0.0, 0.0},
+                                                    {0.5, 0.0, 0.0},
+                                                    {NAN, 0.0, 0.0},
+                                                    {0.0, 1.5, 0.0},
+                                                    {0.0, -0.1, 0.0},
+                                                    {0.0, 0.0, 2.0},
+                                                    {0.0, 0.0, NAN}}) {
     CameraNoise bad;
     bad.depth_sigma = sigma, bad.dropout = dropout, bad.label_error = label_error;
     EXPECT_FALSE(validate(bad).empty());
