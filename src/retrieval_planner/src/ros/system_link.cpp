@@ -6,6 +6,7 @@
 
 #include "retrieval_core/ur5e_model.h"
 #include "retrieval_msgs/Capture.h"
+#include "retrieval_msgs/GetCabinet.h"
 #include "retrieval_msgs/Grasp.h"
 #include "retrieval_msgs/ObjectPicked.h"
 #include "retrieval_msgs/ObjectPlaced.h"
@@ -412,6 +413,35 @@ bool SystemLink::fusionSetTarget(const std::string& target, std::string* error) 
 bool SystemLink::fusionReset(std::string* error) {
   std_srvs::Trigger srv;
   return callService(params_.fusion_ns + "/reset", srv, error);
+}
+
+bool SystemLink::waitForCurrentScene(double timeout, std::string* error, ros::Time* scene_stamp) {
+  const std::string service = params_.sim_ns + "/cabinet";
+  retrieval_msgs::GetCabinet srv;
+  if (!ros::service::call(service, srv)) {
+    *error = "service " + service + " unavailable: is the driver running?";
+    return false;
+  }
+  const ros::Time scene = srv.response.cabinet.header.stamp;
+  if (scene_stamp != nullptr) *scene_stamp = scene;
+  const auto here = [&] {
+    return cabinet_ && cabinet_->header.stamp == scene && labels_ && labels_->header.stamp == scene;
+  };
+  const auto fused = [&] {
+    return stats_ && stats_->cabinet_stamp == scene && pairReady() && octomap_->header.stamp >= scene;
+  };
+  if (waitUntil([&] { return here() && fused(); }, timeout)) return true;
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string lagging;
+  if (!here()) lagging = "this node's /cabinet and /label_table";
+  if (!fused())
+    lagging += std::string(lagging.empty() ? "" : " and ") + "octomap_fusion's map (" +
+               (stats_ ? "its ~stats name the cabinet loaded at " + std::to_string(stats_->cabinet_stamp.toSec())
+                       : std::string("no ~stats")) +
+               ")";
+  *error = "the scene loaded at " + std::to_string(scene.toSec()) + " has not reached " + lagging + " within " +
+           std::to_string(static_cast<int>(timeout)) + " s";
+  return false;
 }
 
 }  // namespace retrieval_planner

@@ -49,6 +49,13 @@ class SystemLink {
   // Waits (wall clock) for the latched topics, a joint state, the action server and the services.
   bool waitForSystem(double timeout, std::string* error);
 
+  // Asks the driver which scene is loaded now (~cabinet: its load's stamp) and waits until every
+  // part of the system this node reads has it: /cabinet and /label_table here, and fusion's map
+  // (its ~stats name that cabinet, and a map pair published since). A goal sent right after
+  // ~load_scene or ~generate_scene thus never runs on the previous scene's map. `scene` (optional)
+  // receives the stamp.
+  bool waitForCurrentScene(double timeout, std::string* error, ros::Time* scene = nullptr);
+
   bool joints(JointVector* q) const;
   bool cabinet(retrieval_core::Cabinet* cabinet, std::string* frame) const;
   retrieval_msgs::LabelTable::ConstPtr labelTable() const;
