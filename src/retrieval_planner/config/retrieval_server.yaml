@@ -11,7 +11,9 @@ view_plan_time: 5.0     # s of motion planning per route to a view
 settle_time: 0.1        # s the arm stands still before a capture (tf at the cloud's stamp must be the still pose)
 transit_time: 5.0       # s of motion planning for the transit to a plan's start
 start_from_home: true   # each goal first moves the arm to the start configuration (runs independent of the last)
-system_timeout: 30.0    # s a goal waits for the driver and fusion to be up
+system_timeout: 30.0    # s a goal waits for the driver and fusion to be up (and for the scene loaded last to reach them)
+place_time: 30.0        # s of motion planning of a /place_object goal (0 in the goal)
+max_tree_nodes: 100000  # nodes of an MCTS planner's search tree per call (memory bound)
 fusion_timeout: 10.0    # s to wait for fusion's verdict on a capture (and for its new map)
 capture_attempts: 3     # captures tried until fusion inserts one
 resolution: 0.01        # m, grid the /octomap_binary tree is sampled into

@@ -59,6 +59,11 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   if (!(perception_options_.settle_time >= 0.0 && perception_options_.settle_time <= 10.0))
     throw std::invalid_argument("~settle_time must be in [0, 10] s");
   system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
+  const double place_time = positive(pnh_, "place_time", 30.0);
+  int max_tree_nodes = static_cast<int>(defaults_.max_tree_nodes);
+  pnh_.param("max_tree_nodes", max_tree_nodes, max_tree_nodes);
+  if (max_tree_nodes < 100) throw std::invalid_argument("~max_tree_nodes must be >= 100");
+  defaults_.max_tree_nodes = static_cast<size_t>(max_tree_nodes);
   pnh_.param("start_from_home", start_from_home_, start_from_home_);
 
   // The viewpoint selector with the viewpoint_selection nodelet's parameters (its config file is
@@ -80,6 +85,8 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
 
   link_ = std::make_unique<SystemLink>(nh_, link_params_);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("retrieval/markers", 1, true);
+  place_ = std::make_unique<PlaceServer>(nh_, robot_, *link_, perception_options_, arm_mutex_, place_time,
+                                         system_timeout_);
   server_ = std::make_unique<Server>(nh_, "retrieve_object", [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) { execute(goal); }, false);
   server_->registerPreemptCallback([this] { preempt(); });
   server_->start();
@@ -192,10 +199,18 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   ROS_INFO("retrieval_server: goal: target '%s', variant '%s', planner '%s', execute %s", goal->target.c_str(),
            goal->variant.c_str(), goal->planner.c_str(), goal->execute ? "true" : "false");
 
+  std::unique_lock<std::mutex> arm_lock(arm_mutex_, std::try_to_lock);
+  if (!arm_lock.owns_lock()) return finish(result, false, "system", "a /place_object goal is running: the arm is busy");
   PipelineOptions options;
   if (const std::string bad = checkGoal(*goal, &options); !bad.empty()) return finish(result, false, "invalid_goal", bad);
   std::string error;
   if (!link_->waitForSystem(system_timeout_, &error)) return finish(result, false, "system", error);
+  ros::Time scene;
+  if (!link_->waitForCurrentScene(system_timeout_, &error, &scene)) return finish(result, false, "system", error);
+  if (const auto held = place_->holding(scene); held && goal->execute)
+    return finish(result, false, "invalid_goal",
+                  "the gripper still holds '" + held->object.model.name + "' (label " + std::to_string(held->label) +
+                      ") from the last goal: send a /place_object goal first");
   if (const std::string bad = checkTarget(goal->target); !bad.empty()) return finish(result, false, "invalid_goal", bad);
 
   RosArm arm(*link_, &cancel_);
@@ -247,6 +262,8 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
     if (first_executed < arm.executed().size())
       result.executed_trajectories.assign(arm.executed().begin() + first_executed, arm.executed().end());
   }
+  if (s.success && s.executed)
+    if (const auto held = heldAfterRetrieval(robot_, s.pipeline)) place_->remember(*held, scene);
   finish(result, s.success, s.failure_reason, s.message);
 }
 

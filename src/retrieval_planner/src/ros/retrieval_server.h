@@ -1,5 +1,6 @@
-// The actionlib server /retrieve_object: per goal, one RetrievalSession (home, reset, target,
-// Algorithm 1, execution with the map updates) over the ROS bindings of the robot ports (RosArm,
+// The actionlib servers /retrieve_object and (PlaceServer) /place_object. /retrieve_object: per
+// goal, one RetrievalSession (home, reset, target, Algorithm 1, execution with the map updates),
+// once the scene loaded last has reached every node, over the ROS bindings of the robot ports (RosArm,
 // RosPerception); the goal checked against the driver's label table, feedback from the session's
 // progress, preemption through a CancelToken, markers of the run on /retrieval/markers. The action
 // callback blocks: run the node with an AsyncSpinner of at least two threads so that the
@@ -10,6 +11,7 @@
 #include <ros/ros.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "retrieval_core/ur5e_model.h"
@@ -18,6 +20,7 @@
 #include "retrieval_planner/grasp_generator.h"
 #include "retrieval_planner/pipeline.h"
 #include "retrieval_planner/retrieval_session.h"
+#include "place_server.h"
 #include "ros_perception.h"
 #include "system_link.h"
 #include "viewpoint_selection/viewpoint_selector.h"
@@ -58,6 +61,8 @@ class RetrievalServer {
   CancelToken cancel_;
   ros::Publisher marker_pub_;
   std::unique_ptr<Server> server_;
+  std::mutex arm_mutex_;  // one goal of /retrieve_object or /place_object moves the arm at a time
+  std::unique_ptr<PlaceServer> place_;  // /place_object: puts down what an executed goal left in the gripper
 };
 
 }  // namespace retrieval_planner

@@ -2,7 +2,9 @@
 """/retrieve_object on the running system (retrieve.launch): bad goals are aborted with a message
 naming what is wrong, a planning goal succeeds with its metrics and a plan whose trajectories chain,
 an executing goal leaves the target in the gripper out of the cabinet, and the server answers the
-next goal after each. Only this test calls the simulator's ~ground_truth (for evaluation)."""
+next goal after each; /place_object puts the retrieved target back so that the next executing goal
+runs; a goal sent the moment a scene load returns runs on the new scene. Only this test calls the
+simulator's ~ground_truth (for evaluation)."""
 import sys
 import unittest
 
@@ -11,8 +13,10 @@ import rospy
 import rostest
 import yaml
 from actionlib_msgs.msg import GoalStatus
-from retrieval_msgs.msg import LabelTable, RetrieveObjectAction, RetrieveObjectActionResult, RetrieveObjectGoal
-from retrieval_msgs.srv import Grasp, GroundTruth
+from geometry_msgs.msg import Pose2D
+from retrieval_msgs.msg import (LabelTable, PlaceObjectAction, PlaceObjectGoal, RetrieveObjectAction,
+                                RetrieveObjectActionResult, RetrieveObjectGoal)
+from retrieval_msgs.srv import GenerateScene, Grasp, GroundTruth
 from visualization_msgs.msg import MarkerArray
 
 def true_target():
@@ -158,6 +162,45 @@ class RetrievalServerTest(unittest.TestCase):
         self.assertIn(target[0]["name"], grasp.message)
         self.assertLess(target[0]["x"], 0.0, "the target stands out of the cabinet (cabinet frame x < 0)")
 
+    def place(self, timeout=300.0, **fields):
+        client = actionlib.SimpleActionClient("/place_object", PlaceObjectAction)
+        self.assertTrue(client.wait_for_server(rospy.Duration(30.0)), "no /place_object server")
+        client.send_goal(PlaceObjectGoal(**fields))
+        self.assertTrue(client.wait_for_result(rospy.Duration(timeout)), "no /place_object result")
+        return client.get_state(), client.get_result()
+
+    def test_5b_an_executing_goal_while_the_gripper_holds_is_refused(self):
+        state, res = self.send(target=self.target, reset_map=True, execute=True)
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertEqual(res.failure_reason, "invalid_goal")
+        self.assertIn("still holds", res.message)
+        self.assertIn("/place_object", res.message)
+
+    def test_5c_place_puts_the_target_back_and_the_next_goal_executes(self):
+        # A pose on the floor far outside the cabinet is refused and nothing moves.
+        state, res = self.place(at_pose=True, pose=Pose2D(x=-1.0, y=0.0, theta=0.0))
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("outside the cabinet floor", res.message)
+        target, _ = true_target()
+        self.assertLess(target[0]["x"], 0.0, "the refused place moved the target")
+        # The free spot nearest to where it came from.
+        state, res = self.place()
+        self.assertEqual(state, GoalStatus.SUCCEEDED, res.message)
+        target, scene = true_target()
+        self.assertGreater(target[0]["x"], 0.0, "the target stands in the cabinet again")
+        self.assertAlmostEqual(target[0]["x"], res.placed.x, places=3)
+        self.assertAlmostEqual(target[0]["y"], res.placed.y, places=3)
+        grasp = rospy.ServiceProxy("/sim/grasp", Grasp)(label=res.label)
+        self.assertNotIn("already holding", grasp.message)
+        state, again = self.place()
+        self.assertEqual(state, GoalStatus.ABORTED)
+        self.assertIn("holds nothing", again.message)
+        # The user's next goal, on the map as the place left it, now runs to the end.
+        state, res = self.send(target=self.target, call_budget=15.0, time_limit=240.0, seed=1, reset_map=False,
+                               execute=True, timeout=900.0)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
+        self.assertTrue(res.execution_success, res.execution_message)
+
     def test_6_a_cancelled_goal_is_preempted(self):
         # DIAS senses until 95 % coverage: long enough to be cancelled after its first capture.
         self.feedback = []
@@ -172,6 +215,21 @@ class RetrievalServerTest(unittest.TestCase):
         self.assertEqual(state, GoalStatus.PREEMPTED)
         self.assertEqual(res.failure_reason, "cancelled")
         self.assertFalse(res.success)
+
+    def test_8_a_goal_right_after_a_scene_load_runs_on_the_new_scene(self):
+        """Found when tried as a new user would: ~load_scene then at once a goal ran on the previous
+        scene's map (the new /cabinet had not reached fusion; a same-size cabinet did not even reset
+        the map). The same scene again (a same-size cabinet, objects back where they started), then a
+        scene of another size: each goal, sent the moment the load returns and without ~reset, plans."""
+        generate = rospy.ServiceProxy("/sim/generate_scene", GenerateScene)
+        for seed in (7, 9):
+            loaded = generate(seed=seed, size="small", save_path="")
+            self.assertTrue(loaded.success, loaded.message)
+            target, _ = true_target()
+            state, res = self.send(target=target[0]["name"], call_budget=15.0, time_limit=240.0, seed=1,
+                                   reset_map=False, execute=False)
+            self.assertEqual(state, GoalStatus.SUCCEEDED, "scene %d: %s: %s" % (seed, res.failure_reason, res.message))
+            self.check_plan(res)
 
     def test_7_server_still_answers(self):
         state, res = self.send(target="no_such_thing")
