@@ -98,6 +98,11 @@ RunRecord runOne(const std::string& scene_spec, const retrieval_core::Scene& sce
   retrieval_sim_adapters::SimRobotOptions sim_options;
   sim_options.perception.camera_threads = options.camera_threads;
   retrieval_sim_adapters::SimRobot sim(scene, robot(), sim_options);
+  if (options.noise.any()) {
+    ur5e_bullet_sim::CameraNoise noise = options.noise;
+    noise.seed = options.seed;
+    sim.sim().setCameraNoise(noise);
+  }
   viewpoint_selection::SelectorParams sp;
   sp.seed = options.seed;
   viewpoint_selection::ViewpointSelector selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), sp);

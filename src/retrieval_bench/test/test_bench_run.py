@@ -114,6 +114,9 @@ class BenchRun(unittest.TestCase):
         r = bench("--n", "1", "--methods", "mas/astar", "--out", str(pathlib.Path(self.tmp.name) / "bad2"))
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("astar", r.stderr)
+        r = bench("--n", "1", "--noise", "0.5,0,0", "--out", str(pathlib.Path(self.tmp.name) / "bad3"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("depth_sigma must be in [0, 0.1] m", r.stderr)
 
 
 if __name__ == "__main__":

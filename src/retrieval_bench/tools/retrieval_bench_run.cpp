@@ -10,6 +10,7 @@
 //   --budget B       s per planner call (default 30)
 //   --time-limit T   s per run (default 300, the action server's)
 //   --no-execute     plan only (executed success is then never claimed)
+//   --noise S,D,L    camera noise: depth sigma S (m), dropout D and label error L (fractions); default none
 //   --check          only check the scene and the method (exit 0, or 2 with the reason)
 #include <ompl/util/RandomNumbers.h>
 
@@ -27,7 +28,7 @@ int usage(const std::string& why) {
   std::fprintf(
       stderr,
       "retrieval_bench_run: %s\nusage: retrieval_bench_run --scene SPEC --method M [--seed S] [--budget SECONDS] "
-      "[--time-limit SECONDS] [--no-execute] [--check]\n",
+      "[--time-limit SECONDS] [--noise SIGMA,DROPOUT,LABEL_ERROR] [--no-execute] [--check]\n",
       why.c_str());
   return 2;
 }
@@ -36,6 +37,25 @@ bool positive(const std::string& v, double* out) {
   char* end = nullptr;
   *out = std::strtod(v.c_str(), &end);
   return !v.empty() && *end == '\0' && *out > 0.0;
+}
+
+// "S,D,L": depth sigma, dropout, label error; false when not three numbers or out of range.
+bool parseNoise(const std::string& v, ur5e_bullet_sim::CameraNoise* noise, std::string* error) {
+  double x[3];
+  const char* p = v.c_str();
+  for (int i = 0; i < 3; ++i) {
+    char* end = nullptr;
+    x[i] = std::strtod(p, &end);
+    if (end == p || *end != (i < 2 ? ',' : '\0')) {
+      *error = "--noise needs SIGMA,DROPOUT,LABEL_ERROR (three numbers), got '" + v + "'";
+      return false;
+    }
+    p = end + 1;
+  }
+  noise->depth_sigma = x[0], noise->dropout = x[1], noise->label_error = x[2];
+  *error = ur5e_bullet_sim::validate(*noise);
+  if (!error->empty()) *error = "--noise: " + *error;
+  return error->empty();
 }
 
 }  // namespace
@@ -73,6 +93,9 @@ int main(int argc, char** argv) {
       if (!positive(v, &options.budget)) return usage("--budget must be a positive number of seconds");
     } else if (a == "--time-limit") {
       if (!positive(v, &options.time_limit)) return usage("--time-limit must be a positive number of seconds");
+    } else if (a == "--noise") {
+      std::string why;
+      if (!parseNoise(v, &options.noise, &why)) return usage(why);
     } else {
       return usage("unknown option " + a);
     }

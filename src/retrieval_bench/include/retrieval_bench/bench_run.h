@@ -9,6 +9,7 @@
 
 #include "retrieval_core/scene.h"
 #include "retrieval_planner/pipeline.h"
+#include "ur5e_bullet_sim/camera_noise.h"
 
 namespace retrieval_bench {
 
@@ -28,6 +29,7 @@ struct RunOptions {
   uint64_t seed = 1;          // planner and viewpoint seed
   bool execute = true;        // run the plan in the simulator (executed success)
   int camera_threads = 1;     // ray-casting threads per capture (the bench runs jobs side by side)
+  ur5e_bullet_sim::CameraNoise noise;  // on every capture (default none); its seed is the run's seed
 };
 
 // One CSV row (tools/retrieval_bench_run prints it as one JSON object).

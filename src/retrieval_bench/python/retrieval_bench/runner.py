@@ -90,16 +90,18 @@ class Progress:
                   f"ETA {eta / 60:.1f} min", file=self.stream, flush=True)
 
 
-def check(binary, spec, method):
-    """None when retrieval_bench_run accepts the scene and the method, else its reason."""
-    proc = subprocess.run([binary, "--scene", spec, "--method", method, "--check"], capture_output=True, text=True)
+def check(binary, spec, method, noise=""):
+    """None when retrieval_bench_run accepts the scene, the method and the noise, else its reason."""
+    proc = subprocess.run([binary, "--scene", spec, "--method", method, "--check"] + (["--noise", noise] if noise else []),
+                          capture_output=True, text=True)
     return None if proc.returncode == 0 else (proc.stderr.strip().splitlines() or ["refused"])[0]
 
 
-def run_one(binary, spec, seed, method, budget, time_limit, execute):
-    """One run in a process of its own; a crash becomes a failed row that says so."""
+def run_one(binary, spec, seed, method, budget, time_limit, execute, noise=""):
+    """One run in a process of its own; a crash becomes a failed row that says so. `noise`:
+    retrieval_bench_run's --noise SIGMA,DROPOUT,LABEL_ERROR ("" = none)."""
     cmd = [binary, "--scene", spec, "--method", method, "--seed", str(seed), "--budget", str(budget),
-           "--time-limit", str(time_limit)] + ([] if execute else ["--no-execute"])
+           "--time-limit", str(time_limit)] + ([] if execute else ["--no-execute"]) + (["--noise", noise] if noise else [])
     # wait4 gives this child's own CPU time (the runs are side by side: no process-wide counter will do).
     proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     stdout = proc.stdout.read()  # one JSON line; stderr holds at most a usage line
