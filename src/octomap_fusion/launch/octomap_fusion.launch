@@ -6,8 +6,10 @@
   <arg name="start_manager" default="true"/>
   <arg name="config" default="$(find octomap_fusion)/config/octomap_fusion.yaml"/>
   <arg name="target" default=""/>
+  <arg name="respawn" default="false"/>  <!-- restart the node (or the nodelet's loader) when it dies -->
 
-  <node unless="$(arg nodelet)" pkg="octomap_fusion" type="octomap_fusion_node" name="octomap_fusion" output="screen">
+  <node unless="$(arg nodelet)" pkg="octomap_fusion" type="octomap_fusion_node" name="octomap_fusion" output="screen"
+        respawn="$(arg respawn)">
     <rosparam command="load" file="$(arg config)"/>
     <param name="objects/target" value="$(arg target)"/>
   </node>
@@ -15,7 +17,7 @@
   <group if="$(arg nodelet)">
     <node if="$(arg start_manager)" pkg="nodelet" type="nodelet" name="$(arg manager)" args="manager" output="screen"/>
     <node pkg="nodelet" type="nodelet" name="octomap_fusion" args="load octomap_fusion/OctomapFusionNodelet $(arg manager)"
-          output="screen">
+          output="screen" respawn="$(arg respawn)">
       <rosparam command="load" file="$(arg config)"/>
       <param name="objects/target" value="$(arg target)"/>
     </node>

@@ -12,6 +12,7 @@
   <arg name="target" default=""/>
   <arg name="planner" default="true"/>
   <arg name="scene_roots" default=""/>  <!-- folders ~load_scene may read (YAML list); default: see ur5e_bullet_sim -->
+  <arg name="respawn" default="false"/>  <!-- restart the driver, fusion and viewpoint nodes when they die -->
 
   <include file="$(dirname)/sim.launch">
     <arg name="scene_file" value="$(arg scene_file)"/>
@@ -20,11 +21,15 @@
     <arg name="time_scale" value="$(arg time_scale)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scene_roots" value="$(arg scene_roots)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
   <include file="$(find octomap_fusion)/launch/octomap_fusion.launch">
     <arg name="target" value="$(arg target)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
-  <include file="$(find viewpoint_selection)/launch/viewpoint_selection.launch"/>
+  <include file="$(find viewpoint_selection)/launch/viewpoint_selection.launch">
+    <arg name="respawn" value="$(arg respawn)"/>
+  </include>
   <node if="$(arg planner)" pkg="retrieval_planner" type="retrieval_server" name="retrieval_server" output="screen">
     <rosparam command="load" file="$(find retrieval_planner)/config/retrieval_server.yaml"/>
     <rosparam command="load" ns="viewpoints" file="$(find viewpoint_selection)/config/viewpoint_selection.yaml"/>

@@ -7,6 +7,7 @@
   <arg name="time_scale" default="1.0"/>
   <arg name="rviz" default="false"/>
   <arg name="scene_roots" default=""/>  <!-- folders ~load_scene may read (YAML list; see ur5e_bullet_sim) -->
+  <arg name="respawn" default="false"/>  <!-- restart the driver when it dies (fault tests) -->
 
   <include file="$(find ur5e_bullet_sim)/launch/sim.launch">
     <arg name="config" value="$(dirname)/../config/sim.yaml"/>
@@ -15,6 +16,7 @@
     <arg name="seed" value="$(arg seed)"/>
     <arg name="time_scale" value="$(arg time_scale)"/>
     <arg name="scene_roots" value="$(arg scene_roots)"/>
+    <arg name="respawn" value="$(arg respawn)"/>
   </include>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(dirname)/../../../rviz/retrieval.rviz"/>
 </launch>

@@ -12,6 +12,8 @@
   <arg name="time_scale" default="1.0"/>
   <!-- folders ~load_scene may read (a YAML list); default: scenes/ and the folder of scene_file -->
   <arg name="scene_roots" default=""/>
+  <!-- respawn:=true restarts the driver when it dies (fault tests) instead of ending the launch -->
+  <arg name="respawn" default="false"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <!-- Every joint state becomes tf (publish_frequency is a cap: at 50 Hz it dropped every other
@@ -20,7 +22,8 @@
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
     <param name="publish_frequency" value="1000"/>
   </node>
-  <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen" required="true">
+  <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen"
+        required="$(eval str(respawn).lower() != 'true')" respawn="$(arg respawn)">
     <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
     <param name="scene_file" value="$(arg scene_file)"/>
     <param name="size" value="$(arg size)"/>
