@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "retrieval_core/camera_model.h"
+#include "node_watch.h"
 #include "retrieval_markers.h"
 #include "ros_arm.h"
 
@@ -243,6 +244,14 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   request.reset_map = goal->reset_map;
   request.execute = goal->execute;
   request.start_from_home = start_from_home_;
+  // A node the goal depends on that vanishes or restarts mid-goal stops it (ABORTED, the node named)
+  // rather than leaving it to time-outs or to a respawned driver's other scene.
+  const NodeWatch watch({{"the driver " + link_params_.sim_ns, link_params_.sim_ns + "/cabinet"},
+                         {"octomap_fusion " + link_params_.fusion_ns, link_params_.fusion_ns + "/reset"}},
+                        0.25, [this](const std::string& why) {
+                          ROS_ERROR("retrieval_server: %s: stopping the goal", why.c_str());
+                          cancel_.cancel();
+                        });
   const SessionResult s =
       RetrievalSession(robot_, grasps_, arm, perception, session_options_).run(request, selector, &cancel_, callbacks);
   if (s.pipeline_ran) {
@@ -262,6 +271,8 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
     if (first_executed < arm.executed().size())
       result.executed_trajectories.assign(arm.executed().begin() + first_executed, arm.executed().end());
   }
+  if (const std::string fault = watch.fault(); !fault.empty())
+    return finish(result, false, "system", fault + "; the goal stopped: " + s.message);
   if (s.success && s.executed)
     if (const auto held = heldAfterRetrieval(robot_, s.pipeline)) place_->remember(*held, scene);
   finish(result, s.success, s.failure_reason, s.message);

@@ -20,6 +20,8 @@ namespace retrieval_planner {
 
 namespace {
 
+constexpr double kCancelConfirmTime = 5.0;  // s a cancelled trajectory waits for the driver to confirm
+
 const char* kRefusals[] = {"refused_no_cabinet",     "refused_empty", "refused_size_mismatch",
                            "refused_missing_fields", "refused_label_type", "refused_unknown_frame",
                            "refused_stale",          "refused_no_valid_points"};
@@ -347,6 +349,7 @@ bool SystemLink::runPath(const JointPath& path, const CancelToken* cancel, traje
   arm_->sendGoal(goal);
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(duration + params_.trajectory_margin);
   bool cancelled = false;
+  ros::WallTime cancelled_at;
   while (!arm_->getState().isDone()) {
     if (!ros::ok()) {
       *error = "shutting down";
@@ -355,6 +358,12 @@ bool SystemLink::runPath(const JointPath& path, const CancelToken* cancel, traje
     if (!cancelled && cancel != nullptr && cancel->cancelled()) {
       arm_->cancelGoal();
       cancelled = true;
+      cancelled_at = ros::WallTime::now();
+    }
+    // A driver that vanished never confirms the stop: a cancel is not held up by it.
+    if (cancelled && ros::WallTime::now() - cancelled_at > ros::WallDuration(kCancelConfirmTime)) {
+      *error = "cancelled (the driver did not confirm the stop within " + std::to_string(kCancelConfirmTime) + " s)";
+      return false;
     }
     if (ros::WallTime::now() > end) {
       arm_->cancelGoal();
