@@ -28,7 +28,10 @@ function(retrieval_ros_free target)
     endforeach()
   endif()
   get_target_property(type ${target} TYPE)
-  if(type STREQUAL "SHARED_LIBRARY")
+  # Sanitized shared libraries (fuzz.sh, sanitize.sh) leave the sanitizer runtime's symbols to the
+  # executable that links them: there the check cannot hold.
+  string(TOUPPER "${CMAKE_BUILD_TYPE}" build_type)
+  if(type STREQUAL "SHARED_LIBRARY" AND NOT "${CMAKE_CXX_FLAGS} ${CMAKE_CXX_FLAGS_${build_type}}" MATCHES "-fsanitize")
     target_link_options(${target} PRIVATE "LINKER:--no-undefined")
   endif()
 endfunction()
