@@ -39,6 +39,7 @@ target_link_libraries(retrieval_planner_bench retrieval_planner_core)
 find_package(retrieval_sim_adapters REQUIRED)
 target_include_directories(retrieval_planner_bench PRIVATE ${retrieval_sim_adapters_INCLUDE_DIRS})
 target_link_libraries(retrieval_planner_bench ${retrieval_sim_adapters_LIBRARIES})
+# Where an object alone is retrievable (f_orp + the simulator's replay), per cabinet mount.
 
 # The ROS shell (src/ros/, not globbed into the core): the /retrieve_object action server. Only
 # this target links ROS.
@@ -56,7 +57,8 @@ add_dependencies(retrieval_server ${retrieval_msgs_EXPORTED_TARGETS})
 install(TARGETS retrieval_server RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
-install(TARGETS retrieval_planner_core retrieval_planner_bench RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+install(TARGETS retrieval_planner_core retrieval_planner_bench
+        RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION} ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
         LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
 
@@ -69,6 +71,7 @@ if(CATKIN_ENABLE_TESTING)
     get_filename_component(test_name ${test_source} NAME_WE)
     catkin_add_gtest(${test_name} ${test_source} test/hand_scenes.cpp)
     target_include_directories(${test_name} PRIVATE ${retrieval_sim_adapters_INCLUDE_DIRS})
+    target_compile_definitions(${test_name} PRIVATE RETRIEVAL_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/test/data")
     target_link_libraries(${test_name} gtest_main retrieval_planner_core ${retrieval_sim_adapters_LIBRARIES})
   endforeach()
   # The action server on the running system (retrieve.launch): goals, bad goals, execution.

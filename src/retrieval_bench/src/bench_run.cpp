@@ -23,7 +23,7 @@ const retrieval_core::UR5eModel& robot() {
 }
 
 const GraspGenerator& grasps() {
-  static const SideGraspGenerator generator;
+  static const PrimitiveGraspGenerator generator;
   return generator;
 }
 

@@ -10,7 +10,7 @@
 namespace retrieval_bench {
 
 const std::vector<std::string>& generatorStyles() {
-  static const std::vector<std::string> styles{"benchmark"};
+  static const std::vector<std::string> styles{"paper", "easy"};
   return styles;
 }
 
@@ -34,8 +34,10 @@ retrieval_core::Scene loadScene(const std::string& spec) {
   char* end = nullptr;
   const unsigned long long seed = std::strtoull(parts[2].c_str(), &end, 10);
   if (parts[2].empty() || *end != '\0') throw std::invalid_argument("scene '" + spec + "': seed must be an integer");
+  retrieval_core::SceneStyle style;
+  retrieval_core::parseSceneStyle(parts[0], &style);
   return retrieval_core::generateScene(
-      seed, parts[1] == "large" ? retrieval_core::SceneSize::kLarge : retrieval_core::SceneSize::kSmall);
+      seed, parts[1] == "large" ? retrieval_core::SceneSize::kLarge : retrieval_core::SceneSize::kSmall, style);
 }
 
 }  // namespace retrieval_bench

@@ -18,7 +18,7 @@ using retrieval_core::Scene;
 using retrieval_planner_test::robot;
 
 const GraspGenerator& grasps() {
-  static const SideGraspGenerator generator;
+  static const PrimitiveGraspGenerator generator;
   return generator;
 }
 
@@ -27,7 +27,7 @@ constexpr uint64_t kSeed = 1;
 
 struct SimSession {
   explicit SimSession(uint64_t seed)
-      : scene(retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall)),
+      : scene(retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy)),
         sim(scene, robot()),
         selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {}
   static viewpoint_selection::SelectorParams params(uint64_t seed) {
