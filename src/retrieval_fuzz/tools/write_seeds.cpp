@@ -80,10 +80,12 @@ int main(int argc, char** argv) {
 
   const retrieval_core::Scene& scene = retrieval_fuzz::fuzzScene();
   write(root / "scene_file" / "fuzz_world.yaml", retrieval_core::sceneToYaml(scene));
-  write(root / "scene_file" / "generated_small_3.yaml",
-        retrieval_core::sceneToYaml(retrieval_core::generateScene(3, retrieval_core::SceneSize::kSmall)));
-  write(root / "scene_file" / "generated_large_4.yaml",
-        retrieval_core::sceneToYaml(retrieval_core::generateScene(4, retrieval_core::SceneSize::kLarge)));
+  using retrieval_core::SceneSize;
+  const auto generated = [](uint64_t seed, SceneSize size) {
+    return retrieval_core::sceneToYaml(retrieval_core::generateScene(seed, size, retrieval_core::SceneStyle::kPaper));
+  };
+  write(root / "scene_file" / "generated_small_3.yaml", generated(3, SceneSize::kSmall));
+  write(root / "scene_file" / "generated_large_4.yaml", generated(4, SceneSize::kLarge));
 
   // A 24 x 14 capture: small seeds keep the fuzzer fast, and every object is in view.
   const ur5e_bullet_sim::SimWorld world(scene, std::make_shared<ur5e_bullet_sim::UR5eArm>());

@@ -119,7 +119,7 @@ PlaceResult placeHeldObject(const retrieval_core::UR5eModel& robot, const HeldIt
     const Eigen::Isometry3d grasp = at.poseInCabinet() * held.object.object_in_grasp.inverse();
     // The IK branch seeded from home, as the retrieval's own reach (planGraspMotion) was: the arm's
     // pose now (out of the cabinet, wherever the extraction ended) may favour a branch that cannot enter.
-    const auto insertion = planner.straightInsertion(grasp, &held.object, robot.homeConfiguration(), &budget, &at);
+    const auto insertion = planner.reach(grasp, at, &held.object, robot.homeConfiguration(), &budget, true);
     const JointVector start = arm.joints();
     if (!insertion) continue;
     const auto transit = planner.connect(start, insertion->front(), &held.object, budget);

@@ -21,14 +21,14 @@ using retrieval_core::Scene;
 using retrieval_planner_test::robot;
 
 const GraspGenerator& grasps() {
-  static const SideGraspGenerator generator;
+  static const PrimitiveGraspGenerator generator;
   return generator;
 }
 
-// Generated small scene 1, whose target MAS + OR-MCTS retrieves at the first attempt (test_session).
+// Generated small scene 1 (easy style), whose target MAS + OR-MCTS retrieves at the first attempt (test_session).
 struct Retrieved {
   Retrieved()
-      : scene(retrieval_core::generateScene(1, retrieval_core::SceneSize::kSmall)),
+      : scene(retrieval_core::generateScene(1, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy)),
         sim(scene, robot()),
         selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params()) {}
   static viewpoint_selection::SelectorParams params() {

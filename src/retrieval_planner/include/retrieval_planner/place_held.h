@@ -1,9 +1,9 @@
 // Putting down the object the gripper holds after an executed retrieval, ROS-free, over the robot
 // ports: at a floor pose the caller gives, or at the free spot nearest to where it was taken from
 // (that spot first: the object just left it, so its cells are known free). A place is a transit
-// carrying the object to the pre-place pose outside the opening, the straight insertion to the
+// carrying the object to the first waypoint outside the opening, the reach (MotionPlanner::reach) to the
 // floor pose, the release (the map follows: objectPlaced at the pose the arm reports) and the
-// straight retreat back out. Nothing moves before the whole motion is planned; a refused pose says why.
+// reach reversed back out. Nothing moves before the whole motion is planned; a refused pose says why.
 #pragma once
 
 #include <optional>
