@@ -59,6 +59,15 @@ std::vector<Pose2D> candidates(const WorldModel& map, const SceneObject& model, 
   return out;
 }
 
+// Consecutive equal waypoints (a transit that starts where the arm stands) would reach the driver
+// as points with equal times, which it rejects.
+JointPath withoutRepeats(const JointPath& path) {
+  JointPath out;
+  for (const JointVector& q : path)
+    if (out.empty() || (q - out.back()).cwiseAbs().maxCoeff() > 1e-9) out.push_back(q);
+  return out;
+}
+
 }  // namespace
 
 std::optional<HeldItem> heldAfterRetrieval(const retrieval_core::UR5eModel& robot, const PipelineResult& result) {
@@ -126,12 +135,12 @@ PlaceResult placeHeldObject(const retrieval_core::UR5eModel& robot, const HeldIt
     if (!transit) continue;
 
     // Planned: carry it over, put it down, let go, back out.
-    if (!arm.executePath(*transit, &error)) return fail("the transit to " + where(pose) + " was refused: " + error);
-    if (!arm.executePath(*insertion, &error)) return fail("the insertion to " + where(pose) + " was refused: " + error);
+    if (!arm.executePath(withoutRepeats(*transit), &error)) return fail("the transit to " + where(pose) + " was refused: " + error);
+    if (!arm.executePath(withoutRepeats(*insertion), &error)) return fail("the insertion to " + where(pose) + " was refused: " + error);
     if (!arm.release(&res.placed, &error)) return fail("the release at " + where(pose) + " failed: " + error);
     if (!perception.objectPlaced(held.label, res.placed, &error))
       return fail("released at " + where(res.placed) + ", but the map update failed: " + error);
-    JointPath retreat(insertion->rbegin(), insertion->rend());
+    const JointPath retreat = withoutRepeats(JointPath(insertion->rbegin(), insertion->rend()));
     if (!arm.executePath(retreat, &error))
       return fail("released at " + where(res.placed) + ", but the retreat was refused: " + error);
     res.success = true;
