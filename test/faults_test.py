@@ -22,7 +22,7 @@ from actionlib_msgs.msg import GoalStatus
 from retrieval_msgs.msg import RetrieveObjectAction, RetrieveObjectGoal
 from retrieval_msgs.srv import GenerateScene, GroundTruth, SelectViewpoint
 
-SCENE = dict(seed=7, size="small")  # the scene faults.test starts with (a restarted driver loads it again)
+SCENE = dict(seed=7, size="small", style="easy")  # the scene faults.test starts with (a restarted driver loads it again)
 ABORT_BOUND = 30.0  # s from the kill to the goal's end
 
 

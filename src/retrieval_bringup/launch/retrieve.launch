@@ -7,6 +7,7 @@
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>
   <arg name="seed" default="0"/>
+  <arg name="style" default="paper"/>
   <arg name="time_scale" default="1.0"/>
   <arg name="rviz" default="false"/>
   <arg name="target" default=""/>
@@ -18,6 +19,7 @@
     <arg name="scene_file" value="$(arg scene_file)"/>
     <arg name="size" value="$(arg size)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="style" value="$(arg style)"/>
     <arg name="time_scale" value="$(arg time_scale)"/>
     <arg name="rviz" value="$(arg rviz)"/>
     <arg name="scene_roots" value="$(arg scene_roots)"/>

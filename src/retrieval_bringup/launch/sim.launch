@@ -4,6 +4,7 @@
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>
   <arg name="seed" default="0"/>
+  <arg name="style" default="paper"/>
   <arg name="time_scale" default="1.0"/>
   <arg name="rviz" default="false"/>
   <arg name="scene_roots" default=""/>  <!-- folders ~load_scene may read (YAML list; see ur5e_bullet_sim) -->
@@ -14,6 +15,7 @@
     <arg name="scene_file" value="$(arg scene_file)"/>
     <arg name="size" value="$(arg size)"/>
     <arg name="seed" value="$(arg seed)"/>
+    <arg name="style" value="$(arg style)"/>
     <arg name="time_scale" value="$(arg time_scale)"/>
     <arg name="scene_roots" value="$(arg scene_roots)"/>
     <arg name="respawn" value="$(arg respawn)"/>

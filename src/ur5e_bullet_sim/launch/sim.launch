@@ -9,6 +9,7 @@
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>            <!-- "small" / "large": generate a scene from `seed` instead -->
   <arg name="seed" default="0"/>
+  <arg name="style" default="paper"/>     <!-- generator style with size: "paper" or "easy" -->
   <arg name="time_scale" default="1.0"/>
   <!-- folders ~load_scene may read (a YAML list); default: scenes/ and the folder of scene_file -->
   <arg name="scene_roots" default=""/>
@@ -28,6 +29,7 @@
     <param name="scene_file" value="$(arg scene_file)"/>
     <param name="size" value="$(arg size)"/>
     <param name="seed" value="$(arg seed)"/>
+    <param name="style" value="$(arg style)"/>
     <param name="time_scale" value="$(arg time_scale)"/>
     <rosparam if="$(eval scene_roots != '')" param="scene_roots" subst_value="true">$(arg scene_roots)</rosparam>
   </node>

@@ -223,7 +223,7 @@ class RetrievalServerTest(unittest.TestCase):
         scene of another size: each goal, sent the moment the load returns and without ~reset, plans."""
         generate = rospy.ServiceProxy("/sim/generate_scene", GenerateScene)
         for seed in (7, 9):
-            loaded = generate(seed=seed, size="small", save_path="")
+            loaded = generate(seed=seed, size="small", style="easy", save_path="")
             self.assertTrue(loaded.success, loaded.message)
             target, _ = true_target()
             state, res = self.send(target=target[0]["name"], call_budget=15.0, time_limit=240.0, seed=1,
