@@ -75,6 +75,8 @@ void OctomapFusionServer::readParameters() {
   pnh_.param("objects/target", target_, std::string());
   pnh_.param("cabinet_frame", cabinet_frame_, std::string("cabinet"));
   pnh_.param("max_cloud_age", max_cloud_age_, 10.0);
+  pnh_.param("max_cloud_points", max_cloud_points_, 2000000);
+  pnh_.param("objects/max_tracks", p.tracker.max_tracks, 256);
   pnh_.param("tf_queue_size", tf_queue_size_, 5);
   pnh_.param("marker_rate", marker_rate_, 1.0);
   pnh_.param("markers/unobserved_stride", unobserved_stride_, 4);
@@ -91,6 +93,7 @@ void OctomapFusionServer::readParameters() {
   }
   if (!(max_cloud_age_ >= 0.0)) err += "max_cloud_age must be >= 0 (0 = no limit); ";
   if (tf_queue_size_ < 1) err += "tf_queue_size must be >= 1; ";
+  if (max_cloud_points_ < 1) err += "max_cloud_points must be >= 1; ";
   if (!(marker_rate_ >= 0.0 && marker_rate_ <= 100.0)) err += "marker_rate must lie in [0, 100] Hz (0 = off); ";
   if (unobserved_stride_ < 1) err += "markers/unobserved_stride must be >= 1; ";
   if (!(warn_period_ >= 0.0)) err += "warn_period must be >= 0; ";
@@ -130,6 +133,10 @@ void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr
   if (max_cloud_age_ > 0.0 && (ros::Time::now() - msg->header.stamp).toSec() > max_cloud_age_)
     return refuse(stats_.refused_stale, "stamp " + std::to_string((ros::Time::now() - msg->header.stamp).toSec()) +
                                             " s old (max_cloud_age " + std::to_string(max_cloud_age_) + ")");
+  const uint64_t points = static_cast<uint64_t>(msg->width) * msg->height;
+  if (points > static_cast<uint64_t>(max_cloud_points_))
+    return refuse(stats_.refused_too_large, std::to_string(points) + " points (max_cloud_points " +
+                                                std::to_string(max_cloud_points_) + ")");
   retrieval_core::LabelledCloud cloud;
   std::string why;
   switch (toLabelledCloud(*msg, &cloud, &why)) {
@@ -163,8 +170,10 @@ void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr
 
 void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // The driver stamps /cabinet at each scene load: only the same message again (a latched repeat on
+  // reconnection) keeps the map; a new scene in a cabinet of the same size resets it too.
   const auto same = [](const retrieval_msgs::Cabinet& a, const retrieval_msgs::Cabinet& b) {
-    return a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
+    return a.header.stamp == b.header.stamp && a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
            a.pose.position.x == b.pose.position.x && a.pose.position.y == b.pose.position.y &&
            a.pose.position.z == b.pose.position.z && a.pose.orientation.z == b.pose.orientation.z &&
            a.pose.orientation.w == b.pose.orientation.w;
@@ -191,6 +200,7 @@ void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPt
   fusion_->setTarget(target_);
   fusion_->setLabelTable(label_table_);
   stats_.coverage = 0.0;
+  stats_.cabinet_stamp = msg->header.stamp;
   ROS_INFO("octomap_fusion: cabinet %.2f x %.2f x %.2f m in frame '%s': %d x %d x %d cells", c.depth, c.width, c.height,
            cabinet_frame_.c_str(), fusion_->map().grid().nx, fusion_->map().grid().ny, fusion_->map().grid().nz);
   publishAll(ros::Time::now());
@@ -208,7 +218,9 @@ void OctomapFusionServer::labelTableCallback(const retrieval_msgs::LabelTable::C
 
 bool OctomapFusionServer::resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time cabinet_stamp = stats_.cabinet_stamp;
   stats_ = retrieval_msgs::FusionStats();
+  stats_.cabinet_stamp = cabinet_stamp;  // still the map of that cabinet
   if (!fusion_) {
     res.success = true;
     res.message = "no map yet (waiting for /cabinet); counters reset";

@@ -11,6 +11,10 @@
   <arg name="seed" default="0"/>
   <arg name="style" default="paper"/>      <!-- generator style: paper / easy -->
   <arg name="time_scale" default="1.0"/>
+  <!-- folders ~load_scene may read (a YAML list); default: scenes/ and the folder of scene_file -->
+  <arg name="scene_roots" default=""/>
+  <!-- respawn:=true restarts the driver when it dies (fault tests) instead of ending the launch -->
+  <arg name="respawn" default="false"/>
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <!-- Every joint state becomes tf (publish_frequency is a cap: at 50 Hz it dropped every other
@@ -19,12 +23,14 @@
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
     <param name="publish_frequency" value="1000"/>
   </node>
-  <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen" required="true">
+  <node pkg="ur5e_bullet_sim" type="ur5e_bullet_sim_node" name="sim" output="screen"
+        required="$(eval str(respawn).lower() != 'true')" respawn="$(arg respawn)">
     <rosparam if="$(eval config != '')" command="load" file="$(arg config)"/>
     <param name="scene_file" value="$(arg scene_file)"/>
     <param name="size" value="$(arg size)"/>
     <param name="seed" value="$(arg seed)"/>
     <param name="style" value="$(arg style)"/>
     <param name="time_scale" value="$(arg time_scale)"/>
+    <rosparam if="$(eval scene_roots != '')" param="scene_roots" subst_value="true">$(arg scene_roots)</rosparam>
   </node>
 </launch>

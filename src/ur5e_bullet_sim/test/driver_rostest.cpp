@@ -5,6 +5,8 @@
 #include <retrieval_msgs/Cabinet.h>
 #include <retrieval_msgs/Capture.h>
 #include <retrieval_msgs/FollowJointTrajectoryAction.h>
+#include <retrieval_msgs/GenerateScene.h>
+#include <retrieval_msgs/GetCabinet.h>
 #include <retrieval_msgs/Grasp.h>
 #include <retrieval_msgs/GroundTruth.h>
 #include <retrieval_msgs/LabelTable.h>
@@ -16,6 +18,7 @@
 #include <tf2_ros/transform_listener.h>
 #include <tf2_sensor_msgs/tf2_sensor_msgs.h>
 
+#include <fstream>
 #include <functional>
 #include <mutex>
 #include <set>
@@ -308,6 +311,40 @@ TEST_F(SimDriverTest, ABrokenSceneIsRefusedAndTheOldOneKept) {
   EXPECT_EQ(before.response.scene_yaml, after.response.scene_yaml);
 }
 
+// ~load_scene reads, and ~generate_scene writes, only inside ~scene_roots (here test/data).
+TEST_F(SimDriverTest, ScenePathsOutsideTheSceneFoldersAreRefused) {
+  std::string outside;
+  ASSERT_TRUE(ros::param::get("~outside_yaml", outside));
+  ros::ServiceClient load = nh_.serviceClient<retrieval_msgs::LoadScene>("sim/load_scene");
+  ros::ServiceClient generate = nh_.serviceClient<retrieval_msgs::GenerateScene>("sim/generate_scene");
+  ros::ServiceClient truth = nh_.serviceClient<retrieval_msgs::GroundTruth>("sim/ground_truth");
+  retrieval_msgs::GroundTruth before, after;
+  ASSERT_TRUE(truth.call(before));
+  for (const std::string& path : {outside, std::string("../../../../../../../etc/hostname.yaml"),
+                                  std::string("/etc/passwd"), std::string("")}) {
+    retrieval_msgs::LoadScene srv;
+    srv.request.path = path;
+    ASSERT_TRUE(load.call(srv));
+    EXPECT_FALSE(srv.response.success) << path;
+    EXPECT_NE(srv.response.message.find("previous scene kept"), std::string::npos) << srv.response.message;
+  }
+  retrieval_msgs::LoadScene real_file;  // a YAML file that exists, outside the roots
+  real_file.request.path = outside;
+  ASSERT_TRUE(load.call(real_file));
+  EXPECT_NE(real_file.response.message.find("outside the scene folders"), std::string::npos)
+      << real_file.response.message;
+  retrieval_msgs::GenerateScene gen;
+  gen.request.seed = 3;
+  gen.request.size = "small";
+  gen.request.save_path = "/tmp/sim_driver_rostest_escape.yaml";
+  ASSERT_TRUE(generate.call(gen));
+  EXPECT_FALSE(gen.response.success);
+  EXPECT_NE(gen.response.message.find("outside the scene folders"), std::string::npos) << gen.response.message;
+  EXPECT_FALSE(std::ifstream(gen.request.save_path).good()) << "the driver wrote outside its scene folders";
+  ASSERT_TRUE(truth.call(after));
+  EXPECT_EQ(before.response.scene_yaml, after.response.scene_yaml);
+}
+
 TEST_F(SimDriverTest, GraspFarFromAnyObjectFailsWithAReason) {
   ros::ServiceClient grasp = nh_.serviceClient<retrieval_msgs::Grasp>("sim/grasp");
   retrieval_msgs::Grasp srv;
@@ -315,6 +352,33 @@ TEST_F(SimDriverTest, GraspFarFromAnyObjectFailsWithAReason) {
   ASSERT_TRUE(grasp.call(srv));
   EXPECT_FALSE(srv.response.success);
   EXPECT_NE(srv.response.message.find("too far"), std::string::npos) << srv.response.message;
+}
+
+// ~cabinet answers with the cabinet of the scene loaded now, stamped with that load, as /cabinet
+// (latched) carries it: a node can ask which scene is current. Last: it loads another scene.
+TEST_F(SimDriverTest, TheCabinetServiceNamesTheSceneLoadedNow) {
+  ros::ServiceClient cabinet = nh_.serviceClient<retrieval_msgs::GetCabinet>("sim/cabinet");
+  ros::ServiceClient generate = nh_.serviceClient<retrieval_msgs::GenerateScene>("sim/generate_scene");
+  ASSERT_TRUE(waitFor([this] { std::lock_guard<std::mutex> lock(mutex_); return have_cabinet_; }, 10.0));
+  retrieval_msgs::GetCabinet before;
+  ASSERT_TRUE(cabinet.call(before));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    EXPECT_EQ(before.response.cabinet.header.stamp, cabinet_.header.stamp);
+    EXPECT_DOUBLE_EQ(before.response.cabinet.depth, cabinet_.depth);
+  }
+  retrieval_msgs::GenerateScene gen;
+  gen.request.seed = 4;
+  gen.request.size = "small";
+  ASSERT_TRUE(generate.call(gen));
+  ASSERT_TRUE(gen.response.success) << gen.response.message;
+  retrieval_msgs::GetCabinet after;
+  ASSERT_TRUE(cabinet.call(after));
+  EXPECT_GT(after.response.cabinet.header.stamp, before.response.cabinet.header.stamp);
+  EXPECT_TRUE(waitFor([&] {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return cabinet_.header.stamp == after.response.cabinet.header.stamp;
+  }, 5.0)) << "/cabinet does not carry the stamp ~cabinet reports";
 }
 
 }  // namespace

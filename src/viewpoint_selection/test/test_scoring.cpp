@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
+#include <sstream>
 
 #include "retrieval_core/random.h"
 #include "viewpoint_selection/candidate_sampler.h"

@@ -54,6 +54,7 @@ struct PipelineOptions {
   // called too wide.
   int max_confirm_rounds = 2;
   uint64_t seed = 1;            // planner seeds: seed, seed + 1, ... per attempt
+  size_t max_tree_nodes = 100000;  // nodes of an MCTS planner's tree, per call (memory bound)
   viewpoint_selection::SensingParams sensing;  // IAS / DIAS / pi_rs
   ReachabilityOptions reachability;
   SearchOptions search;

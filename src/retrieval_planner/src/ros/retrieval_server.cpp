@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "retrieval_core/camera_model.h"
+#include "node_watch.h"
 #include "retrieval_markers.h"
 #include "retrieval_ros/params.h"
 #include "ros_arm.h"
@@ -47,6 +48,9 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   session_options_.speed_scale = link_params_.speed_scale;
   perception_options_.settle_time = paramInRange(pnh_, "settle_time", perception_options_.settle_time, 0.0, 10.0);
   system_timeout_ = positiveParam(pnh_, "system_timeout", system_timeout_);
+  const double place_time = positiveParam(pnh_, "place_time", 30.0);
+  defaults_.max_tree_nodes = static_cast<size_t>(
+      paramAtLeast(pnh_, "max_tree_nodes", static_cast<int>(defaults_.max_tree_nodes), 100));
   pnh_.param("start_from_home", start_from_home_, start_from_home_);
 
   // The viewpoint selector with the viewpoint_selection nodelet's parameters (its config file is
@@ -66,6 +70,8 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
 
   link_ = std::make_unique<SystemLink>(nh_, link_params_);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("retrieval/markers", 1, true);
+  place_ = std::make_unique<PlaceServer>(nh_, robot_, *link_, perception_options_, arm_mutex_, place_time,
+                                         system_timeout_);
   server_ = std::make_unique<Server>(nh_, "retrieve_object", [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) { execute(goal); }, false);
   server_->registerPreemptCallback([this] { preempt(); });
   server_->start();
@@ -178,10 +184,18 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   ROS_INFO("retrieval_server: goal: target '%s', variant '%s', planner '%s', execute %s", goal->target.c_str(),
            goal->variant.c_str(), goal->planner.c_str(), goal->execute ? "true" : "false");
 
+  std::unique_lock<std::mutex> arm_lock(arm_mutex_, std::try_to_lock);
+  if (!arm_lock.owns_lock()) return finish(result, false, "system", "a /place_object goal is running: the arm is busy");
   PipelineOptions options;
   if (const std::string bad = checkGoal(*goal, &options); !bad.empty()) return finish(result, false, "invalid_goal", bad);
   std::string error;
   if (!link_->waitForSystem(system_timeout_, &error)) return finish(result, false, "system", error);
+  ros::Time scene;
+  if (!link_->waitForCurrentScene(system_timeout_, &error, &scene)) return finish(result, false, "system", error);
+  if (const auto held = place_->holding(scene); held && goal->execute)
+    return finish(result, false, "invalid_goal",
+                  "the gripper still holds '" + held->object.model.name + "' (label " + std::to_string(held->label) +
+                      ") from the last goal: send a /place_object goal first");
   if (const std::string bad = checkTarget(goal->target); !bad.empty()) return finish(result, false, "invalid_goal", bad);
 
   RosArm arm(*link_, &cancel_);
@@ -222,6 +236,14 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   request.reset_map = goal->reset_map;
   request.execute = goal->execute;
   request.start_from_home = start_from_home_;
+  // A node the goal depends on that vanishes or restarts mid-goal stops it (ABORTED, the node named)
+  // rather than leaving it to time-outs or to a respawned driver's other scene.
+  const NodeWatch watch({{"the driver " + link_params_.sim_ns, link_params_.sim_ns + "/cabinet"},
+                         {"octomap_fusion " + link_params_.fusion_ns, link_params_.fusion_ns + "/reset"}},
+                        0.25, [this](const std::string& why) {
+                          ROS_ERROR("retrieval_server: %s: stopping the goal", why.c_str());
+                          cancel_.cancel();
+                        });
   const SessionResult s =
       RetrievalSession(robot_, grasps_, arm, perception, session_options_).run(request, selector, &cancel_, callbacks);
   if (s.pipeline_ran) {
@@ -238,6 +260,10 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
     if (first_executed < arm.executed().size())
       result.executed_trajectories.assign(arm.executed().begin() + first_executed, arm.executed().end());
   }
+  if (const std::string fault = watch.fault(); !fault.empty())
+    return finish(result, false, "system", fault + "; the goal stopped: " + s.message);
+  if (s.success && s.executed)
+    if (const auto held = heldAfterRetrieval(robot_, s.pipeline)) place_->remember(*held, scene);
   finish(result, s.success, s.failure_reason, s.message);
 }
 

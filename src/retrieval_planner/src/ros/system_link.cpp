@@ -6,6 +6,7 @@
 
 #include "retrieval_core/ur5e_model.h"
 #include "retrieval_msgs/Capture.h"
+#include "retrieval_msgs/GetCabinet.h"
 #include "retrieval_msgs/Grasp.h"
 #include "retrieval_msgs/ObjectPicked.h"
 #include "retrieval_msgs/ObjectPlaced.h"
@@ -18,6 +19,8 @@
 namespace retrieval_planner {
 
 namespace {
+
+constexpr double kCancelConfirmTime = 5.0;  // s a cancelled trajectory waits for the driver to confirm
 
 const char* kRefusals[] = {"refused_no_cabinet",     "refused_empty", "refused_size_mismatch",
                            "refused_missing_fields", "refused_label_type", "refused_unknown_frame",
@@ -295,6 +298,7 @@ bool SystemLink::runPath(const JointPath& path, const CancelToken* cancel, traje
   arm_->sendGoal(goal);
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(duration + params_.trajectory_margin);
   bool cancelled = false;
+  ros::WallTime cancelled_at;
   while (!arm_->getState().isDone()) {
     if (!ros::ok()) {
       *error = "shutting down";
@@ -303,6 +307,12 @@ bool SystemLink::runPath(const JointPath& path, const CancelToken* cancel, traje
     if (!cancelled && cancel != nullptr && cancel->cancelled()) {
       arm_->cancelGoal();
       cancelled = true;
+      cancelled_at = ros::WallTime::now();
+    }
+    // A driver that vanished never confirms the stop: a cancel is not held up by it.
+    if (cancelled && ros::WallTime::now() - cancelled_at > ros::WallDuration(kCancelConfirmTime)) {
+      *error = "cancelled (the driver did not confirm the stop within " + std::to_string(kCancelConfirmTime) + " s)";
+      return false;
     }
     if (ros::WallTime::now() > end) {
       arm_->cancelGoal();
@@ -361,6 +371,35 @@ bool SystemLink::fusionSetTarget(const std::string& target, std::string* error) 
 bool SystemLink::fusionReset(std::string* error) {
   std_srvs::Trigger srv;
   return callService(params_.fusion_ns + "/reset", srv, error);
+}
+
+bool SystemLink::waitForCurrentScene(double timeout, std::string* error, ros::Time* scene_stamp) {
+  const std::string service = params_.sim_ns + "/cabinet";
+  retrieval_msgs::GetCabinet srv;
+  if (!ros::service::call(service, srv)) {
+    *error = "service " + service + " unavailable: is the driver running?";
+    return false;
+  }
+  const ros::Time scene = srv.response.cabinet.header.stamp;
+  if (scene_stamp != nullptr) *scene_stamp = scene;
+  const auto here = [&] {
+    return cabinet_ && cabinet_->header.stamp == scene && labels_ && labels_->header.stamp == scene;
+  };
+  const auto fused = [&] {
+    return stats_ && stats_->cabinet_stamp == scene && pairReady() && octomap_->header.stamp >= scene;
+  };
+  if (waitUntil([&] { return here() && fused(); }, timeout)) return true;
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::string lagging;
+  if (!here()) lagging = "this node's /cabinet and /label_table";
+  if (!fused())
+    lagging += std::string(lagging.empty() ? "" : " and ") + "octomap_fusion's map (" +
+               (stats_ ? "its ~stats name the cabinet loaded at " + std::to_string(stats_->cabinet_stamp.toSec())
+                       : std::string("no ~stats")) +
+               ")";
+  *error = "the scene loaded at " + std::to_string(scene.toSec()) + " has not reached " + lagging + " within " +
+           std::to_string(static_cast<int>(timeout)) + " s";
+  return false;
 }
 
 }  // namespace retrieval_planner
