@@ -90,7 +90,7 @@ TEST(Termination, AnMctsTreeNeverGrowsPastItsNodeCap) {
   const size_t cap = 4;  // scenes 4 and 6 need more with these options
   int capped = 0;
   for (uint64_t seed = 1; seed <= 6; ++seed) {
-    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge);
+    const Scene s = generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge, SceneStyle::kEasy);
     auto b = makeBundle(s);
     MctsOptions options;
     options.max_nodes = cap;
