@@ -201,7 +201,7 @@ TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {
   // A limit far below what the FAS scene needs: the run stops at it (every planner call and f_orp
   // budget is cut to what is left), whatever stage it was in.
   o.time_limit = 1.0;
-  SensedScene f(kFasSeed, SceneSize::kLarge);
+  SensedScene f(kFasSeed);
   const PipelineResult l = f.go(o);
   EXPECT_FALSE(l.success);
   EXPECT_EQ(l.reason, PipelineFailure::kTimeLimit) << l.message;
