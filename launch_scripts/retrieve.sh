@@ -99,20 +99,8 @@ source "$root/launch_scripts/ros_network.sh"
 ros_network_setup retrieve.sh "$host" || exit 2
 
 logs="$(mktemp -d /tmp/retrieve.XXXXXX)"
-pids=()
-# Background jobs of a non-interactive shell ignore SIGINT, so stop them with SIGTERM (roslaunch
-# shuts its nodes down on it) and kill whatever is still there after 10 s.
-cleanup() {
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for _ in $(seq 1 50); do
-    alive=0
-    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
-    [ "$alive" = 0 ] && return
-    sleep 0.2
-  done
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
-}
-trap cleanup EXIT
+# shellcheck source=background_jobs.sh
+source "$root/launch_scripts/background_jobs.sh"
 
 if rosnode list >/dev/null 2>&1; then
   echo "retrieve.sh: using the running ROS master at $ROS_MASTER_URI"

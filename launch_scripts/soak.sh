@@ -60,18 +60,8 @@ ros_network_setup soak.sh "$host" || exit 2
 
 out="$root/catkin_ws/build/soak"
 mkdir -p "$out"
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  for _ in $(seq 1 50); do
-    alive=0
-    for pid in "${pids[@]}"; do kill -0 "$pid" 2>/dev/null && alive=1; done
-    [ "$alive" = 0 ] && return
-    sleep 0.2
-  done
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
-}
-trap cleanup EXIT
+# shellcheck source=background_jobs.sh
+source "$root/launch_scripts/background_jobs.sh"
 
 if rosnode list > /dev/null 2>&1; then
   echo "soak.sh: a ROS master already runs on port $port; pick another with --port" >&2
