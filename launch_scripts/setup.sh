@@ -35,7 +35,7 @@ done
 
 # One list, used by this script only: keep it the whole truth of what the workspace needs.
 packages=(
-  build-essential cmake git
+  build-essential cmake git clang-14 libclang-rt-14-dev
   ros-core-dev catkin python3-rostest librostest-dev libactionlib-dev python3-actionlib
   libnodelet-dev libnodeletlib-dev libnodeletlib-tools libtf2-ros-dev libtf2-eigen-dev libtf2-sensor-msgs-dev
   librobot-state-publisher-dev ros-robot-state-publisher liburdf-dev libkdl-parser-dev
@@ -45,7 +45,8 @@ packages=(
   python3-visualization-msgs
   liboctomap-dev libpcl-dev libpcl-conversions-dev libompl-dev libfcl-dev libbullet-dev
   liburdfdom-dev libeigen3-dev libyaml-cpp-dev libgtest-dev libgmock-dev
-  libosmesa6-dev librviz-dev rviz python3-matplotlib xvfb x11-apps imagemagick
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core librviz-dev rviz python3-matplotlib python3-pil python3-numpy
+  xvfb x11-apps imagemagick
 )
 
 if [ "$install" = 1 ]; then

@@ -15,6 +15,8 @@ find_package(Eigen3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(PCL REQUIRED COMPONENTS common filters search kdtree segmentation)
 find_package(Threads REQUIRED)
+# The shell's message conversions and markers (the core never links it).
+find_package(retrieval_ros REQUIRED)
 
 # Exported: the ROS-free core only (the shell's headers are private, in src/).
 catkin_package(
@@ -38,8 +40,8 @@ retrieval_ros_free(octomap_fusion_core)
 # ROS shell: one server class, used by the node and by the nodelet.
 add_library(octomap_fusion_server src/octomap_fusion_server.cpp src/cloud_conversion.cpp src/marker_builder.cpp)
 add_dependencies(octomap_fusion_server ${catkin_EXPORTED_TARGETS})
-target_include_directories(octomap_fusion_server PUBLIC src ${catkin_INCLUDE_DIRS})
-target_link_libraries(octomap_fusion_server octomap_fusion_core ${catkin_LIBRARIES})
+target_include_directories(octomap_fusion_server PUBLIC src ${catkin_INCLUDE_DIRS} ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(octomap_fusion_server octomap_fusion_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES})
 
 add_executable(octomap_fusion_node src/octomap_fusion_node.cpp)
 target_link_libraries(octomap_fusion_node octomap_fusion_server ${catkin_LIBRARIES})

@@ -16,6 +16,7 @@ find_package(Threads REQUIRED)
 find_package(urdfdom REQUIRED)
 # Debian's BulletConfig gives its include dir relative to the root.
 set(BULLET_INCLUDE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
+find_package(retrieval_ros REQUIRED)  # the driver's /cabinet message (the core never links it)
 
 # Exported: the ROS-free core only (the driver's headers are private, in src/).
 catkin_package(
@@ -27,7 +28,7 @@ catkin_package(
 
 # ROS-free core: sees and links the retrieval_core core only (retrieval_ros_free).
 add_library(ur5e_bullet_sim_core
-  src/sim_world.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
+  src/sim_world.cpp src/camera_noise.cpp src/path_check.cpp src/grasp.cpp src/ray_caster.cpp src/depth_image.cpp src/floating_arm.cpp src/example_scenes.cpp src/trajectory_check.cpp
   src/image_comparison.cpp src/mesh_ray_reference.cpp src/robot_tf_tree.cpp)
 target_include_directories(ur5e_bullet_sim_core PUBLIC include ${retrieval_core_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR}
                            PRIVATE ${BULLET_INCLUDE} ${urdfdom_INCLUDE_DIRS})
@@ -38,8 +39,8 @@ retrieval_ros_free(ur5e_bullet_sim_core)
 # The driver node: a thin ROS shell.
 add_executable(ur5e_bullet_sim_node src/sim_node.cpp src/sim_driver.cpp src/arm_tf_publisher.cpp src/ros_conversions.cpp)
 add_dependencies(ur5e_bullet_sim_node ${catkin_EXPORTED_TARGETS})
-target_include_directories(ur5e_bullet_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
-target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${catkin_LIBRARIES})
+target_include_directories(ur5e_bullet_sim_node PRIVATE ${catkin_INCLUDE_DIRS} ${retrieval_ros_INCLUDE_DIRS})
+target_link_libraries(ur5e_bullet_sim_node ur5e_bullet_sim_core ${retrieval_ros_LIBRARIES} ${catkin_LIBRARIES})
 
 add_executable(ur5e_bullet_sim_bench src/bench.cpp)
 target_link_libraries(ur5e_bullet_sim_bench ur5e_bullet_sim_core)
@@ -77,4 +78,8 @@ if(CATKIN_ENABLE_TESTING)
   target_include_directories(arm_tf_rostest PRIVATE ${catkin_INCLUDE_DIRS} ${tf2_eigen_INCLUDE_DIRS})
   target_link_libraries(arm_tf_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES})
   add_dependencies(arm_tf_rostest ur5e_bullet_sim_node)
+  add_rostest_gtest(sim_noise_rostest test/sim_noise.test test/noise_rostest.cpp)
+  target_include_directories(sim_noise_rostest PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(sim_noise_rostest ur5e_bullet_sim_core ${catkin_LIBRARIES})
+  add_dependencies(sim_noise_rostest ur5e_bullet_sim_node)
 endif()

@@ -11,8 +11,10 @@
 #include "marker_builder.h"
 #include "octomap_fusion/octree_export.h"
 #include "retrieval_msgs/DetectedObjectArray.h"
-#include "retrieval_msgs/cabinet_conversion.h"
 #include "retrieval_msgs/Octomap.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/object_conversion.h"
+#include "retrieval_ros/octomap_conversion.h"
 
 namespace octomap_fusion {
 
@@ -77,6 +79,8 @@ void OctomapFusionServer::readParameters() {
   pnh_.param("objects/target", target_, std::string());
   pnh_.param("cabinet_frame", cabinet_frame_, std::string("cabinet"));
   pnh_.param("max_cloud_age", max_cloud_age_, 10.0);
+  pnh_.param("max_cloud_points", max_cloud_points_, 2000000);
+  pnh_.param("objects/max_tracks", p.tracker.max_tracks, 256);
   pnh_.param("tf_queue_size", tf_queue_size_, 5);
   pnh_.param("marker_rate", marker_rate_, 1.0);
   pnh_.param("markers/unobserved_stride", unobserved_stride_, 4);
@@ -93,6 +97,7 @@ void OctomapFusionServer::readParameters() {
   }
   if (!(max_cloud_age_ >= 0.0)) err += "max_cloud_age must be >= 0 (0 = no limit); ";
   if (tf_queue_size_ < 1) err += "tf_queue_size must be >= 1; ";
+  if (max_cloud_points_ < 1) err += "max_cloud_points must be >= 1; ";
   if (!(marker_rate_ >= 0.0 && marker_rate_ <= 100.0)) err += "marker_rate must lie in [0, 100] Hz (0 = off); ";
   if (unobserved_stride_ < 1) err += "markers/unobserved_stride must be >= 1; ";
   if (!(warn_period_ >= 0.0)) err += "warn_period must be >= 0; ";
@@ -190,6 +195,11 @@ void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr
                   "stamp " + std::to_string((ros::Time::now() - stamp).toSec()) + " s old (max_cloud_age " +
                       std::to_string(max_cloud_age_) + " s; are the driver's and fusion's clocks the same?)",
                   stamp);
+  const uint64_t points = static_cast<uint64_t>(msg->width) * msg->height;
+  if (points > static_cast<uint64_t>(max_cloud_points_))
+    return refuse(stats_.refused_too_large,
+                  std::to_string(points) + " points (max_cloud_points " + std::to_string(max_cloud_points_) + ")",
+                  stamp);
   retrieval_core::LabelledCloud cloud;
   std::string why;
   switch (toLabelledCloud(*msg, &cloud, &why)) {
@@ -223,14 +233,20 @@ void OctomapFusionServer::cloudCallback(const sensor_msgs::PointCloud2::ConstPtr
 
 void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPtr& msg) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // The driver stamps /cabinet at each scene load: only the same message again (a latched repeat on
+  // reconnection) keeps the map; a new scene in a cabinet of the same size resets it too.
   const auto same = [](const retrieval_msgs::Cabinet& a, const retrieval_msgs::Cabinet& b) {
-    return a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
+    return a.header.stamp == b.header.stamp && a.header.frame_id == b.header.frame_id && a.depth == b.depth && a.width == b.width && a.height == b.height &&
            a.pose.position.x == b.pose.position.x && a.pose.position.y == b.pose.position.y &&
            a.pose.position.z == b.pose.position.z && a.pose.orientation.z == b.pose.orientation.z &&
            a.pose.orientation.w == b.pose.orientation.w;
   };
   if (fusion_ && cabinet_msg_ && same(*msg, *cabinet_msg_)) return;  // a repeat of the latched message
-  const retrieval_core::Cabinet c = retrieval_msgs::fromCabinetMsg(*msg);
+  if (const std::string bad = retrieval_ros::checkCabinetMsg(*msg); !bad.empty()) {
+    ROS_ERROR("octomap_fusion: /cabinet refused, map %s: %s", fusion_ ? "kept" : "not created", bad.c_str());
+    return;
+  }
+  const retrieval_core::Cabinet c = retrieval_ros::fromCabinetMsg(*msg);
   try {
     auto fusion = std::make_unique<Fusion>(c, params_);
     fusion_ = std::move(fusion);
@@ -247,6 +263,7 @@ void OctomapFusionServer::cabinetCallback(const retrieval_msgs::Cabinet::ConstPt
   fusion_->setTarget(target_);
   fusion_->setLabelTable(label_table_);
   stats_.coverage = 0.0;
+  stats_.cabinet_stamp = msg->header.stamp;
   ROS_INFO("octomap_fusion: cabinet %.2f x %.2f x %.2f m in frame '%s': %d x %d x %d cells", c.depth, c.width, c.height,
            cabinet_frame_.c_str(), fusion_->map().grid().nx, fusion_->map().grid().ny, fusion_->map().grid().nz);
   publishAll(ros::Time::now());
@@ -264,7 +281,9 @@ void OctomapFusionServer::labelTableCallback(const retrieval_msgs::LabelTable::C
 
 bool OctomapFusionServer::resetService(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
+  const ros::Time cabinet_stamp = stats_.cabinet_stamp;
   stats_ = retrieval_msgs::FusionStats();
+  stats_.cabinet_stamp = cabinet_stamp;  // still the map of that cabinet
   if (!fusion_) {
     res.success = true;
     res.message = "no map yet (waiting for /cabinet); counters reset";
@@ -361,35 +380,11 @@ void OctomapFusionServer::markerTimer(const ros::TimerEvent&) {
 
 void OctomapFusionServer::publishAll(const ros::Time& stamp) {
   const auto& map = fusion_->map();
-  auto octo = boost::make_shared<retrieval_msgs::Octomap>();
-  octo->header.frame_id = cabinet_frame_;
-  octo->header.stamp = stamp;
-  octo->binary = true;
-  octo->id = "OcTree";
-  octo->resolution = map.grid().resolution;
-  octo->data = binaryData(*toOcTree(map));
+  auto octo = boost::make_shared<retrieval_msgs::Octomap>(
+      retrieval_ros::toOctomapMsg(binaryData(*toOcTree(map)), map.grid().resolution, cabinet_frame_, stamp));
+  auto objs = boost::make_shared<retrieval_msgs::DetectedObjectArray>(
+      retrieval_ros::toDetectedObjectArray(map.objects, octo->header));
   octomap_pub_.publish(octo);
-
-  auto objs = boost::make_shared<retrieval_msgs::DetectedObjectArray>();
-  objs->header = octo->header;
-  for (const auto& e : map.objects) {
-    retrieval_msgs::DetectedObject o;
-    o.label = static_cast<uint32_t>(e.label);
-    o.name = e.model.name;
-    o.object_class = e.model.cls;
-    o.shape = retrieval_core::shapeName(e.model.shape);
-    o.pose.position.x = e.model.pose.x;
-    o.pose.position.y = e.model.pose.y;
-    o.pose.orientation.z = std::sin(0.5 * e.model.pose.yaw);
-    o.pose.orientation.w = std::cos(0.5 * e.model.pose.yaw);
-    o.size.x = e.model.size.x();
-    o.size.y = e.model.size.y();
-    o.size.z = e.model.size.z();
-    o.seen_fraction = e.seen_fraction;
-    o.num_points = static_cast<uint32_t>(e.num_points);
-    o.is_target = e.model.target;
-    objs->objects.push_back(o);
-  }
   objects_pub_.publish(objs);
   stats_.coverage = map.coverage();
   stats_.objects = static_cast<uint32_t>(map.objects.size());

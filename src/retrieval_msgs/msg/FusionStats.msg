@@ -1,6 +1,7 @@
 # octomap_fusion's counters since start (or since ~reset): what came in, what was used, what was
 # refused and why. A refused cloud leaves the map unchanged.
 Header header
+time cabinet_stamp               # header.stamp of the /cabinet the map is of (the driver stamps each scene load)
 uint64 clouds_received
 uint64 clouds_inserted
 uint64 refused_no_cabinet        # arrived before /cabinet
@@ -10,6 +11,7 @@ uint64 refused_missing_fields    # no float32 x, y, z fields (or fields beyond p
 uint64 refused_label_type        # a label field that is not a 32-bit integer
 uint64 refused_unknown_frame     # empty frame id, or no transform into the cabinet frame
 uint64 refused_stale             # older than max_cloud_age, or older than the tf buffer
+uint64 refused_too_large         # more points than max_cloud_points
 uint64 refused_no_valid_points   # every point non-finite, out of range or away from the cabinet
 uint64 points_non_finite         # NaN/inf points filtered out of accepted clouds
 float64 coverage                 # of the whole cabinet after the last update

@@ -35,8 +35,8 @@
 #include "octomap_fusion/octree_export.h"
 #include "retrieval_core/scene_generator.h"
 #include "retrieval_msgs/Octomap.h"
-#include "retrieval_msgs/cabinet_conversion.h"
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/octree_conversion.h"
 #include "viewpoint_selection/viewpoint_selector.h"
 // The simulator + fusion sensing backend of viewpoint_selection's tests (bench-only, DESIGN §3).
 #include "../../viewpoint_selection/test/sim_fusion_sensing.h"
@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
     ros::Time stamp;
     // As the server per goal: one adapter (one connection), the scene's seed sent first.
     retrieval_planner::RosViewpointSource remote(service, static_cast<uint64_t>(n), [&stamp] { return stamp; });
-    cabinet_pub.publish(retrieval_msgs::toCabinetMsg(scene.cabinet, ros::Time::now()));
+    cabinet_pub.publish(retrieval_ros::toCabinetMsg(scene.cabinet, ros::Time::now()));
     for (int k = 0; k < views; ++k) {
       // As fusion publishes the map after a capture, and as the server reads it back.
       auto msg = boost::make_shared<retrieval_msgs::Octomap>();
@@ -141,9 +141,9 @@ int main(int argc, char** argv) {
       const Clock::time_point c0 = Clock::now();
       std::string error;
       const auto tree =
-          viewpoint_selection::readBinaryTree(std::string(msg->data.begin(), msg->data.end()), msg->resolution, &error);
+          retrieval_ros::readBinaryTree(std::string(msg->data.begin(), msg->data.end()), msg->resolution, &error);
       if (!tree) return usage(error.c_str());
-      const WorldModel map = viewpoint_selection::worldModelFromOcTree(
+      const WorldModel map = retrieval_ros::worldModelFromOcTree(
           *tree, scene.cabinet, Eigen::Isometry3d::Identity(), backend.map().grid().resolution);
       conversion_ms.push_back(ms(c0));
 

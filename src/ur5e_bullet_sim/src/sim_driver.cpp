@@ -5,6 +5,7 @@
 #include <sensor_msgs/JointState.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -13,7 +14,9 @@
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
-#include "retrieval_msgs/cabinet_conversion.h"
+#include "retrieval_core/scene_paths.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/pose_conversion.h"
 #include "ros_conversions.h"
 
 namespace ur5e_bullet_sim {
@@ -41,7 +44,12 @@ Scene generate(uint64_t seed, const std::string& size, const std::string& style_
 SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh), arm_(std::make_shared<UR5eArm>()) {
   std::string scene_file, size, style;
   int seed = 0;
-  pnh_.param("scene_file", scene_file, ros::package::getPath("ur5e_bullet_sim") + "/scenes/default.yaml");
+  const std::string shipped = ros::package::getPath("ur5e_bullet_sim") + "/scenes";
+  pnh_.param("scene_file", scene_file, shipped + "/default.yaml");
+  // ~load_scene and ~generate_scene's save_path reach only these folders (default: the shipped
+  // scenes and the folder of ~scene_file).
+  pnh_.param("scene_roots", scene_roots_,
+             std::vector<std::string>{shipped, std::filesystem::path(scene_file).parent_path().string()});
   pnh_.param("size", size, std::string());
   pnh_.param("seed", seed, 0);
   pnh_.param("style", style, std::string("paper"));
@@ -51,6 +59,12 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   pnh_.param("start_tolerance", start_tolerance_, 0.01);
   pnh_.param("path_resolution", path_resolution_, 0.005);
   pnh_.param("camera_threads", camera_threads_, 2);
+  pnh_.param("max_trajectory_points", max_trajectory_points_, 10000);
+  int noise_seed = 0;
+  pnh_.param("noise/depth_sigma", noise_.depth_sigma, 0.0);
+  pnh_.param("noise/dropout", noise_.dropout, 0.0);
+  pnh_.param("noise/label_error", noise_.label_error, 0.0);
+  pnh_.param("noise/seed", noise_seed, 0);
   if (!(resolution_scale_ > 0.0 && resolution_scale_ <= 1.0))
     throw std::runtime_error("~resolution_scale must be in (0, 1] (got " + std::to_string(resolution_scale_) + ")");
   if (!(joint_state_rate_ >= 50.0 && joint_state_rate_ <= 1000.0))
@@ -62,7 +76,14 @@ SimDriver::SimDriver(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pn
   if (!(path_resolution_ > 0.0 && path_resolution_ <= 0.05))
     throw std::runtime_error("~path_resolution must be in (0, 0.05] m");
   if (camera_threads_ < 1 || camera_threads_ > 16) throw std::runtime_error("~camera_threads must be in [1, 16]");
+  if (max_trajectory_points_ < 2) throw std::runtime_error("~max_trajectory_points must be >= 2");
   if (seed < 0) throw std::runtime_error("~seed must be >= 0");
+  if (scene_roots_.empty()) throw std::runtime_error("~scene_roots must name at least one folder");
+  for (const auto& root : scene_roots_)
+    if (!std::filesystem::is_directory(root)) throw std::runtime_error("~scene_roots: '" + root + "' is no folder");
+  if (noise_seed < 0) throw std::runtime_error("~noise/seed must be >= 0");
+  noise_.seed = static_cast<uint64_t>(noise_seed);
+  if (const std::string error = validate(noise_); !error.empty()) throw std::runtime_error("~noise/" + error);
   intrinsics_ = retrieval_core::CameraIntrinsics::wristCamera(resolution_scale_);
   const auto& joints = retrieval_core::UR5eModel::jointNames();
   arm_tf_ = std::make_unique<ArmTfPublisher>(nh_, pnh_, robotDescription(),
@@ -110,6 +131,7 @@ void SimDriver::start() {
   services_.push_back(pnh_.advertiseService("load_scene", &SimDriver::onLoadScene, this));
   services_.push_back(pnh_.advertiseService("generate_scene", &SimDriver::onGenerateScene, this));
   services_.push_back(pnh_.advertiseService("ground_truth", &SimDriver::onGroundTruth, this));
+  services_.push_back(pnh_.advertiseService("cabinet", &SimDriver::onCabinet, this));
   const ros::WallDuration period(1.0 / joint_state_rate_);
   joint_state_timer_ = nh_.createWallTimer(period, &SimDriver::onJointStateTimer, this);
   control_timer_ = nh_.createWallTimer(period, &SimDriver::onControlTimer, this);
@@ -123,6 +145,7 @@ bool SimDriver::setScene(const Scene& scene, std::string& message) {
   std::unique_ptr<SimWorld> world;
   try {
     world = std::make_unique<SimWorld>(scene, arm_);
+    world->setCameraNoise(noise_);  // the noise source restarts from ~noise/seed with each scene
   } catch (const std::exception& e) {  // SceneError from validation
     message = e.what();
     return false;
@@ -155,7 +178,12 @@ void SimDriver::publishSceneTopics() {
   header.stamp = stamp;
   header.frame_id = "cabinet";
   label_pub_.publish(toLabelTable(scene, header));
-  cabinet_pub_.publish(retrieval_msgs::toCabinetMsg(scene.cabinet, stamp));
+  const retrieval_msgs::Cabinet cabinet = retrieval_ros::toCabinetMsg(scene.cabinet, stamp);
+  {
+    std::lock_guard<std::mutex> lock(cabinet_mutex_);
+    cabinet_msg_ = cabinet;
+  }
+  cabinet_pub_.publish(cabinet);
   geometry_msgs::TransformStamped t;
   t.header.stamp = stamp;
   t.header.frame_id = "world";
@@ -163,8 +191,7 @@ void SimDriver::publishSceneTopics() {
   t.transform.translation.x = scene.cabinet.x;
   t.transform.translation.y = scene.cabinet.y;
   t.transform.translation.z = scene.cabinet.z;
-  t.transform.rotation.z = std::sin(0.5 * scene.cabinet.yaw);
-  t.transform.rotation.w = std::cos(0.5 * scene.cabinet.yaw);
+  t.transform.rotation = retrieval_ros::yawToQuaternion(scene.cabinet.yaw);
   static_tf_.sendTransform(t);
 }
 
@@ -214,7 +241,8 @@ void SimDriver::onGoal(GoalHandle goal) {
   retrieval_msgs::FollowJointTrajectoryResult result;
   std::lock_guard<std::mutex> lock(world_mutex_);
   TrajectoryCheck check =
-      checkTrajectory(trajectory.joint_names, points, world_->joints(), arm_->model().limits(), start_tolerance_);
+      checkTrajectory(trajectory.joint_names, points, world_->joints(), arm_->model().limits(), start_tolerance_,
+                      static_cast<size_t>(max_trajectory_points_));
   if (check.ok()) {
     const PathCheckReport collision = world_->checkPath(check.path.points, path_resolution_);
     if (!collision.ok) {
@@ -327,7 +355,7 @@ bool SimDriver::onRelease(retrieval_msgs::Release::Request&, retrieval_msgs::Rel
 
 bool SimDriver::onLoadScene(retrieval_msgs::LoadScene::Request& req, retrieval_msgs::LoadScene::Response& res) {
   try {
-    const Scene scene = retrieval_core::loadSceneFile(req.path);
+    const Scene scene = retrieval_core::loadSceneFile(retrieval_core::resolveScenePath(req.path, scene_roots_));
     res.success = setScene(scene, res.message);
     if (res.success) res.scene_name = scene.name;
   } catch (const retrieval_core::SceneError& e) {
@@ -342,13 +370,20 @@ bool SimDriver::onGenerateScene(retrieval_msgs::GenerateScene::Request& req,
                                 retrieval_msgs::GenerateScene::Response& res) {
   try {
     const Scene scene = generate(req.seed, req.size, req.style);
-    if (!req.save_path.empty()) retrieval_core::saveSceneFile(scene, req.save_path);
+    if (!req.save_path.empty())
+      retrieval_core::saveSceneFile(scene, retrieval_core::resolveSceneSavePath(req.save_path, scene_roots_));
     res.success = setScene(scene, res.message);
     if (res.success) res.scene_name = scene.name;
   } catch (const retrieval_core::SceneError& e) {
     res.success = false;
     res.message = std::string(e.what()) + " (previous scene kept)";
   }
+  return true;
+}
+
+bool SimDriver::onCabinet(retrieval_msgs::GetCabinet::Request&, retrieval_msgs::GetCabinet::Response& res) {
+  std::lock_guard<std::mutex> lock(cabinet_mutex_);
+  res.cabinet = cabinet_msg_;
   return true;
 }
 

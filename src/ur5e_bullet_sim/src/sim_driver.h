@@ -8,6 +8,7 @@
 #include <retrieval_msgs/Capture.h>
 #include <retrieval_msgs/FollowJointTrajectoryAction.h>
 #include <retrieval_msgs/GenerateScene.h>
+#include <retrieval_msgs/GetCabinet.h>
 #include <retrieval_msgs/Grasp.h>
 #include <retrieval_msgs/GroundTruth.h>
 #include <retrieval_msgs/LoadScene.h>
@@ -17,6 +18,8 @@
 
 #include <memory>
 #include <mutex>
+#include <string>
+#include <vector>
 
 #include "retrieval_core/camera_model.h"
 #include "ur5e_bullet_sim/sim_world.h"
@@ -60,13 +63,18 @@ class SimDriver {
   bool onLoadScene(retrieval_msgs::LoadScene::Request& req, retrieval_msgs::LoadScene::Response& res);
   bool onGenerateScene(retrieval_msgs::GenerateScene::Request& req, retrieval_msgs::GenerateScene::Response& res);
   bool onGroundTruth(retrieval_msgs::GroundTruth::Request&, retrieval_msgs::GroundTruth::Response& res);
+  // The cabinet of the current scene, as last published on /cabinet (its stamp names the load).
+  bool onCabinet(retrieval_msgs::GetCabinet::Request&, retrieval_msgs::GetCabinet::Response& res);
 
   ros::NodeHandle nh_, pnh_;
   // parameters
   double resolution_scale_ = 0.25, joint_state_rate_ = 100.0, time_scale_ = 1.0;
   double start_tolerance_ = 0.01, path_resolution_ = 0.005;
   int camera_threads_ = 2;
+  int max_trajectory_points_ = 10000;  // longer goals are rejected
   retrieval_core::CameraIntrinsics intrinsics_;
+  CameraNoise noise_;  // ~noise/*: none by default
+  std::vector<std::string> scene_roots_;  // the only folders scene requests may name
 
   std::shared_ptr<const UR5eArm> arm_;
   std::mutex world_mutex_;  // guards world_ (joints, scene, held object)
@@ -78,6 +86,8 @@ class SimDriver {
   ros::WallTime active_start_;
   std::mutex joints_mutex_;  // the last joint vector, for the joint-state timer (never blocked by the world)
   retrieval_core::JointVector published_q_;
+  std::mutex cabinet_mutex_;
+  retrieval_msgs::Cabinet cabinet_msg_;  // as last published
   std::mutex stamp_mutex_;
   ros::Time last_stamp_;
 

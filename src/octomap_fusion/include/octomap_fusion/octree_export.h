@@ -16,7 +16,7 @@ namespace octomap_fusion {
 // The tree's resolution is the grid's. Each cell goes to the octree cell at
 // CabinetGrid::octreeCellCentre (its own centre when the grid lies on the octree's key lattice,
 // else shifted by less than half a cell), so no two cells share an octree cell; read it back with
-// viewpoint_selection::worldModelFromOcTree.
+// retrieval_ros::worldModelFromOcTree.
 std::unique_ptr<octomap::OcTree> toOcTree(const retrieval_core::WorldModel& map);
 
 // octomap's binary stream (as octomap_msgs::binaryMapToMsg fills `data`).

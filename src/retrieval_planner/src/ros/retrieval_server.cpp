@@ -5,7 +5,10 @@
 #include <cstdint>
 #include <stdexcept>
 
+#include "node_watch.h"
+#include "retrieval_core/camera_model.h"
 #include "retrieval_markers.h"
+#include "retrieval_ros/params.h"
 #include "ros_arm.h"
 #include "ros_viewpoint_source.h"
 
@@ -13,13 +16,9 @@ namespace retrieval_planner {
 
 namespace {
 
-template <class T>
-T positive(ros::NodeHandle& pnh, const std::string& name, T fallback) {
-  T value = fallback;
-  pnh.param(name, value, fallback);
-  if (!(value > 0)) throw std::invalid_argument("~" + name + " must be > 0 (got " + std::to_string(value) + ")");
-  return value;
-}
+using retrieval_ros::paramAtLeast;
+using retrieval_ros::paramInRange;
+using retrieval_ros::positiveParam;
 
 geometry_msgs::Pose2D toPose2D(const Pose2D& p) {
   geometry_msgs::Pose2D m;
@@ -32,42 +31,40 @@ geometry_msgs::Pose2D toPose2D(const Pose2D& p) {
 }  // namespace
 
 RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(nh), pnh_(pnh) {
-  defaults_.call_budget = positive(pnh_, "call_budget", 30.0);
-  defaults_.time_limit = positive(pnh_, "time_limit", 300.0);
-  int seed = 1, sas_rounds = defaults_.max_sas_rounds, max_views = defaults_.sensing.max_views;
-  pnh_.param("seed", seed, seed);
-  pnh_.param("max_sas_rounds", sas_rounds, sas_rounds);
-  pnh_.param("max_views", max_views, max_views);
-  if (seed < 1) throw std::invalid_argument("~seed must be >= 1 (got " + std::to_string(seed) + ")");
-  if (sas_rounds < 0) throw std::invalid_argument("~max_sas_rounds must be >= 0");
-  if (max_views < 1) throw std::invalid_argument("~max_views must be >= 1");
-  defaults_.seed = static_cast<uint64_t>(seed);
-  defaults_.max_sas_rounds = sas_rounds;
-  defaults_.sensing.max_views = max_views;
+  defaults_.call_budget = positiveParam(pnh_, "call_budget", 30.0);
+  defaults_.time_limit = positiveParam(pnh_, "time_limit", 300.0);
+  defaults_.seed = static_cast<uint64_t>(paramAtLeast(pnh_, "seed", 1, 1));
+  defaults_.max_sas_rounds = paramAtLeast(pnh_, "max_sas_rounds", defaults_.max_sas_rounds, 0);
+  defaults_.sensing.max_views = paramAtLeast(pnh_, "max_views", defaults_.sensing.max_views, 1);
 
-  link_params_.speed_scale = positive(pnh_, "speed_scale", link_params_.speed_scale);
+  link_params_.speed_scale = positiveParam(pnh_, "speed_scale", link_params_.speed_scale);
   if (link_params_.speed_scale > 1.0) throw std::invalid_argument("~speed_scale must be in (0, 1]");
-  link_params_.resolution = positive(pnh_, "resolution", link_params_.resolution);
-  link_params_.fusion_timeout = positive(pnh_, "fusion_timeout", link_params_.fusion_timeout);
-  link_params_.capture_attempts = positive(pnh_, "capture_attempts", link_params_.capture_attempts);
+  link_params_.resolution = positiveParam(pnh_, "resolution", link_params_.resolution);
+  link_params_.fusion_timeout = positiveParam(pnh_, "fusion_timeout", link_params_.fusion_timeout);
+  link_params_.capture_attempts = positiveParam(pnh_, "capture_attempts", link_params_.capture_attempts);
   pnh_.param("sim_ns", link_params_.sim_ns, link_params_.sim_ns);
   pnh_.param("fusion_ns", link_params_.fusion_ns, link_params_.fusion_ns);
   pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
-  session_options_.routes.plan_time = positive(pnh_, "view_plan_time", session_options_.routes.plan_time);
-  session_options_.transit_time = positive(pnh_, "transit_time", session_options_.transit_time);
+  session_options_.routes.plan_time = positiveParam(pnh_, "view_plan_time", session_options_.routes.plan_time);
+  session_options_.transit_time = positiveParam(pnh_, "transit_time", session_options_.transit_time);
   session_options_.speed_scale = link_params_.speed_scale;
-  pnh_.param("settle_time", perception_options_.settle_time, perception_options_.settle_time);
-  if (!(perception_options_.settle_time >= 0.0 && perception_options_.settle_time <= 10.0))
-    throw std::invalid_argument("~settle_time must be in [0, 10] s");
-  system_timeout_ = positive(pnh_, "system_timeout", system_timeout_);
+  perception_options_.settle_time = paramInRange(pnh_, "settle_time", perception_options_.settle_time, 0.0, 10.0);
+  system_timeout_ = positiveParam(pnh_, "system_timeout", system_timeout_);
+  const double place_time = positiveParam(pnh_, "place_time", 30.0);
+  defaults_.max_tree_nodes = static_cast<size_t>(
+      paramAtLeast(pnh_, "max_tree_nodes", static_cast<int>(defaults_.max_tree_nodes), 100));
   pnh_.param("start_from_home", start_from_home_, start_from_home_);
 
   // Views come from the viewpoint_selection nodelet, with its own parameters (RosViewpointSource).
   pnh_.param("viewpoint_service", link_params_.viewpoint_service, link_params_.viewpoint_service);
+  // The driver's camera resolution scale: the view frustums the markers draw.
+  camera_scale_ = positiveParam(pnh_, "camera_resolution_scale", camera_scale_);
   if (const std::string e = defaults_.validate(); !e.empty()) throw std::invalid_argument(e);
 
   link_ = std::make_unique<SystemLink>(nh_, link_params_);
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("retrieval/markers", 1, true);
+  place_ = std::make_unique<PlaceServer>(nh_, robot_, *link_, perception_options_, arm_mutex_, place_time,
+                                         system_timeout_);
   server_ = std::make_unique<Server>(nh_, "retrieve_object", [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) { execute(goal); }, false);
   server_->registerPreemptCallback([this] { preempt(); });
   server_->start();
@@ -190,11 +187,19 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   ROS_INFO("retrieval_server: goal: target '%s', variant '%s', planner '%s', execute %s", goal->target.c_str(),
            goal->variant.c_str(), goal->planner.c_str(), goal->execute ? "true" : "false");
 
+  std::unique_lock<std::mutex> arm_lock(arm_mutex_, std::try_to_lock);
+  if (!arm_lock.owns_lock()) return finish(result, false, "system", "a /place_object goal is running: the arm is busy");
   PipelineOptions options;
   if (const std::string bad = checkGoal(*goal, &options); !bad.empty()) return finish(result, false, "invalid_goal", bad);
   std::string error;
   if (!link_->waitForSystem(std::min(system_timeout_, options.time_limit), &error))
     return finish(result, false, "system", error);
+  ros::Time scene;
+  if (!link_->waitForCurrentScene(system_timeout_, &error, &scene)) return finish(result, false, "system", error);
+  if (const auto held = place_->holding(scene); held && goal->execute)
+    return finish(result, false, "invalid_goal",
+                  "the gripper still holds '" + held->object.model.name + "' (label " + std::to_string(held->label) +
+                      ") from the last goal: send a /place_object goal first");
   if (const std::string bad = checkTarget(goal->target); !bad.empty()) return finish(result, false, "invalid_goal", bad);
 
   RosArm arm(*link_, &cancel_);
@@ -202,9 +207,17 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   // The nodelet selects on the map the session decides on (the one perception last read).
   RosViewpointSource selector(link_params_.viewpoint_service, options.seed, [this] { return link_->lastMapStamp(); });
 
+  std::string cabinet_frame = "cabinet";
+  retrieval_core::Cabinet cabinet;
+  link_->cabinet(&cabinet, &cabinet_frame);
+  const retrieval_core::CameraIntrinsics camera = retrieval_core::CameraIntrinsics::wristCamera(camera_scale_);
   retrieval_msgs::RetrieveObjectFeedback feedback;
   SessionCallbacks callbacks;
   callbacks.pipeline = [&](const PipelineProgress& p) {
+    // The markers of the run so far at each stage change (before the feedback that announces it,
+    // so that a viewer of the stages sees them with it); the first one clears the last goal's.
+    if (feedback.stage != stageName(p.stage) && p.run != nullptr)
+      marker_pub_.publish(buildRetrievalMarkers(*p.run, cabinet_frame, ros::Time::now(), camera));
     feedback.stage = stageName(p.stage);
     feedback.views = static_cast<uint32_t>(p.views);
     feedback.coverage = p.coverage;
@@ -226,14 +239,20 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   request.reset_map = goal->reset_map;
   request.execute = goal->execute;
   request.start_from_home = start_from_home_;
+  // A node the goal depends on that vanishes or restarts mid-goal stops it (ABORTED, the node named)
+  // rather than leaving it to time-outs or to a respawned driver's other scene.
+  const NodeWatch watch({{"the driver " + link_params_.sim_ns, link_params_.sim_ns + "/cabinet"},
+                         {"octomap_fusion " + link_params_.fusion_ns, link_params_.fusion_ns + "/reset"},
+                         {"the viewpoint_selection nodelet", link_params_.viewpoint_service}},
+                        0.25, [this](const std::string& why) {
+                          ROS_ERROR("retrieval_server: %s: stopping the goal", why.c_str());
+                          cancel_.cancel();
+                        });
   const SessionResult s =
       RetrievalSession(robot_, grasps_, arm, perception, session_options_).run(request, selector, &cancel_, callbacks);
   if (s.pipeline_ran) {
     fillPlanResult(s.pipeline, &result);
-    std::string cabinet_frame = "cabinet";
-    retrieval_core::Cabinet cabinet;
-    link_->cabinet(&cabinet, &cabinet_frame);
-    marker_pub_.publish(buildRetrievalMarkers(s.pipeline, cabinet_frame, ros::Time::now()));
+    marker_pub_.publish(buildRetrievalMarkers(s.pipeline, cabinet_frame, ros::Time::now(), camera));
   }
   if (s.executed) {
     const ExecutionResult& ex = s.execution;
@@ -248,6 +267,10 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
   std::string message = s.message;
   if (!s.success && !selector.unavailable().empty())
     message += " (viewpoint selection: " + selector.unavailable() + ")";
+  if (const std::string fault = watch.fault(); !fault.empty())
+    return finish(result, false, "system", fault + "; the goal stopped: " + message);
+  if (s.success && s.executed)
+    if (const auto held = heldAfterRetrieval(robot_, s.pipeline)) place_->remember(*held, scene);
   finish(result, s.success, s.failure_reason, message);
 }
 

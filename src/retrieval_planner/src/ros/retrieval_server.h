@@ -1,5 +1,6 @@
-// The actionlib server /retrieve_object: per goal, one RetrievalSession (home, reset, target,
-// Algorithm 1, execution with the map updates) over the ROS bindings of the robot ports (RosArm,
+// The actionlib servers /retrieve_object and (PlaceServer) /place_object. /retrieve_object: per
+// goal, one RetrievalSession (home, reset, target, Algorithm 1, execution with the map updates),
+// once the scene loaded last has reached every node, over the ROS bindings of the robot ports (RosArm,
 // RosPerception); the goal checked against the driver's label table, feedback from the session's
 // progress, its views chosen by the viewpoint_selection nodelet (RosViewpointSource), preemption
 // through a CancelToken, markers of the run on /retrieval/markers. The action callback blocks: run
@@ -11,6 +12,7 @@
 #include <ros/ros.h>
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "retrieval_core/ur5e_model.h"
@@ -19,6 +21,7 @@
 #include "retrieval_planner/grasp_generator.h"
 #include "retrieval_planner/pipeline.h"
 #include "retrieval_planner/retrieval_session.h"
+#include "place_server.h"
 #include "ros_perception.h"
 #include "system_link.h"
 
@@ -52,11 +55,14 @@ class RetrievalServer {
   SessionOptions session_options_;
   PipelineOptions defaults_;
   double system_timeout_ = 30.0;
+  double camera_scale_ = 0.25;  // ~camera_resolution_scale: the driver's, for the view frustum markers
   bool start_from_home_ = true;
   CancelToken cancel_;
   ros::Publisher marker_pub_;
   ros::WallTimer system_timer_;
   std::unique_ptr<Server> server_;
+  std::mutex arm_mutex_;  // one goal of /retrieve_object or /place_object moves the arm at a time
+  std::unique_ptr<PlaceServer> place_;  // /place_object: puts down what an executed goal left in the gripper
 };
 
 }  // namespace retrieval_planner

@@ -54,6 +54,13 @@ class SystemLink {
   // What waitForSystem still waits for, by node ("" when the system is complete).
   std::string missing() const;
 
+  // Asks the driver which scene is loaded now (~cabinet: its load's stamp) and waits until every
+  // part of the system this node reads has it: /cabinet and /label_table here, and fusion's map
+  // (its ~stats name that cabinet, and a map pair published since). A goal sent right after
+  // ~load_scene or ~generate_scene thus never runs on the previous scene's map. `scene` (optional)
+  // receives the stamp.
+  bool waitForCurrentScene(double timeout, std::string* error, ros::Time* scene = nullptr);
+
   bool joints(JointVector* q) const;
   bool cabinet(retrieval_core::Cabinet* cabinet, std::string* frame) const;
   retrieval_msgs::LabelTable::ConstPtr labelTable() const;

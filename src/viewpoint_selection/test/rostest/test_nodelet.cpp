@@ -13,8 +13,8 @@
 #include "retrieval_msgs/Cabinet.h"
 #include "retrieval_msgs/Octomap.h"
 #include "retrieval_msgs/SelectViewpoint.h"
-#include "retrieval_msgs/cabinet_conversion.h"
-#include "viewpoint_selection/octree_conversion.h"
+#include "retrieval_ros/cabinet_conversion.h"
+#include "retrieval_ros/octree_conversion.h"
 #include "viewpoint_selection/viewpoint_selector.h"
 
 using retrieval_core::CellState;
@@ -115,7 +115,7 @@ TEST_F(NodeletTest, SelectsReachableViewsOnAPublishedMap) {
   retrieval_core::WorldModel map(c, 0.02);
   for (uint32_t i = 0; i < map.grid().size(); ++i)
     if (map.grid().centre(i).x() < 0.4) map.setState(i, CellState::kFree);
-  const auto tree = viewpoint_selection::ocTreeFromWorldModel(map);
+  const auto tree = retrieval_ros::ocTreeFromWorldModel(map);
   const retrieval_msgs::Octomap octo = octomapMsg(*tree);
   map_pub.publish(octo);
 
@@ -197,16 +197,16 @@ TEST_F(NodeletTest, ARequestNamingItsMapJointsAndSeedAnswersAsTheInProcessSelect
   ros::Publisher cab_pub = nh.advertise<retrieval_msgs::Cabinet>("/cabinet", 1, true);
   ros::Publisher map_pub = nh.advertise<retrieval_msgs::Octomap>("/octomap_binary", 1, true);
   const retrieval_core::Cabinet c = cabinet();
-  const retrieval_msgs::Cabinet cab = retrieval_msgs::toCabinetMsg(c, ros::Time::now());
+  const retrieval_msgs::Cabinet cab = retrieval_ros::toCabinetMsg(c, ros::Time::now());
   cab_pub.publish(cab);
   retrieval_core::WorldModel truth(c, 0.02);  // the front third known free
   for (uint32_t i = 0; i < truth.grid().size(); ++i)
     if (truth.grid().centre(i).x() < 0.25) truth.setState(i, CellState::kFree);
-  const auto tree = viewpoint_selection::ocTreeFromWorldModel(truth);
+  const auto tree = retrieval_ros::ocTreeFromWorldModel(truth);
   retrieval_msgs::Octomap octo = octomapMsg(*tree);
   // The map as the nodelet reads it, and the selector with the nodelet's parameters (nodelet.test).
-  const retrieval_core::WorldModel map = viewpoint_selection::worldModelFromOcTree(
-      *tree, retrieval_msgs::fromCabinetMsg(cab), Eigen::Isometry3d::Identity(), 0.02);
+  const retrieval_core::WorldModel map = retrieval_ros::worldModelFromOcTree(
+      *tree, retrieval_ros::fromCabinetMsg(cab), Eigen::Isometry3d::Identity(), 0.02);
   const retrieval_core::UR5eModel model;
   viewpoint_selection::SelectorParams params;
   params.sampler.candidates = 40;
