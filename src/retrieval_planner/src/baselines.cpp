@@ -128,7 +128,7 @@ PlanResult Wtl::plan(const SearchProblem& problem, const Budget& budget, uint64_
     for (size_t j = 0; j < problem.numObjects(); ++j)
       for (uint32_t c : problem.footprint(static_cast<int>(j), s[j], true)) valid[c] = 0;
     for (int k : keep_clear)
-      if (const GraspMotion* m = problem.pickMotion(k, s[k])) {
+      if (const GraspMotion* m = problem.pickMotion(k, problem.pickSlot(s, k))) {
         const ColumnMap cols(m->swept, grid);
         for (uint32_t c = 0; c < ncols; ++c)
           if (cols.lowest(c) < tallest) valid[c] = 0;

@@ -20,8 +20,12 @@ SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retri
   for (const auto& m : models_) {
     std::vector<Eigen::Isometry3d> rel;
     for (const auto& g : grasps.grasps(m)) rel.push_back(m.poseInCabinet().inverse() * g.grasp_in_cabinet);
+    sampled_grasps_.push_back(static_cast<int>(rel.size()));
     grasps_.push_back(std::move(rel));
   }
+  alternatives_.resize(models_.size());
+  next_try_.assign(models_.size(), 0);
+  tried_directions_.resize(models_.size());
   const auto& c = map.cabinet();
   const double step = options_.lattice_step;
   for (double x = 0.5 * step; x < c.depth; x += step)
@@ -114,10 +118,10 @@ const SearchProblem::MotionEntry& SearchProblem::entry(int obj, const ObjectSlot
   const SceneObject m = modelAt(obj, s);
   const Budget unlimited;
   const Budget& budget = budget_ != nullptr ? *budget_ : unlimited;
-  // The original pose may use any grasp (first that works, straightest first); a lattice slot
-  // uses the grasp the object is carried with.
+  // The original pose may use any grasp (first that works, straightest first) or the one asked
+  // for (an alternative pick); a lattice slot uses the grasp the object is carried with.
   std::vector<int> order;
-  if (s.slot < 0) {
+  if (s.slot < 0 && s.grasp < 0) {
     order.resize(grasps_[obj].size());
     std::iota(order.begin(), order.end(), 0);
   } else if (s.grasp >= 0 && s.grasp < static_cast<int>(grasps_[obj].size())) {
@@ -154,14 +158,66 @@ const GraspMotion* SearchProblem::pickMotion(int obj, const ObjectSlot& s) const
   return e.motion ? &*e.motion : nullptr;
 }
 
-int SearchProblem::pickGrasp(int obj, const ObjectSlot& s) const { return entry(obj, s).grasp; }
+bool SearchProblem::pickBlocked(const SearchState& state, int obj, const ObjectSlot& pick) const {
+  const MotionEntry& e = entry(obj, pick);
+  if (!e.motion) return false;
+  for (size_t j = 0; j < models_.size(); ++j)
+    if (static_cast<int>(j) != obj &&
+        e.columns.blocks(footprint(static_cast<int>(j), state[j], false), heightCells(static_cast<int>(j), false)))
+      return true;
+  return false;
+}
+
+int SearchProblem::nextAlternative(int obj) const {
+  // A few picks whose approaches differ by 20 degrees or more from the first pick's and from each
+  // other's (near-identical grasps sweep near-identical volumes): at most 12 directions tried.
+  constexpr size_t kMaxAlternatives = 4, kMaxDirections = 12;
+  const double min_angle_cos = std::cos(20.0 * M_PI / 180.0);
+  const MotionEntry& first = entry(obj, ObjectSlot{});
+  if (!first.motion) return -1;
+  const Eigen::Isometry3d object = models_[obj].poseInCabinet();
+  std::vector<Eigen::Vector3d>& tried = tried_directions_[obj];
+  if (tried.empty()) tried.push_back((object * grasps_[obj][first.grasp]).linear().col(2));
+  while (alternatives_[obj].size() < kMaxAlternatives && tried.size() < kMaxDirections &&
+         next_try_[obj] < sampled_grasps_[obj]) {
+    const int g = next_try_[obj];
+    const Eigen::Vector3d approach = (object * grasps_[obj][g]).linear().col(2);
+    const bool similar = std::any_of(tried.begin(), tried.end(),
+                                     [&](const Eigen::Vector3d& t) { return t.dot(approach) > min_angle_cos; });
+    if (similar) {
+      ++next_try_[obj];
+      continue;
+    }
+    const MotionEntry& e = entry(obj, ObjectSlot{-1, g});
+    if (budget_ != nullptr && budget_->stopRequested()) return -1;  // cut short: g is tried again next time
+    ++next_try_[obj];
+    tried.push_back(approach);
+    if (e.motion) {
+      alternatives_[obj].push_back(g);
+      return g;
+    }
+  }
+  return -1;
+}
+
+ObjectSlot SearchProblem::pickSlot(const SearchState& state, int obj) const {
+  const ObjectSlot& here = state[obj];
+  if (here.slot >= 0 || here.grasp >= 0 || !pickBlocked(state, obj, here)) return here;
+  for (size_t i = 0; i < alternatives_[obj].size() || nextAlternative(obj) >= 0; ++i) {
+    const ObjectSlot alternative{-1, alternatives_[obj][i]};
+    if (!pickBlocked(state, obj, alternative)) return alternative;
+  }
+  return here;
+}
+
+int SearchProblem::pickGrasp(const SearchState& state, int obj) const { return entry(obj, pickSlot(state, obj)).grasp; }
 
 bool SearchProblem::objectsOverlap(int a, const ObjectSlot& sa, int b, const ObjectSlot& sb) const {
   return retrieval_core::footprintsOverlap(modelAt(a, sa), modelAt(b, sb), 0.5 * options_.place_margin);
 }
 
 std::vector<int> SearchProblem::pickBlockers(const SearchState& s, int obj, bool* has_motion) const {
-  const MotionEntry& e = entry(obj, s[obj]);
+  const MotionEntry& e = entry(obj, pickSlot(s, obj));
   if (has_motion) *has_motion = e.motion.has_value();
   std::vector<int> out;
   if (!e.motion) return out;
@@ -214,7 +270,7 @@ std::vector<int> SearchProblem::candidates(const SearchState& s, std::vector<int
 bool SearchProblem::placementFeasible(const SearchState& s, int obj, int slot, Region region,
                                       const std::vector<int>& keep_clear, bool check_motion) const {
   if (slot < 0 || slot >= numSlots() || obj == target_) return false;
-  const int g = pickGrasp(obj, s[obj]);
+  const int g = pickGrasp(s, obj);
   if (g < 0) return false;
   const ObjectSlot to{slot, g};
   if (to == s[obj]) return false;
@@ -229,7 +285,7 @@ bool SearchProblem::placementFeasible(const SearchState& s, int obj, int slot, R
   const auto& fp = footprint(obj, to, false);
   for (int k : keep_clear) {
     if (k == obj) continue;
-    const MotionEntry& ek = entry(k, s[k]);
+    const MotionEntry& ek = entry(k, pickSlot(s, k));
     if (ek.motion && ek.columns.blocks(fp, heightCells(obj, false))) return false;
   }
   if (!check_motion) return true;
@@ -273,8 +329,8 @@ std::vector<int> SearchProblem::closestPlacements(const SearchState& s, int obj,
 Move SearchProblem::move(const SearchState& s, int obj, int slot) const {
   Move m;
   m.object = obj;
-  m.from = s[obj];
-  m.to = ObjectSlot{slot, pickGrasp(obj, s[obj])};
+  m.from = pickSlot(s, obj);
+  m.to = ObjectSlot{slot, entry(obj, m.from).grasp};
   const Pose2D a = pose(obj, m.from), b = pose(obj, m.to);
   m.distance = std::hypot(b.x - a.x, b.y - a.y);
   return m;

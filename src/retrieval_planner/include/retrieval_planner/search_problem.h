@@ -1,7 +1,11 @@
 // The rearrangement problem every planner searches, built once from the map and f_orp's output.
 // A state is where each object stands: its original pose or a slot of a placement lattice on the
 // cabinet floor, plus the grasp it is held by (an object keeps the grasp it was picked with, so
-// its place motion and a later re-pick use the same straight insertion). Everything the search
+// its place motion and a later re-pick use the same straight insertion). At its original pose an
+// object is picked by its first collision-free grasp unless another object stands in that pick's
+// swept volume; then by the first of a few alternative picks (other approach directions, computed
+// when first needed) that the state leaves free, so two objects whose first picks sweep each other
+// are no dead end. Everything the search
 // asks ("which objects are in V_target", "is this object's pick free", "can it stand here") is a
 // scan of cached 2-D footprints against ColumnMaps; the only geometry is the lazily computed,
 // cached straight insertion + swept volume of each (object, slot, grasp).
@@ -28,7 +32,9 @@ struct SearchOptions {
 
 struct ObjectSlot {
   int slot = -1;   // -1: the object's pose in the map; otherwise a lattice slot
-  int grasp = -1;  // index into the object's grasps; -1 at the original pose (the best pick is used)
+  // Index into the object's grasps. At the original pose: -1 in a state (the pick is chosen per
+  // state, pickSlot), or the grasp of an alternative pick (a Move's `from`).
+  int grasp = -1;
   bool operator==(const ObjectSlot& o) const { return slot == o.slot && grasp == o.grasp; }
   bool operator<(const ObjectSlot& o) const { return slot != o.slot ? slot < o.slot : grasp < o.grasp; }
 };
@@ -65,9 +71,13 @@ class SearchProblem {
   // V_target has no unobserved cell (otherwise nothing can clear it).
   bool targetSweptObserved() const { return reach_.ok && reach_.target.unobserved.empty(); }
 
-  // The pick motion of an object where it stands (nullptr: no collision-free, fully observed one).
+  // The pick motion of an object at `s` (nullptr: no collision-free, fully observed one); at the
+  // original pose with grasp -1 the first pick, with a grasp the pick by that grasp.
   const GraspMotion* pickMotion(int obj, const ObjectSlot& s) const;
-  int pickGrasp(int obj, const ObjectSlot& s) const;
+  // How obj is picked in state `state`: where it stands, or at its original pose the first of its
+  // picks that no other object blocks (the first pick when all are blocked).
+  ObjectSlot pickSlot(const SearchState& state, int obj) const;
+  int pickGrasp(const SearchState& state, int obj) const;
   // Objects in the way of the pick (the target included); `has_motion` false when there is no pick.
   std::vector<int> pickBlockers(const SearchState& s, int obj, bool* has_motion) const;
   bool accessible(const SearchState& s, int obj) const;
@@ -119,6 +129,9 @@ class SearchProblem {
     ColumnMap columns;
   };
   const MotionEntry& entry(int obj, const ObjectSlot& s) const;
+  bool pickBlocked(const SearchState& state, int obj, const ObjectSlot& pick) const;
+  // The next alternative pick of obj at its original pose (its grasp, -1 when none is left).
+  int nextAlternative(int obj) const;
   bool objectsOverlap(int a, const ObjectSlot& sa, int b, const ObjectSlot& sb) const;
 
   const retrieval_core::WorldModel& map_;
@@ -128,6 +141,11 @@ class SearchProblem {
   std::vector<retrieval_core::SceneObject> models_;
   // Per object: grasp frames in the object frame (sampled ones, then the seated grasps of picks).
   mutable std::vector<std::vector<Eigen::Isometry3d>> grasps_;
+  std::vector<int> sampled_grasps_;  // per object: how many of grasps_ are the generator's
+  // Per object: the alternative picks found (grasps), and the next sampled grasp to try.
+  mutable std::vector<std::vector<int>> alternatives_;
+  mutable std::vector<int> next_try_;
+  mutable std::vector<std::vector<Eigen::Vector3d>> tried_directions_;  // approaches tried, the first pick's first
   std::vector<Eigen::Vector2d> lattice_;
   SweptVolumeBuilder sweeper_;
   std::unique_ptr<CollisionWorld> world_;  // static obstacles + walls; objects off (columns handle them)
