@@ -165,3 +165,32 @@ TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
   EXPECT_GE(r1.objects_moved, 1u);
   EXPECT_EQ(replayInSimulator(s, r1, *b->problem), "");
 }
+
+// Large scene 8 of the paper style (frozen in test/data): two objects of V_target whose first picks
+// each sweep the other, so neither could be moved first and the search died (no free space). An
+// alternative pick of one (another approach) leaves the other standing: it is a candidate, the plan
+// exists, its first move picks by that alternative, and the plan replays in the simulator.
+TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_large_8.yaml");
+  static const PrimitiveGraspGenerator planner_grasps;
+  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps);
+  ASSERT_TRUE(b->reach.ok) << b->reach.message;
+  const SearchProblem& p = *b->problem;
+  const SearchState start = p.initial();
+  const auto first_pick_meets = [&](int obj, int other) {
+    const GraspMotion* m = p.pickMotion(obj, ObjectSlot{});
+    return m != nullptr && ColumnMap(m->swept, p.map().grid())
+                               .blocks(p.footprint(other, start[other], false), p.heightCells(other, false));
+  };
+  const std::vector<int> in_target = p.inTarget(start);
+  int cycles = 0;
+  for (int a : in_target)
+    for (int c : in_target) cycles += a < c && first_pick_meets(a, c) && first_pick_meets(c, a);
+  ASSERT_EQ(cycles, 1) << "the scene no longer holds the premise";
+  EXPECT_FALSE(p.candidates(start).empty());
+  const PlanResult r = run("or_mcts", *b, 20.0);
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_FALSE(r.moves.empty());
+  EXPECT_GE(r.moves.front().from.grasp, 0) << "the first move should pick by an alternative";
+  EXPECT_EQ(replayInSimulator(s, r, p), "");
+}
