@@ -30,6 +30,15 @@ void quietOmplOnce() {
   });
 }
 
+}  // namespace
+
+void seedMotionPlanning(uint64_t seed) {
+  quietOmplOnce();
+  ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed == 0 ? 1 : seed));  // 0 would ask OMPL for a random seed
+}
+
+namespace {
+
 class Validity : public ob::StateValidityChecker {
  public:
   Validity(const ob::SpaceInformationPtr& si, const CollisionWorld& world, const HeldObject* held,

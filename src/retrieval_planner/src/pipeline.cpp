@@ -251,6 +251,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
     res.coverage = backend.map().coverage();
     return res;
   }
+  seedMotionPlanning(options.seed);  // a run's RRTConnect calls draw the same whatever ran before
   const Budget total(options.time_limit, cancel);
   MeteredBackend metered(backend, total, progress, &res);
 

@@ -64,9 +64,25 @@ SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retri
   }
 }
 
+std::optional<double> SearchProblem::turnedYaw(int obj, int grasp) const {
+  if (grasp < 0 || grasp >= static_cast<int>(grasps_[obj].size())) return std::nullopt;
+  const Eigen::Vector3d approach = grasps_[obj][grasp].linear().col(2);  // in the object frame
+  if (approach.head<2>().norm() < 0.5) return std::nullopt;             // within 30 degrees of vertical
+  // Heading of the approach in the cabinet = object yaw + its heading in the object frame: zero
+  // (straight in, along the cabinet's x axis) for this yaw.
+  const double yaw = -std::atan2(approach.y(), approach.x());
+  const double turn = std::remainder(yaw - models_[obj].pose.yaw, 2.0 * M_PI);
+  if (std::abs(turn) < 10.0 * M_PI / 180.0) return std::nullopt;
+  return yaw;
+}
+
 Pose2D SearchProblem::pose(int obj, const ObjectSlot& s) const {
   if (s.slot < 0) return models_[obj].pose;
-  return Pose2D{lattice_[s.slot].x(), lattice_[s.slot].y(), models_[obj].pose.yaw};
+  const Eigen::Vector2d& p = lattice_[s.slot / kTurns];
+  double yaw = models_[obj].pose.yaw;
+  if (s.slot % kTurns == 1)
+    if (const auto turned = turnedYaw(obj, s.grasp)) yaw = *turned;
+  return Pose2D{p.x(), p.y(), yaw};
 }
 
 SceneObject SearchProblem::modelAt(int obj, const ObjectSlot& s) const {
@@ -81,7 +97,8 @@ int SearchProblem::heightCells(int obj, bool grown) const {
 }
 
 const std::vector<uint32_t>& SearchProblem::footprint(int obj, const ObjectSlot& s, bool grown) const {
-  const auto key = std::make_tuple(obj, s.slot, grown);
+  const bool turned = s.slot >= 0 && s.slot % kTurns == 1;
+  const auto key = std::make_tuple(obj, s.slot, turned ? s.grasp : -1, grown);
   auto it = footprints_.find(key);
   if (it != footprints_.end()) return it->second;
   const auto& g = map_.grid();
@@ -274,9 +291,10 @@ bool SearchProblem::placementFeasible(const SearchState& s, int obj, int slot, R
   if (g < 0) return false;
   const ObjectSlot to{slot, g};
   if (to == s[obj]) return false;
+  if (slot % kTurns == 1 && (!options_.turned_places || !turnedYaw(obj, g))) return false;
   const auto& c = map_.cabinet();
   const double r = models_[obj].footprintRadius() + options_.place_margin;
-  const Eigen::Vector2d& p = lattice_[slot];
+  const Eigen::Vector2d& p = lattice_[slot / kTurns];
   if (p.x() - r < 0.0 || p.x() + r > c.depth || std::abs(p.y()) + r > 0.5 * c.width) return false;
   if (static_cols_.blocks(footprint(obj, to, true), heightCells(obj, true))) return false;
   if (region == Region::kOutsideTarget && footprintInTarget(obj, to)) return false;
@@ -298,14 +316,17 @@ bool SearchProblem::placementFeasible(const SearchState& s, int obj, int slot, R
 }
 
 const std::vector<int>& SearchProblem::slotsByDistance(int obj, const ObjectSlot& from) const {
-  const auto key = std::make_pair(obj, from.slot);
+  const auto key = std::make_tuple(obj, from.slot, from.grasp);
   auto it = by_distance_.find(key);
   if (it != by_distance_.end()) return it->second;
   const Pose2D p = pose(obj, from);
-  std::vector<int> order(lattice_.size());
+  std::vector<int> order(numSlots());
   std::iota(order.begin(), order.end(), 0);
-  std::vector<double> d(lattice_.size());
-  for (size_t i = 0; i < lattice_.size(); ++i) d[i] = std::hypot(lattice_[i].x() - p.x, lattice_[i].y() - p.y);
+  std::vector<double> d(order.size());
+  for (size_t i = 0; i < d.size(); ++i) {
+    const Eigen::Vector2d& q = lattice_[i / kTurns];
+    d[i] = std::hypot(q.x() - p.x, q.y() - p.y);
+  }
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d[a] < d[b]; });
   return by_distance_.emplace(key, std::move(order)).first->second;
 }
@@ -315,8 +336,9 @@ std::vector<int> SearchProblem::closestPlacements(const SearchState& s, int obj,
                                                   retrieval_core::Random* rng) const {
   std::vector<int> found;
   const size_t want = rng ? 3 * count : count;
-  for (int slot : slotsByDistance(obj, s[obj])) {
+  for (int slot : slotsByDistance(obj, s[obj])) {  // a position's orientations come together, unturned first
     if (found.size() >= want || budget.stopRequested()) break;
+    if (!found.empty() && found.back() / kTurns == slot / kTurns) continue;  // that place is taken
     if (placementFeasible(s, obj, slot, region, keep_clear)) found.push_back(slot);
   }
   if (rng && found.size() > count) {

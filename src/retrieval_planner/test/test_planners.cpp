@@ -151,7 +151,11 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
 TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_29.yaml");
   static const PrimitiveGraspGenerator planner_grasps;  // the pipeline's grasp set, as the scene was found with
-  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps);
+  // Objects set down as they stood, as the scene was found: with turned places the closest places
+  // already lead on (and of 40 generated seeds none needed widening then).
+  SearchOptions as_they_stood;
+  as_they_stood.turned_places = false;
+  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps, as_they_stood);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   MctsOptions narrow;
   narrow.max_widenings = 0;
@@ -192,5 +196,37 @@ TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
   ASSERT_TRUE(r.success) << r.message;
   ASSERT_FALSE(r.moves.empty());
   EXPECT_GE(r.moves.front().from.grasp, 0) << "the first move should pick by an alternative";
+  EXPECT_EQ(replayInSimulator(s, r, p), "");
+}
+
+// Small scene 17 of the paper style (frozen in test/data): the cracker box in V_target is picked by
+// a grasp angled to the opening. Set down as it stood, no slot has a free place motion for that
+// grasp, so the search died (no free space); turned about the vertical so that the grasp approaches
+// straight in, it has places, and the plan replays in the simulator.
+TEST(Planners, AnObjectTurnedSoItsGraspApproachesStraightInFindsAPlace) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_17.yaml");
+  static const PrimitiveGraspGenerator planner_grasps;
+  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps);
+  ASSERT_TRUE(b->reach.ok) << b->reach.message;
+  const SearchProblem& p = *b->problem;
+  const SearchState start = p.initial();
+  ASSERT_EQ(p.inTarget(start).size(), 1u);
+  const int box = p.inTarget(start).front();
+  ASSERT_EQ(p.model(box).cls, "cracker_box");
+  std::vector<int> keep_clear;
+  p.candidates(start, &keep_clear);
+  const int grasp = p.pickGrasp(start, box);
+  int as_it_stood = 0, turned = 0;
+  for (int slot = 0; slot < p.numSlots(); ++slot) {
+    if (!p.placementFeasible(start, box, slot, SearchProblem::Region::kOutsideTarget, keep_clear)) continue;
+    const bool same_yaw = p.pose(box, ObjectSlot{slot, grasp}).yaw == p.model(box).pose.yaw;
+    ++(same_yaw ? as_it_stood : turned);
+  }
+  EXPECT_EQ(as_it_stood, 0);
+  EXPECT_GT(turned, 0);
+  const PlanResult r = run("or_mcts", *b, 20.0);
+  ASSERT_TRUE(r.success) << r.message;
+  ASSERT_FALSE(r.moves.empty());
+  EXPECT_NE(p.pose(box, r.moves.front().to).yaw, p.model(box).pose.yaw);
   EXPECT_EQ(replayInSimulator(s, r, p), "");
 }

@@ -4,6 +4,7 @@
 // (retrieval_core/reach_path.h), which are tried before any sampling-based plan.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 
 #include "retrieval_core/reach_path.h"
@@ -26,6 +27,10 @@ struct MotionPlannerOptions {
 };
 // These rules are also those of retrieval_core's reachability check (ReachabilityParams), which
 // the scene generator uses to promise retrievable targets; test_generator_agreement keeps them equal.
+
+// Restarts OMPL's process-global random stream (RRTConnect's sampling) from `seed`: the planners
+// OMPL creates from then on draw the same numbers for the same calls, whatever ran before.
+void seedMotionPlanning(uint64_t seed);
 
 class MotionPlanner {
  public:

@@ -18,8 +18,8 @@
 //      again. The run fails when no region can be uncovered any more (the scene is observed as
 //      far as it can be), at the time limit, or on cancel.
 // The planner only ever sees the backend's map (a snapshot per attempt), never ground truth.
-// Deterministic for a fixed seed, except that OMPL's RRTConnect (f_orp's and finishPlan's
-// fallback) draws from OMPL's process-global RNG.
+// Deterministic for a fixed seed: OMPL's process-global RNG (RRTConnect in f_orp's and finishPlan's
+// fallbacks) is restarted from the seed at the start of each run (wall-clock budgets remain).
 #pragma once
 
 #include <functional>

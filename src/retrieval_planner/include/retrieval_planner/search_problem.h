@@ -5,7 +5,9 @@
 // object is picked by its first collision-free grasp unless another object stands in that pick's
 // swept volume; then by the first of a few alternative picks (other approach directions, computed
 // when first needed) that the state leaves free, so two objects whose first picks sweep each other
-// are no dead end. Everything the search
+// are no dead end. A slot is a lattice position and one of two orientations: the object set down
+// as it stood, or turned about the vertical so that the grasp it is carried by approaches straight
+// in (the approach the arm reaches farthest with; the wrist turns it in the transit outside). Everything the search
 // asks ("which objects are in V_target", "is this object's pick free", "can it stand here") is a
 // scan of cached 2-D footprints against ColumnMaps; the only geometry is the lazily computed,
 // cached straight insertion + swept volume of each (object, slot, grasp).
@@ -28,10 +30,13 @@ struct SearchOptions {
   double lattice_step = 0.02;    // spacing of candidate placements (m)
   double place_margin = 0.01;    // clearance of a placed footprint from objects, obstacles and walls
   int max_dependency_depth = 4;  // blockers of blockers ... followed this deep
+  // Also offer each position turned so that the grasp an object is carried by approaches straight
+  // in (off: objects are set down as they stood, e.g. for a wrist that must not turn what it holds).
+  bool turned_places = true;
 };
 
 struct ObjectSlot {
-  int slot = -1;   // -1: the object's pose in the map; otherwise a lattice slot
+  int slot = -1;   // -1: the object's pose in the map; otherwise a lattice slot (position * 2 + turned)
   // Index into the object's grasps. At the original pose: -1 in a state (the pick is chosen per
   // state, pickSlot), or the grasp of an alternative pick (a Move's `from`).
   int grasp = -1;
@@ -59,7 +64,7 @@ class SearchProblem {
   const ReachabilityResult& reachability() const { return reach_; }
   const SearchOptions& options() const { return options_; }
   const retrieval_core::SceneObject& model(int obj) const { return models_[obj]; }
-  int numSlots() const { return static_cast<int>(lattice_.size()); }
+  int numSlots() const { return static_cast<int>(lattice_.size()) * kTurns; }
 
   SearchState initial() const { return SearchState(models_.size()); }
   Pose2D pose(int obj, const ObjectSlot& s) const;
@@ -95,7 +100,8 @@ class SearchProblem {
   // With `check_motion` false only the footprint tests run (no geometry call).
   bool placementFeasible(const SearchState& s, int obj, int slot, Region region,
                          const std::vector<int>& keep_clear, bool check_motion = true) const;
-  // Up to `count` feasible slots, closest first; with `rng`, the first 3*count feasible ones are
+  // Up to `count` feasible slots, closest first, one orientation per position (as it stood if
+  // that is feasible); with `rng`, the first 3*count feasible ones are
   // shuffled before `count` are kept (the authors' diversification). Stops when the budget ends.
   std::vector<int> closestPlacements(const SearchState& s, int obj, size_t count, Region region,
                                      const std::vector<int>& keep_clear, const Budget& budget,
@@ -123,6 +129,7 @@ class SearchProblem {
   const MotionPlanner& motionPlanner() const { return *planner_; }
 
  private:
+  static constexpr int kTurns = 2;  // orientations per lattice position: as it stood, turned
   struct MotionEntry {
     std::optional<GraspMotion> motion;
     int grasp = -1;
@@ -130,6 +137,9 @@ class SearchProblem {
   };
   const MotionEntry& entry(int obj, const ObjectSlot& s) const;
   bool pickBlocked(const SearchState& state, int obj, const ObjectSlot& pick) const;
+  // The yaw obj is turned to at a turned slot when carried by `grasp`; nullopt when that grasp
+  // cannot turn it (a top grasp) or it would hardly turn (then the unturned slot is the same place).
+  std::optional<double> turnedYaw(int obj, int grasp) const;
   // The next alternative pick of obj at its original pose (its grasp, -1 when none is left).
   int nextAlternative(int obj) const;
   bool objectsOverlap(int a, const ObjectSlot& sa, int b, const ObjectSlot& sb) const;
@@ -152,8 +162,8 @@ class SearchProblem {
   std::unique_ptr<MotionPlanner> planner_;
   ColumnMap static_cols_, target_cols_;
   mutable std::map<std::pair<int, ObjectSlot>, MotionEntry> motions_;
-  mutable std::map<std::tuple<int, int, bool>, std::vector<uint32_t>> footprints_;
-  mutable std::map<std::pair<int, int>, std::vector<int>> by_distance_;
+  mutable std::map<std::tuple<int, int, int, bool>, std::vector<uint32_t>> footprints_;  // obj, slot, grasp, grown
+  mutable std::map<std::tuple<int, int, int>, std::vector<int>> by_distance_;             // obj, from slot, grasp
   mutable size_t motions_computed_ = 0;
   mutable const Budget* budget_ = nullptr;
 };
