@@ -12,7 +12,8 @@ SECONDS (default 60) from its committed seed corpus (src/retrieval_fuzz/corpus/N
 accumulate in catkin_ws/build_fuzz/corpus_NAME. A crash stops that target and leaves its input in
 catkin_ws/build_fuzz/artifacts_NAME/: add it to src/retrieval_fuzz/regressions/NAME/ (replayed by the
 test_fuzz_replay_NAME gtest) with a named gtest where the bug was, and fix it.
-Prints per target: execs, exec/s, coverage (edges), features, corpus size, crashes; exits 1 on a crash.
+Prints per target: execs, exec/s, coverage (edges), features, corpus size, crashes (crash, leak,
+timeout, oom inputs) and slow units (over 10 s: counted, not failed); exits 1 on a crash.
 
   --time SECONDS  run time per target (default 60)
   --target NAME   one of scene_file, cloud, octomap (default: all three)
@@ -72,8 +73,11 @@ for t in "${targets[@]}"; do
   cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<< "$last")
   ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<< "$last")
   corp=$(sed -n 's/.* corp: \([0-9]*\).*/\1/p' <<< "$last")
-  crashes=$(find "$artifacts" -type f | wc -l)
-  summary="fuzz $t: ${seconds} s, execs=${execs:-0} exec_per_s=${rate:-0} cov=${cov:-0} ft=${ft:-0} corpus=${corp:-0} crashes=$crashes"
+  # crash-, leak-, timeout-, oom- inputs fail the target; slow-unit- inputs (over 10 s, which on a
+  # loaded machine can be the load's) are only counted: the 10 s -timeout decides what is too slow.
+  crashes=$(find "$artifacts" -type f ! -name 'slow-unit-*' | wc -l)
+  slow=$(find "$artifacts" -type f -name 'slow-unit-*' | wc -l)
+  summary="fuzz $t: ${seconds} s, execs=${execs:-0} exec_per_s=${rate:-0} cov=${cov:-0} ft=${ft:-0} corpus=${corp:-0} crashes=$crashes slow_units=$slow"
   echo "$summary"
   cases+="  <testcase classname=\"retrieval_fuzz\" name=\"fuzz_$t\">"
   if [ "$rc" != 0 ] || [ "$crashes" != 0 ]; then
