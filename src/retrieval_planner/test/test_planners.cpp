@@ -17,6 +17,12 @@ PlanResult run(const std::string& planner, const Bundle& b, double budget = 10.0
   return p->plan(*b.problem, Budget(budget), seed);
 }
 
+// A frozen scene of test/data on its true map, with the pipeline's grasp set (as it was found with).
+std::unique_ptr<Bundle> frozenBundle(const Scene& s, const SearchOptions& options = {}) {
+  static const PrimitiveGraspGenerator planner_grasps;
+  return makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps, options);
+}
+
 }  // namespace
 
 TEST(Planners, FreeTargetGivesAnEmptyPlan) {
@@ -150,12 +156,12 @@ TEST(Planners, NoFreeSpaceFailsAndFasPointsAtTheRoom) {
 // swept volumes must miss every other object, are feasible at few free slots.)
 TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_29.yaml");
-  static const PrimitiveGraspGenerator planner_grasps;  // the pipeline's grasp set, as the scene was found with
-  // Objects set down as they stood, as the scene was found: with turned places the closest places
-  // already lead on (and of 40 generated seeds none needed widening then).
+  // Objects set down as they stood, as the scene was found: with turned places its closest places
+  // already lead on (and of the generated scenes searched then, seeds 1-28 of both styles and
+  // sizes, 10 died without widening and widening rescued none).
   SearchOptions as_they_stood;
   as_they_stood.turned_places = false;
-  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps, as_they_stood);
+  auto b = frozenBundle(s, as_they_stood);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   MctsOptions narrow;
   narrow.max_widenings = 0;
@@ -176,8 +182,7 @@ TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
 // exists, its first move picks by that alternative, and the plan replays in the simulator.
 TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_large_8.yaml");
-  static const PrimitiveGraspGenerator planner_grasps;
-  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps);
+  auto b = frozenBundle(s);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   const SearchProblem& p = *b->problem;
   const SearchState start = p.initial();
@@ -205,8 +210,7 @@ TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
 // straight in, it has places, and the plan replays in the simulator.
 TEST(Planners, AnObjectTurnedSoItsGraspApproachesStraightInFindsAPlace) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_17.yaml");
-  static const PrimitiveGraspGenerator planner_grasps;
-  auto b = makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps);
+  auto b = frozenBundle(s);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   const SearchProblem& p = *b->problem;
   const SearchState start = p.initial();

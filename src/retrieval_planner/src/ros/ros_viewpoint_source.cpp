@@ -1,32 +1,12 @@
 #include "ros_viewpoint_source.h"
 
 #include "retrieval_core/ur5e_model.h"
+#include "retrieval_ros/pose_conversion.h"
 #include "start_hints.h"
 
 namespace retrieval_planner {
 
 using viewpoint_selection::Selection;
-
-namespace {
-
-Eigen::Isometry3d toEigen(const geometry_msgs::Pose& p) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  t.linear() = Eigen::Quaterniond(p.orientation.w, p.orientation.x, p.orientation.y, p.orientation.z)
-                   .normalized()
-                   .toRotationMatrix();
-  return t;
-}
-
-geometry_msgs::Point toPoint(const Eigen::Vector3d& v) {
-  geometry_msgs::Point p;
-  p.x = v.x();
-  p.y = v.y();
-  p.z = v.z();
-  return p;
-}
-
-}  // namespace
 
 RosViewpointSource::RosViewpointSource(const std::string& service, uint64_t seed, std::function<ros::Time()> map_stamp)
     : service_(service), seed_(seed), map_stamp_(std::move(map_stamp)) {}
@@ -49,7 +29,7 @@ Selection RosViewpointSource::selectRegion(const retrieval_core::WorldModel& map
   retrieval_msgs::SelectViewpoint srv;
   srv.request.mode = "region";
   srv.request.cell_centres.reserve(region.size());
-  for (uint32_t c : region.cells()) srv.request.cell_centres.push_back(toPoint(map.grid().centre(c)));
+  for (uint32_t c : region.cells()) srv.request.cell_centres.push_back(retrieval_ros::toPointMsg(map.grid().centre(c)));
   return call(srv, current);
 }
 
@@ -77,10 +57,13 @@ Selection RosViewpointSource::call(retrieval_msgs::SelectViewpoint& srv, const r
     s.message = service_ + " answered without a joint solution for the UR5e's joints";
     return s;
   }
+  if (!retrieval_ros::fromPoseMsg(srv.response.camera_pose.pose, &s.best.camera_in_base) ||
+      !retrieval_ros::fromPoseMsg(srv.response.camera_in_cabinet, &s.best.camera_in_cabinet)) {
+    s.message = service_ + " answered with a camera pose that is not finite";
+    return s;
+  }
   s.ok = true;
-  s.best.camera_in_base = toEigen(srv.response.camera_pose.pose);
-  s.best.camera_in_cabinet = toEigen(srv.response.camera_in_cabinet);
-  s.best.focus = Eigen::Vector3d(srv.response.focus.x, srv.response.focus.y, srv.response.focus.z);
+  s.best.focus = retrieval_ros::fromPointMsg(srv.response.focus);
   s.best.gain = srv.response.predicted_gain;
   return s;
 }
