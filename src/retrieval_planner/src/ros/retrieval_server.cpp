@@ -1,5 +1,7 @@
 #include "retrieval_server.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -65,7 +67,16 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   marker_pub_ = nh_.advertise<visualization_msgs::MarkerArray>("retrieval/markers", 1, true);
   place_ = std::make_unique<PlaceServer>(nh_, robot_, *link_, perception_options_, arm_mutex_, place_time,
                                          system_timeout_);
-  server_ = std::make_unique<Server>(nh_, "retrieve_object", [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) { execute(goal); }, false);
+  server_ = std::make_unique<Server>(
+      nh_, "retrieve_object",
+      [this](const retrieval_msgs::RetrieveObjectGoalConstPtr& goal) {
+        execute(goal);
+        // A goal's search can allocate over 100 MB at its peak, on several threads; glibc keeps
+        // what was freed in its arenas, so the node's resident memory would stay at the largest
+        // goal's peak (the 100-goal soak: 68 MB after goal 10, 197 MB from goal 50 on). Give it back.
+        malloc_trim(0);
+      },
+      false);
   server_->registerPreemptCallback([this] { preempt(); });
   server_->start();
   // Until the system is complete once, say what is missing (a goal waits for it too).
