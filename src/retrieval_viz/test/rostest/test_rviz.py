@@ -68,7 +68,11 @@ class RvizTest(unittest.TestCase):
         rospy.init_node("test_rviz")
         cls.workdir = tempfile.mkdtemp(prefix="retrieval_viz_rviz_")
         cls.xvfb, cls.display = start_xvfb()
-        cls.env = dict(os.environ, DISPLAY=cls.display, LIBGL_ALWAYS_SOFTWARE="1")
+        # rviz asks rospack for the packages exporting media_export (none in Debian: rospack logs "no
+        # such package media_export") whenever rospack's cache is stale, 60 s by default: with the
+        # default, the config's run could crawl when the empty config's had not, and fail on that
+        # line alone. One cache age for both runs gives both the same rospack state.
+        cls.env = dict(os.environ, DISPLAY=cls.display, LIBGL_ALWAYS_SOFTWARE="1", ROS_CACHE_TIMEOUT="3600")
 
     @classmethod
     def tearDownClass(cls):
