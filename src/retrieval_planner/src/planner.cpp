@@ -26,7 +26,7 @@ FailureReason precheck(const SearchProblem& problem, std::string* message) {
     *message = "no target path: " + reach.message;
     return FailureReason::kUnreachable;
   }
-  if (!problem.motionPlanner().world().pathValid(reach.target.reach, &reach.target.held)) {
+  if (!problem.targetPathValid()) {
     *message = "the target path crosses unobserved or occupied cells (sense V_target first)";
     return FailureReason::kUnreachable;
   }

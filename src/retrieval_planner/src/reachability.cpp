@@ -73,7 +73,7 @@ VoxelSet grownByOneCell(const VoxelSet& volume, const retrieval_core::CabinetGri
 
 std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int object_index,
                                          const retrieval_core::SceneObject& object, const Eigen::Isometry3d& nominal,
-                                         bool ompl_fallback, const Budget& budget, bool seat) {
+                                         bool ompl_fallback, const Budget& budget, bool seat, int* rrt_runs_left) {
   const JointVector home = planner.world().robot().homeConfiguration();
   const auto seated = seat ? planner.seatGrasp(nominal, object) : std::optional<Eigen::Isometry3d>(nominal);
   if (!seated) return std::nullopt;
@@ -100,6 +100,7 @@ std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int objec
   for (const JointVector& entry : planner.graspIK(bent.front(), home)) {
     if (budget.stopRequested()) return std::nullopt;
     if (!planner.world().valid(entry, &m.held)) continue;
+    if (rrt_runs_left != nullptr && (*rrt_runs_left)-- <= 0) return std::nullopt;
     auto found = planner.plan(entry, approach->front(), &m.held, budget, &object);
     if (!found) continue;
     m.reach = std::move(*found);
@@ -153,7 +154,8 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
   // Cartesian reaches first, in the grasp set's order: cheap, deterministic, and what the scene
   // generator promises. Of the first `choice.kept` that work the smallest swept volume wins (the
   // authors keep 5); RRTConnect (up to max_time each) only when no reach works, for the first
-  // `choice.rrt_grasps` grasps whose end configuration is free.
+  // grasps whose end configuration is free, `choice.rrt_runs` RRTConnect runs in all (the cheap
+  // checks before a run, the approach and the entry outside the opening, rule out most grasps).
   std::vector<GraspMotion> kept;
   for (const auto& g : candidates) {
     if (budget.stopRequested() || static_cast<int>(kept.size()) >= choice.kept) break;
@@ -161,9 +163,9 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
     if (m) kept.push_back(std::move(*m));
   }
   if (kept.empty() && choice.ompl_fallback) {
-    int tried = 0;
+    int runs_left = choice.rrt_runs;
     for (const auto& g : candidates) {
-      if (budget.stopRequested() || tried >= choice.rrt_grasps) break;
+      if (budget.stopRequested() || runs_left <= 0) break;
       const auto seated = planner.seatGrasp(g.grasp_in_cabinet, object);
       if (!seated) continue;
       HeldObject held{object, seated->inverse() * object.poseInCabinet()};
@@ -172,8 +174,7 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
         free_end = free_end || (planner.world().valid(q, &held) &&
                                 planner.world().robotClearOf(q, object, planner.options().object_clearance));
       if (!free_end) continue;
-      ++tried;
-      auto m = planGraspPath(planner, object_index, object, *seated, true, budget, false);
+      auto m = planGraspPath(planner, object_index, object, *seated, true, budget, false, &runs_left);
       if (m) {
         kept.push_back(std::move(*m));
         break;
@@ -236,17 +237,21 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   std::vector<int> ungraspable;
   for (size_t i = 0; i < models.size(); ++i)
     if (static_cast<int>(i) != target && grasps.grasps(models[i]).empty()) ungraspable.push_back(static_cast<int>(i));
-  auto fixWorld = [&](const std::vector<int>& also_fixed) {
+  // The blockers' picks keep clear of the target grown by target_clearance, as the search's motions
+  // (search_problem.h): it stands still until they are done.
+  auto fixWorld = [&](const std::vector<int>& also_fixed, bool with_target) {
     std::vector<retrieval_core::SceneObject> shapes = models;
     std::vector<int> fixed = r.unpickable;
     fixed.insert(fixed.end(), also_fixed.begin(), also_fixed.end());
     for (int u : fixed) shapes[u] = retrieval_core::grownBy(models[u], margin);
+    if (with_target) shapes[target] = retrieval_core::grownBy(models[target], options.motion.target_clearance);
     world.setObjects(shapes);
     world.setAllEnabled(false);
     for (int u : fixed) world.setEnabled(u, true);
+    if (with_target) world.setEnabled(target, true);
   };
   for (;;) {
-    fixWorld({});
+    fixWorld({}, false);
     if (!options.ignore_movable_for_target) world.setAllEnabled(true);
     for (int u : r.unpickable) world.setEnabled(u, true);
     world.setEnabled(target, false);
@@ -269,17 +274,15 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
     r.blocking = objectsIn(map, r.target.swept, target);
     // A blocker's pick keeps clear of the target and ignores the other movable objects (their
     // blocking is the search's dependency). When its volume still meets what never moves (the
-    // target, the unpickable, the ungraspable), it is planned again around those, grown.
+    // unpickable, the ungraspable), it is planned again around those, grown.
     r.picks.clear();
     std::vector<int> unpickable;
-    std::vector<int> pick_fixed = ungraspable;
-    pick_fixed.push_back(target);
+    const std::vector<int>& pick_fixed = ungraspable;
     for (int b : r.blocking) {
       auto known = picks.find(b);  // a pick does not depend on the target's path: plan it once
       if (known == picks.end()) {
-        world.setObjects(models);
-        world.setAllEnabled(false);
-        world.setEnabled(target, true);
+        fixWorld({}, true);  // first the target alone
+        for (int u : r.unpickable) world.setEnabled(u, false);
         auto pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
         auto meetsFixed = [&](const GraspMotion& m) {
           const std::vector<int> in = objectsIn(map, m.swept, b);
@@ -290,7 +293,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
           return false;
         };
         if (pick && meetsFixed(*pick) && !budget.stopRequested()) {
-          fixWorld(pick_fixed);
+          fixWorld(pick_fixed, true);
           pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
         }
         if (budget.stopRequested()) return stopped("every blocker's pick was planned");
@@ -308,7 +311,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
                     r.unpickable_why[std::find(r.unpickable.begin(), r.unpickable.end(), u) - r.unpickable.begin()];
         return r;
       }
-      fixWorld(pick_fixed);  // as its pick was planned (u itself not yet fixed)
+      fixWorld(pick_fixed, true);  // as its pick was planned (u itself not yet fixed)
       r.unpickable_why.push_back(diagnoseNoMotion(planner, grasps, map.objects[u].model, name(u)).message);
       r.unpickable.push_back(u);
     }

@@ -34,8 +34,18 @@ SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retri
   CollisionWorldOptions wopt;
   wopt.unobserved_is_obstacle = true;
   world_ = std::make_unique<CollisionWorld>(robot, map, wopt);
-  world_->setAllEnabled(false);
   planner_ = std::make_unique<MotionPlanner>(*world_);
+  // Every motion the search plans keeps clear of the target, the one object that never moves
+  // before the retrieval; the others block through their columns (pickBlockers).
+  world_->setAllEnabled(false);
+  target_path_valid_ = reach_.ok && world_->pathValid(reach_.target.reach, &reach_.target.held);
+  if (target_ >= 0) {
+    std::vector<SceneObject> shapes = models_;
+    shapes[target_] = retrieval_core::grownBy(models_[target_], planner_->options().target_clearance);
+    world_->setObjects(shapes);
+    world_->setAllEnabled(false);
+    world_->setEnabled(target_, true);
+  }
 
   // Static obstacles for placements: unknown space and occupied cells no object explains (as the
   // collision world).
@@ -179,10 +189,13 @@ bool SearchProblem::pickBlocked(const SearchState& state, int obj, const ObjectS
   const MotionEntry& e = entry(obj, pick);
   if (!e.motion) return false;
   for (size_t j = 0; j < models_.size(); ++j)
-    if (static_cast<int>(j) != obj &&
-        e.columns.blocks(footprint(static_cast<int>(j), state[j], false), heightCells(static_cast<int>(j), false)))
-      return true;
+    if (blocksPick(obj, e, static_cast<int>(j), state[j])) return true;
   return false;
+}
+
+bool SearchProblem::blocksPick(int obj, const MotionEntry& pick, int other, const ObjectSlot& at) const {
+  // The target is in the collision world the motion was planned in.
+  return other != obj && other != target_ && pick.columns.blocks(footprint(other, at, false), heightCells(other, false));
 }
 
 int SearchProblem::nextAlternative(int obj) const {
@@ -239,8 +252,7 @@ std::vector<int> SearchProblem::pickBlockers(const SearchState& s, int obj, bool
   std::vector<int> out;
   if (!e.motion) return out;
   for (size_t j = 0; j < models_.size(); ++j)
-    if (static_cast<int>(j) != obj && e.columns.blocks(footprint(static_cast<int>(j), s[j], false), heightCells(static_cast<int>(j), false)))
-      out.push_back(static_cast<int>(j));
+    if (blocksPick(obj, e, static_cast<int>(j), s[j])) out.push_back(static_cast<int>(j));
   return out;
 }
 

@@ -29,10 +29,11 @@ const GraspGenerator& grasps() {
 }
 
 // Scenes of the easy generator, found by running its bench and frozen in test/data: small scene 1
-// is solved at the first attempt; on small scene 7 (at issue 9's mount) IAS + SAS's one OR-MCTS
-// call fails and MAS's FAS views make a later one succeed. Each also seeds its run.
+// is solved at the first attempt; on small scene 13 IAS + SAS's one OR-MCTS call fails and MAS's
+// FAS views make a later one succeed (scene 7 until blockers' motions kept clear of the target
+// itself rather than of its columns: then its first call succeeded). Each also seeds its run.
 constexpr uint64_t kEasySeed = 1;
-constexpr uint64_t kFasSeed = 7;
+constexpr uint64_t kFasSeed = 13;
 
 Scene frozen(uint64_t seed, SceneSize size) {
   return retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/easy_" + std::string(size == SceneSize::kSmall ? "small" : "large") +

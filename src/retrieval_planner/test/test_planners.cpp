@@ -204,6 +204,40 @@ TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
   EXPECT_EQ(replayInSimulator(s, r, p), "");
 }
 
+// Large scene 2 of the paper style (frozen in test/data): the pudding box in V_target stands just
+// behind the banana, the target; every pick of it reaches over the banana, so its swept cells meet
+// the banana's columns. The target never moves before the retrieval: the picks are planned clear of
+// it (grown by target_clearance) and it blocks none of them, so the box is moved (it was
+// blocked_by_unpickable while the target blocked through its columns) and the plan replays in the
+// simulator, which checks the hand against the real banana.
+TEST(Planners, BlockerWhosePicksReachOverTheTargetIsMoved) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_large_2.yaml");
+  auto b = frozenBundle(s);
+  ASSERT_TRUE(b->reach.ok) << b->reach.message;
+  const SearchProblem& p = *b->problem;
+  const SearchState start = p.initial();
+  int box = -1;
+  for (size_t i = 0; i < s.objects.size(); ++i)
+    if (s.objects[i].name == "pudding_box_2") box = static_cast<int>(i);
+  ASSERT_GE(box, 0);
+  const std::vector<int> in_target = p.inTarget(start);
+  ASSERT_NE(std::find(in_target.begin(), in_target.end(), box), in_target.end()) << "the scene no longer holds the premise";
+  const GraspMotion* pick = p.pickMotion(box, ObjectSlot{});
+  ASSERT_NE(pick, nullptr);
+  const int target = p.target();
+  EXPECT_TRUE(ColumnMap(pick->swept, p.map().grid())
+                  .blocks(p.footprint(target, start[target], false), p.heightCells(target, false)))
+      << "the pick no longer reaches over the target: the scene no longer holds the premise";
+  bool has_motion = false;
+  const std::vector<int> blockers = p.pickBlockers(start, box, &has_motion);
+  EXPECT_TRUE(has_motion);
+  EXPECT_EQ(std::find(blockers.begin(), blockers.end(), target), blockers.end());
+  const PlanResult r = run("or_mcts", *b, 20.0);
+  ASSERT_TRUE(r.success) << r.message;
+  EXPECT_TRUE(std::any_of(r.moves.begin(), r.moves.end(), [&](const Move& m) { return m.object == box; }));
+  EXPECT_EQ(replayInSimulator(s, r, p), "");
+}
+
 // Small scene 17 of the paper style (frozen in test/data): the cracker box in V_target is picked by
 // a grasp angled to the opening. Set down as it stood, no slot has a free place motion for that
 // grasp, so the search died (no free space); turned about the vertical so that the grasp approaches

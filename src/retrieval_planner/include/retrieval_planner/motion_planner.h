@@ -24,6 +24,10 @@ struct MotionPlannerOptions {
   retrieval_core::ReachPathParams path;  // where reaches start outside the opening, how clear of the object they bend
   double seat_step = 0.005;        // a grasp sits back along its approach in these steps to clear the object
   double object_clearance = 0.003; // the hand at a grasp this far from the object it takes
+  // The target stands still while the others are moved: their motions are checked against it grown
+  // by this (about what a joint step of check_step moves the hand between two checks), instead of
+  // keeping their swept cells out of its columns.
+  double target_clearance = 0.01;
 };
 // These rules are also those of retrieval_core's reachability check (ReachabilityParams), which
 // the scene generator uses to promise retrievable targets; test_generator_agreement keeps them equal.

@@ -32,7 +32,7 @@ struct GraspMotion {
 struct GraspChoice {
   int kept = 6;               // the first this many grasps with a Cartesian reach are swept; the smallest wins
   bool ompl_fallback = true;  // RRTConnect when no Cartesian reach works ...
-  int rrt_grasps = 3;         // ... for at most this many grasps whose end configuration is free
+  int rrt_runs = 6;           // ... at most this many runs over the grasps whose end configuration is free
 };
 
 struct ReachabilityOptions {
@@ -71,11 +71,12 @@ std::optional<GraspMotion> planGraspMotion(const MotionPlanner& planner, const S
                                            const Budget& budget, bool seat = true);
 
 // The grasp's path only (seated when `seat`; no sweep): Cartesian reach, RRTConnect when
-// `ompl_fallback`. sweepGraspMotion adds the swept volume and its unobserved cells.
+// `ompl_fallback` (one run per free entry outside the opening, while `rrt_runs_left`, when given,
+// counted down, stays positive). sweepGraspMotion adds the swept volume and its unobserved cells.
 std::optional<GraspMotion> planGraspPath(const MotionPlanner& planner, int object_index,
                                          const retrieval_core::SceneObject& object,
                                          const Eigen::Isometry3d& grasp_in_cabinet, bool ompl_fallback,
-                                         const Budget& budget, bool seat);
+                                         const Budget& budget, bool seat, int* rrt_runs_left = nullptr);
 bool sweepGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sweeper,
                       const retrieval_core::WorldModel& map, const Budget& budget, GraspMotion* motion);
 

@@ -83,7 +83,8 @@ class SearchProblem {
   // picks that no other object blocks (the first pick when all are blocked).
   ObjectSlot pickSlot(const SearchState& state, int obj) const;
   int pickGrasp(const SearchState& state, int obj) const;
-  // Objects in the way of the pick (the target included); `has_motion` false when there is no pick.
+  // Objects in the way of the pick (not the target: every motion of the search is planned clear of
+  // it); `has_motion` false when there is no pick.
   std::vector<int> pickBlockers(const SearchState& s, int obj, bool* has_motion) const;
   bool accessible(const SearchState& s, int obj) const;
 
@@ -127,6 +128,8 @@ class SearchProblem {
   void setBudget(const Budget* budget) const { budget_ = budget; }
   const SweptVolumeBuilder& sweeper() const { return sweeper_; }
   const MotionPlanner& motionPlanner() const { return *planner_; }
+  // f_orp's target path is free of unobserved cells and of occupied cells no object explains.
+  bool targetPathValid() const { return target_path_valid_; }
 
  private:
   static constexpr int kTurns = 2;  // orientations per lattice position: as it stood, turned
@@ -137,6 +140,8 @@ class SearchProblem {
   };
   const MotionEntry& entry(int obj, const ObjectSlot& s) const;
   bool pickBlocked(const SearchState& state, int obj, const ObjectSlot& pick) const;
+  // `other`, standing at `at`, is in the way of obj's motion `pick`.
+  bool blocksPick(int obj, const MotionEntry& pick, int other, const ObjectSlot& at) const;
   // The yaw obj is turned to at a turned slot when carried by `grasp`; nullopt when that grasp
   // cannot turn it (a top grasp) or it would hardly turn (then the unturned slot is the same place).
   std::optional<double> turnedYaw(int obj, int grasp) const;
@@ -148,6 +153,7 @@ class SearchProblem {
   ReachabilityResult reach_;
   SearchOptions options_;
   int target_ = -1;
+  bool target_path_valid_ = false;
   std::vector<retrieval_core::SceneObject> models_;
   // Per object: grasp frames in the object frame (sampled ones, then the seated grasps of picks).
   mutable std::vector<std::vector<Eigen::Isometry3d>> grasps_;
