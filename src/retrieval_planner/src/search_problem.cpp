@@ -25,7 +25,7 @@ SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retri
   }
   alternatives_.resize(models_.size());
   next_try_.assign(models_.size(), 0);
-  tried_directions_.resize(models_.size());
+  tried_grasps_.resize(models_.size());
   const auto& c = map.cabinet();
   const double step = options_.lattice_step;
   for (double x = 0.5 * step; x < c.depth; x += step)
@@ -199,21 +199,29 @@ bool SearchProblem::blocksPick(int obj, const MotionEntry& pick, int other, cons
 }
 
 int SearchProblem::nextAlternative(int obj) const {
-  // A few picks whose approaches differ by 20 degrees or more from the first pick's and from each
-  // other's (near-identical grasps sweep near-identical volumes): at most 12 directions tried.
-  constexpr size_t kMaxAlternatives = 4, kMaxDirections = 12;
+  // A few picks whose approaches or closing directions differ by 20 degrees or more, or whose
+  // grasp points differ by 1.5 cm or more, from the first pick's and from each other's
+  // (near-identical grasps sweep near-identical volumes; grasps from above differ only in how the
+  // jaws close; a lower grasp may pass under what a higher one meets): at most 8 alternatives kept
+  // and 36 grasps tried.
+  constexpr size_t kMaxAlternatives = 8, kMaxTried = 36;
+  constexpr double kMinOffset = 0.015;
   const double min_angle_cos = std::cos(20.0 * M_PI / 180.0);
   const MotionEntry& first = entry(obj, ObjectSlot{});
   if (!first.motion) return -1;
   const Eigen::Isometry3d object = models_[obj].poseInCabinet();
-  std::vector<Eigen::Vector3d>& tried = tried_directions_[obj];
-  if (tried.empty()) tried.push_back((object * grasps_[obj][first.grasp]).linear().col(2));
-  while (alternatives_[obj].size() < kMaxAlternatives && tried.size() < kMaxDirections &&
+  std::vector<Eigen::Isometry3d>& tried = tried_grasps_[obj];
+  if (tried.empty()) tried.push_back(object * grasps_[obj][first.grasp]);
+  while (alternatives_[obj].size() < kMaxAlternatives && tried.size() < kMaxTried &&
          next_try_[obj] < sampled_grasps_[obj]) {
     const int g = next_try_[obj];
-    const Eigen::Vector3d approach = (object * grasps_[obj][g]).linear().col(2);
-    const bool similar = std::any_of(tried.begin(), tried.end(),
-                                     [&](const Eigen::Vector3d& t) { return t.dot(approach) > min_angle_cos; });
+    const Eigen::Isometry3d grasp = object * grasps_[obj][g];
+    // z: the approach; y: the closing direction, either way (the jaws are symmetric).
+    const bool similar = std::any_of(tried.begin(), tried.end(), [&](const Eigen::Isometry3d& t) {
+      return t.linear().col(2).dot(grasp.linear().col(2)) > min_angle_cos &&
+             std::abs(t.linear().col(1).dot(grasp.linear().col(1))) > min_angle_cos &&
+             (t.translation() - grasp.translation()).norm() < kMinOffset;
+    });
     if (similar) {
       ++next_try_[obj];
       continue;
@@ -221,7 +229,7 @@ int SearchProblem::nextAlternative(int obj) const {
     const MotionEntry& e = entry(obj, ObjectSlot{-1, g});
     if (budget_ != nullptr && budget_->stopRequested()) return -1;  // cut short: g is tried again next time
     ++next_try_[obj];
-    tried.push_back(approach);
+    tried.push_back(grasp);
     if (e.motion) {
       alternatives_[obj].push_back(g);
       return g;

@@ -161,7 +161,7 @@ class SearchProblem {
   // Per object: the alternative picks found (grasps), and the next sampled grasp to try.
   mutable std::vector<std::vector<int>> alternatives_;
   mutable std::vector<int> next_try_;
-  mutable std::vector<std::vector<Eigen::Vector3d>> tried_directions_;  // approaches tried, the first pick's first
+  mutable std::vector<std::vector<Eigen::Isometry3d>> tried_grasps_;  // grasps tried (cabinet frame), the first pick's first
   std::vector<Eigen::Vector2d> lattice_;
   SweptVolumeBuilder sweeper_;
   std::unique_ptr<CollisionWorld> world_;  // static obstacles + walls; objects off (columns handle them)
