@@ -15,6 +15,7 @@ them is cancelled 1-10 s after it starts. Per goal: the terminal state, its time
 resident memory (catkin_ws/build/soak/soak.csv); the last line is the summary:
   SOAK goals=N terminal=N ABORTED=.. PREEMPTED=.. SUCCEEDED=.. cancels=.. success_uncancelled=a/b
        node_deaths=0 rss_growth_max=+x% (node, goal 10 -> N) max_goal_s=..
+       [rss_window_growth_max=+y% (node, median of goals 10-19 -> N-9..N): from 29 goals on]
 Exits 1 when a goal did not end within its time limit plus 240 s or a node died.
 
   --goals N            goals (default 100)

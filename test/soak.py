@@ -7,6 +7,7 @@ test.sh). Reads ~ground_truth only to name each scene's target, as an evaluation
 import argparse
 import os
 import random
+import statistics
 import sys
 import time
 import xmlrpc.client
@@ -139,6 +140,17 @@ class Soak:
                 if a and b:
                     growth[name] = 100.0 * (b - a) / a
         worst = max(growth.items(), key=lambda kv: kv[1]) if growth else ("-", 0.0)
+        # A node's memory after one goal follows that goal's scene (the server's swings 29-136 MB over
+        # 100 goals with no trend): also the median of the ten goals from the reference on against the
+        # median of the last ten, where the run is long enough for the two not to overlap.
+        window_growth = {}
+        if n >= ref + 19:
+            for name in NODES:
+                a = [r["rss_kib"].get(name) for r in recs[ref - 1:ref + 9]]
+                b = [r["rss_kib"].get(name) for r in recs[-10:]]
+                if all(a) and all(b):
+                    window_growth[name] = 100.0 * (statistics.median(b) - statistics.median(a)) / statistics.median(a)
+        window_worst = max(window_growth.items(), key=lambda kv: kv[1]) if window_growth else None
         s = {
             "goals": n,
             "terminal": sum(1 for r in recs if r.get("terminal")),
@@ -150,6 +162,7 @@ class Soak:
             "node_deaths": deaths,
             "rss_ref_goal": ref,
             "rss_growth_pct": growth,
+            "rss_window_growth_pct": window_growth,
             "max_goal_seconds": max((r.get("seconds", 0.0) for r in recs), default=0.0),
         }
         s["line"] = ("SOAK goals=%d terminal=%d %s cancels=%d (active %d) success_uncancelled=%d/%d (%.2f) "
@@ -159,6 +172,9 @@ class Soak:
                          succeeded / len(uncancelled) if uncancelled else 0.0, len(deaths),
                          (" (" + ", ".join(deaths) + ")") if deaths else "", worst[1], worst[0], ref, n,
                          s["max_goal_seconds"]))
+        if window_worst:
+            s["line"] += " rss_window_growth_max=%+.1f%% (%s, median of goals %d-%d -> %d-%d)" % (
+                window_worst[1], window_worst[0], ref, ref + 9, n - 9, n)
         return s
 
 

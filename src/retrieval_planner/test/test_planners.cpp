@@ -23,6 +23,15 @@ std::unique_ptr<Bundle> frozenBundle(const Scene& s, const SearchOptions& option
   return makeBundle(WorldModel::fromScene(s, 0.01), planner_grasps, options);
 }
 
+// obj's first pick from its original pose sweeps cells in the columns of `other` where it stands
+// in the initial state.
+bool firstPickMeets(const SearchProblem& p, int obj, int other) {
+  const GraspMotion* m = p.pickMotion(obj, ObjectSlot{});
+  const SearchState start = p.initial();
+  return m != nullptr &&
+         ColumnMap(m->swept, p.map().grid()).blocks(p.footprint(other, start[other], false), p.heightCells(other, false));
+}
+
 }  // namespace
 
 TEST(Planners, FreeTargetGivesAnEmptyPlan) {
@@ -186,15 +195,10 @@ TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   const SearchProblem& p = *b->problem;
   const SearchState start = p.initial();
-  const auto first_pick_meets = [&](int obj, int other) {
-    const GraspMotion* m = p.pickMotion(obj, ObjectSlot{});
-    return m != nullptr && ColumnMap(m->swept, p.map().grid())
-                               .blocks(p.footprint(other, start[other], false), p.heightCells(other, false));
-  };
   const std::vector<int> in_target = p.inTarget(start);
   int cycles = 0;
   for (int a : in_target)
-    for (int c : in_target) cycles += a < c && first_pick_meets(a, c) && first_pick_meets(c, a);
+    for (int c : in_target) cycles += a < c && firstPickMeets(p, a, c) && firstPickMeets(p, c, a);
   ASSERT_EQ(cycles, 1) << "the scene no longer holds the premise";
   EXPECT_FALSE(p.candidates(start).empty());
   const PlanResult r = run("or_mcts", *b, 20.0);
@@ -222,11 +226,8 @@ TEST(Planners, BlockerWhosePicksReachOverTheTargetIsMoved) {
   ASSERT_GE(box, 0);
   const std::vector<int> in_target = p.inTarget(start);
   ASSERT_NE(std::find(in_target.begin(), in_target.end(), box), in_target.end()) << "the scene no longer holds the premise";
-  const GraspMotion* pick = p.pickMotion(box, ObjectSlot{});
-  ASSERT_NE(pick, nullptr);
   const int target = p.target();
-  EXPECT_TRUE(ColumnMap(pick->swept, p.map().grid())
-                  .blocks(p.footprint(target, start[target], false), p.heightCells(target, false)))
+  ASSERT_TRUE(firstPickMeets(p, box, target))
       << "the pick no longer reaches over the target: the scene no longer holds the premise";
   bool has_motion = false;
   const std::vector<int> blockers = p.pickBlockers(start, box, &has_motion);
