@@ -68,10 +68,10 @@ class RvizTest(unittest.TestCase):
         rospy.init_node("test_rviz")
         cls.workdir = tempfile.mkdtemp(prefix="retrieval_viz_rviz_")
         cls.xvfb, cls.display = start_xvfb()
-        # rviz asks rospack for the packages exporting media_export (none in Debian: rospack logs "no
-        # such package media_export") whenever rospack's cache is stale, 60 s by default: with the
-        # default, the config's run could crawl when the empty config's had not, and fail on that
-        # line alone. One cache age for both runs gives both the same rospack state.
+        # rviz asks rospack for the packages exporting media_export as its render system starts (none
+        # in Debian: rospack logs "no such package media_export"). One cache age for both runs gives
+        # both the same rospack state; the empty config's run lasts until rviz is initialised
+        # (run_rviz's `ready`), or under load it may end before that line and miss it from the baseline.
         cls.env = dict(os.environ, DISPLAY=cls.display, LIBGL_ALWAYS_SOFTWARE="1", ROS_CACHE_TIMEOUT="3600")
 
     @classmethod
@@ -79,14 +79,17 @@ class RvizTest(unittest.TestCase):
         cls.xvfb.terminate()
         cls.xvfb.wait(10)
 
-    def run_rviz(self, config, name, seconds, during=None):
+    def run_rviz(self, config, name, seconds, during=None, ready=False):
         """RViz with `config` for `seconds` (asserting it keeps running; `during` is called at the
-        end while it still runs); the path of its log."""
+        end while it still runs; with `ready`, the seconds count from when its frame is initialised:
+        its ~load_config service is up); the path of its log."""
         log_path = os.path.join(self.workdir, name + ".log")
         with open(log_path, "w") as log:
             rviz = subprocess.Popen(["rviz", "-d", config, "__name:=" + name], env=self.env, stdout=log,
                                     stderr=subprocess.STDOUT)
             try:
+                if ready:
+                    rospy.wait_for_service("/%s/load_config" % name, timeout=120.0)
                 deadline = time.time() + seconds
                 while time.time() < deadline:
                     self.assertIsNone(rviz.poll(), "rviz exited with %s (log %s)" % (rviz.returncode, log_path))
@@ -108,7 +111,7 @@ class RvizTest(unittest.TestCase):
         empty = os.path.join(self.workdir, "empty.rviz")
         with open(empty, "w") as f:
             f.write(EMPTY_CONFIG)
-        baseline = set(error_lines(self.run_rviz(empty, "rviz_empty_config", 3.0)))
+        baseline = set(error_lines(self.run_rviz(empty, "rviz_empty_config", 3.0, ready=True)))
 
         def subscribed():
             _, subscribers, _ = rosgraph.Master("/test_rviz").getSystemState()
