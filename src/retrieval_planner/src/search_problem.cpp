@@ -42,7 +42,7 @@ SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retri
   if (target_ >= 0) {
     std::vector<SceneObject> shapes = models_;
     shapes[target_] = retrieval_core::grownBy(models_[target_], planner_->options().target_clearance);
-    world_->setObjects(shapes);
+    world_->setObjects(shapes);  // all enabled again
     world_->setAllEnabled(false);
     world_->setEnabled(target_, true);
   }

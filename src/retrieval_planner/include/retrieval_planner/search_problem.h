@@ -164,7 +164,7 @@ class SearchProblem {
   mutable std::vector<std::vector<Eigen::Isometry3d>> tried_grasps_;  // grasps tried (cabinet frame), the first pick's first
   std::vector<Eigen::Vector2d> lattice_;
   SweptVolumeBuilder sweeper_;
-  std::unique_ptr<CollisionWorld> world_;  // static obstacles + walls; objects off (columns handle them)
+  std::unique_ptr<CollisionWorld> world_;  // static obstacles + walls + the target (grown); other objects off (columns handle them)
   std::unique_ptr<MotionPlanner> planner_;
   ColumnMap static_cols_, target_cols_;
   mutable std::map<std::pair<int, ObjectSlot>, MotionEntry> motions_;
