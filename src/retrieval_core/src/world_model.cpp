@@ -146,6 +146,16 @@ std::vector<uint8_t> WorldModel::objectMask(double margin) const {
 std::vector<uint8_t> WorldModel::unknownSpaceMask() const {
   std::vector<uint8_t> unknown = objectMask(0.5 * grid_.resolution);  // 1 = the object's, for now
   for (uint32_t c = 0; c < grid_.size(); ++c) unknown[c] = state(c) == CellState::kUnobserved && !unknown[c] ? 2 : 0;
+  // Objects stand on the floor: a cell above an observed free cell of its column is in no object.
+  for (int x = 0; x < grid_.nx; ++x)
+    for (int y = 0; y < grid_.ny; ++y) {
+      bool free_below = false;
+      for (int z = 0; z < grid_.nz; ++z) {
+        const uint32_t idx = grid_.linear(x, y, z);
+        if (free_below) unknown[idx] = 0;
+        free_below = free_below || state(idx) == CellState::kFree;
+      }
+    }
   // Region growing over the candidates (2); pockets too small to hide an object drop out (0).
   const double cell_volume = grid_.resolution * grid_.resolution * grid_.resolution;
   const size_t min_cells = static_cast<size_t>(std::ceil(kMinHiddenObjectVolume / cell_volume));

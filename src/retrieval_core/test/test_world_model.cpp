@@ -83,7 +83,7 @@ TEST(WorldModel, UnknownSpaceLeavesOutObjectInsidesAndTinyPockets) {
   const CabinetGrid& g = map.grid();
   const auto cube = [&](int i0, int j0, int n) {
     std::vector<uint32_t> cells;
-    for (int k = 1; k < 1 + n; ++k)
+    for (int k = 0; k < n; ++k)  // on the floor, as anything hidden stands
       for (int j = j0; j < j0 + n; ++j)
         for (int i = i0; i < i0 + n; ++i) cells.push_back(g.linear(i, j, k));
     return cells;
@@ -104,7 +104,7 @@ TEST(WorldModel, UnknownSpaceLeavesOutObjectInsidesAndTinyPockets) {
   for (uint32_t c : small) EXPECT_FALSE(unknown[c]);
   for (uint32_t c : inside.cells()) EXPECT_FALSE(unknown[c]);
   // Joined to the big pocket, the small one is part of unknown space too.
-  for (int k = 1; k < 5; ++k)
+  for (int k = 0; k < 4; ++k)
     for (int j = 9; j < 30; ++j) map.setState(g.linear(6, j, k), CellState::kUnobserved);
   const std::vector<uint8_t> joined = map.unknownSpaceMask();
   for (uint32_t c : small) EXPECT_TRUE(joined[c]);
@@ -112,6 +112,33 @@ TEST(WorldModel, UnknownSpaceLeavesOutObjectInsidesAndTinyPockets) {
   const WorldModel fresh(s.cabinet, 0.01);
   const std::vector<uint8_t> all = fresh.unknownSpaceMask();
   EXPECT_EQ(static_cast<size_t>(std::count(all.begin(), all.end(), 1)), g.size());
+}
+
+TEST(WorldModel, UnknownSpaceLeavesOutCellsAboveAnObservedFreeCell) {
+  const Scene s = oneCanScene();
+  WorldModel map = WorldModel::fromScene(s, 0.01);
+  const CabinetGrid& g = map.grid();
+  // A 6 x 6 x 6 pocket standing on the floor, then the same block lifted by two cells over free ones.
+  std::vector<uint32_t> standing, lifted;
+  for (int k = 0; k < 6; ++k)
+    for (int j = 30; j < 36; ++j)
+      for (int i = 5; i < 11; ++i) {
+        standing.push_back(g.linear(i, j, k));
+        lifted.push_back(g.linear(i, j - 20, k + 2));
+      }
+  for (uint32_t c : standing) map.setState(c, CellState::kUnobserved);
+  for (uint32_t c : lifted) map.setState(c, CellState::kUnobserved);
+  std::vector<uint8_t> unknown = map.unknownSpaceMask();
+  for (uint32_t c : standing) EXPECT_TRUE(unknown[c]);
+  for (uint32_t c : lifted) EXPECT_FALSE(unknown[c]) << "a cell over a free one can hold no object";
+  // One column of the lifted block made unknown down to the floor: that column counts again, and
+  // the cells of the block that still have a free cell below them do not (the column joins the
+  // standing pocket through a strip along the floor).
+  for (int j = 10; j < 36; ++j)
+    for (int k = 0; k < 2; ++k) map.setState(g.linear(5, j, k), CellState::kUnobserved);
+  unknown = map.unknownSpaceMask();
+  for (int k = 2; k < 8; ++k) EXPECT_TRUE(unknown[g.linear(5, 10, k)]);
+  EXPECT_FALSE(unknown[g.linear(7, 12, 4)]);
 }
 
 TEST(VoxelSet, SetOperations) {

@@ -77,6 +77,9 @@ class WorldModel {
   // uncover. That is an unobserved cell that
   //  - no listed object crosses (centre within half a cell of its primitive): the inside of an
   //    object is never observed, such a cell is the object's whatever its state;
+  //  - has no observed free cell below it in its column: every object stands on the floor, as a
+  //    prism of its footprint, so it fills its columns from the floor up, and a free cell at some
+  //    height leaves no object above it there;
   //  - lies in a 6-connected pocket of such cells of at least kMinHiddenObjectVolume: a smaller
   //    pocket among observed cells cannot hide an object (the smallest YCB-like class we know is
   //    about 170 cm^3), e.g. the few cells in the shadow of a box's top edge no view reaches.
