@@ -62,7 +62,13 @@ Selection ViewpointSelector::selectRegion(const WorldModel& map, const VoxelSet&
     result.message = region.empty() ? "empty region" : "the region is already observed: no view gains anything";
     return result;
   }
-  return select(map, {{centroid(map.grid(), unobserved), 1.0}}, &unobserved, current, std::move(result));
+  // A region may be several volumes apart (V_target and the pick volumes): candidates look at each
+  // of its pieces, in proportion to its size, and are scored on the whole region, so that a view
+  // seeing two pieces at once wins over one seeing either alone.
+  std::vector<Focus> foci;
+  for (const CellCluster& c : clusterCells(map.grid(), unobserved))
+    foci.push_back({c.centroid, static_cast<double>(c.cells.size())});
+  return select(map, foci, &unobserved, current, std::move(result));
 }
 
 Selection ViewpointSelector::select(const WorldModel& map, const std::vector<Focus>& foci, const VoxelSet* region,

@@ -35,7 +35,8 @@ class ViewpointSelector : public ViewpointSource {
 
   // Coverage mode: gain = unobserved cells of the whole cabinet a view reaches.
   Selection selectCoverage(const retrieval_core::WorldModel& map, const retrieval_core::JointVector& current) override;
-  // Region mode: gain = unobserved cells of `region` a view reaches; focus = their centroid.
+  // Region mode: gain = unobserved cells of `region` a view reaches; foci = the centroids of its
+  // connected pieces, each drawn in proportion to its size.
   Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
                          const retrieval_core::JointVector& current) override;
 
