@@ -135,6 +135,13 @@ RunRecord runOne(const std::string& scene_spec, const retrieval_core::Scene& sce
   r.ias_views = p.ias_views;
   r.sas_views = p.sas_views;
   r.fas_views = p.fas_views;
+  for (const TakenView& v : p.views) {
+    if (v.stage == Stage::kSas) r.sas_uncovered += v.needed_uncovered;
+    if (v.stage == Stage::kFas) r.fas_uncovered += v.needed_uncovered;
+    r.view_log += (r.view_log.empty() ? "" : " ") + std::string(stageName(v.stage)) + ":" +
+                  std::to_string(v.needed_uncovered) + "/" + std::to_string(v.needed.size());
+  }
+  r.needed_unknown_at_plan = p.needed_unknown_at_plan;
   r.attempts = p.attempts;
   r.objects_moved = static_cast<int>(p.objects_moved);
   r.relocation_distance_cm = 100.0 * p.distance;
@@ -186,6 +193,10 @@ std::string toJson(const RunRecord& r) {
   add("ias_views", std::to_string(r.ias_views));
   add("sas_views", std::to_string(r.sas_views));
   add("fas_views", std::to_string(r.fas_views));
+  add("sas_uncovered", std::to_string(r.sas_uncovered));
+  add("fas_uncovered", std::to_string(r.fas_uncovered));
+  add("needed_unknown_at_plan", std::to_string(r.needed_unknown_at_plan));
+  add("view_log", str(r.view_log));
   add("attempts", std::to_string(r.attempts));
   add("objects_moved", std::to_string(r.objects_moved));
   add("relocation_distance_cm", num(r.relocation_distance_cm));

@@ -10,14 +10,14 @@ import unittest
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "python"))
 from retrieval_bench import tables  # noqa: E402
 
-CSV = """scene,method,seed,objects,cabinet_width,cabinet_depth,plan_success,success,failure_reason,time,planner_time,total_time,viewpoints,ias_views,sas_views,fas_views,attempts,objects_moved,relocation_distance_cm,coverage,route_fallbacks,max_rss_mb,cpu_time,budget,time_limit,message
-gen:easy:small:1,mas/or_mcts,1,7,0.9,0.6,1,1,,2.0,1.0,10,4,1,3,0,1,2,40,0.5,0,100,1.5,30,120,ok
-gen:easy:large:2,mas/or_mcts,2,8,1.1,0.8,1,0,execution_failed,4.0,3.0,20,6,1,4,1,2,3,60,0.6,1,110,1.5,30,120,"planned, execution failed: x"
-gen:easy:small:3,mas/or_mcts,3,7,0.9,0.6,0,0,scene_exhausted,9.0,5.0,30,9,1,4,4,3,0,0,0.7,0,120,1.5,30,120,no
-gen:easy:small:1,oracle,1,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,30,0,0,90,1.5,30,120,
-gen:easy:large:2,oracle,2,8,1.1,0.8,1,1,,0.5,0.5,1,0,0,0,0,0,2,50,0,0,90,1.5,30,120,
-gen:easy:small:3,oracle,3,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,1,20,0,0,90,1.5,30,120,
-gen:easy:small:1,mas/or_mcts,1,7,0.9,0.6,0,0,duplicate,0,0,0,0,0,0,0,0,0,0,0,0,0,1.5,30,120,a repeated row is ignored
+CSV = """scene,method,seed,objects,cabinet_width,cabinet_depth,plan_success,success,failure_reason,time,planner_time,total_time,viewpoints,ias_views,sas_views,fas_views,sas_uncovered,fas_uncovered,needed_unknown_at_plan,view_log,attempts,objects_moved,relocation_distance_cm,coverage,route_fallbacks,max_rss_mb,cpu_time,budget,time_limit,message
+gen:easy:small:1,mas/or_mcts,1,7,0.9,0.6,1,1,,2.0,1.0,10,4,1,3,0,3000,0,0,ias:0/0 sas:2900/3100 sas:50/60 sas:50/55,1,2,40,0.5,0,100,1.5,30,120,ok
+gen:easy:large:2,mas/or_mcts,2,8,1.1,0.8,1,0,execution_failed,4.0,3.0,20,6,1,4,1,400,20,5,ias:0/0 sas:300/500 sas:60/200 sas:30/120 sas:10/80 fas:20/70,2,3,60,0.6,1,110,1.5,30,120,"planned, execution failed: x"
+gen:easy:small:3,mas/or_mcts,3,7,0.9,0.6,0,0,scene_exhausted,9.0,5.0,30,9,1,4,4,100,0,40,sas:100/900,3,0,0,0.7,0,120,1.5,30,120,no
+gen:easy:small:1,oracle,1,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,0,0,,0,1,30,0,0,90,1.5,30,120,
+gen:easy:large:2,oracle,2,8,1.1,0.8,1,1,,0.5,0.5,1,0,0,0,0,0,0,0,,0,2,50,0,0,90,1.5,30,120,
+gen:easy:small:3,oracle,3,7,0.9,0.6,1,1,,0.5,0.5,1,0,0,0,0,0,0,0,,0,1,20,0,0,90,1.5,30,120,
+gen:easy:small:1,mas/or_mcts,1,7,0.9,0.6,0,0,duplicate,0,0,0,0,0,0,0,0,0,0,,0,0,0,0,0,0,1.5,30,120,a repeated row is ignored
 """
 
 
@@ -84,6 +84,14 @@ class Tables(unittest.TestCase):
         self.assertIn("| 8 | 1 | 100 | 4.00 ± 0.00 | 20.0 ± 0.0 | 1.5 ± 0.0 | 110 / 110 |", md)
         self.assertIn("| 0.5–0.7 | 2 |", md)  # 0.9 x 0.6 = 0.54 m²
         self.assertIn("| 0.7–0.9 | 1 |", md)  # 1.1 x 0.8 = 0.88 m²
+
+    def test_views_by_stage(self):
+        md = "\n".join(tables.stage_views_markdown(self.rows))
+        # MAS runs that found a plan (scenes 1 and 2): IAS 1 + 1, SAS 3 + 4 views uncovering 3000 +
+        # 400 cells, FAS 0 + 1 view uncovering 20, 0 and 5 cells left: 486 a SAS view, 20 a FAS one.
+        self.assertIn("| MAS (IAS + SAS + FAS) | 2 | 1.00 | 3.50 | 486 | 0.50 | 20 | 2.5 |", md)
+        older = [{k: v for k, v in r.items() if k != "sas_uncovered"} for r in self.rows]
+        self.assertEqual(tables.stage_views_markdown(older), [])  # rows from before the columns: no table
 
     def test_write_and_read_back(self):
         out = io.StringIO()

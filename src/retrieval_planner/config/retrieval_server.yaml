@@ -4,7 +4,7 @@ call_budget: 30.0       # s per planner call and per f_orp (the paper's 30 s)
 time_limit: 300.0       # s of a whole run (sensing + planning, captures included)
 seed: 1                 # planner and viewpoint seed
 ompl_seed: 1            # OMPL's global RNG, set once at start (0 = OMPL's own random seed)
-max_sas_rounds: 3       # SAS rounds while the unknown region of the swept volumes shrinks
+max_sas_views: 8        # SAS views (f_orp after each) while the unknown cells of the swept volumes shrink
 max_views: 10           # view cap of each IAS / DIAS / pi_rs call
 speed_scale: 0.5        # of the UR5e velocity limits, for every trajectory sent to the driver
 view_plan_time: 5.0     # s of motion planning per route to a view

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "retrieval_planner/baselines.h"
+#include "retrieval_planner/collision_world.h"
 
 namespace retrieval_planner {
 
@@ -28,6 +29,28 @@ std::string joined(const std::vector<std::string>& names) {
   return out;
 }
 
+// The unknown cells of V_target and of the blockers' pick volumes: what SAS looks at, and FAS first
+// while a checked motion meets them (then the precheck or a pick fails and no place can help).
+VoxelSet requiredUnknown(const ReachabilityResult& reach) {
+  VoxelSet cells = reach.target.unobserved;
+  for (const auto& pick : reach.picks)
+    if (pick) cells = cells.unionWith(pick->unobserved);
+  return cells;
+}
+
+// Whether unknown space still meets a motion the planner will check: the target's reach and
+// retreat (its precheck) or a blocker's pick. Once none does, the swept volumes' other unknown cells
+// (in the one-cell margin round each volume, or beside a path rather than on it) cannot change the
+// plan: f_orp ignores unknown space, and the planner would not test them.
+bool pathsMeetUnknown(const retrieval_core::UR5eModel& robot, const WorldModel& map, const ReachabilityResult& reach) {
+  CollisionWorld static_obstacles(robot, map);
+  static_obstacles.setAllEnabled(false);  // walls, unknown space and unexplained cells only
+  if (!static_obstacles.pathValid(reach.target.reach, &reach.target.held)) return true;
+  for (const auto& pick : reach.picks)
+    if (pick && !static_obstacles.pathValid(pick->reach, &pick->held)) return true;
+  return false;
+}
+
 // The backend as the pipeline uses it: refuses captures once the run must stop (so that the
 // sensing loops end promptly on cancel and at the time limit), records every capture under the
 // current stage, keeps the time spent capturing (not robot computation), and reports progress.
@@ -41,11 +64,15 @@ class MeteredBackend : public SensingBackend {
       *error = run_.cancelled() ? "cancelled" : "time limit reached";
       return false;
     }
+    VoxelSet needed = inner_.map().cellsInState(CellState::kUnobserved, needed_);
     const Clock::time_point t = Clock::now();
     const bool ok = inner_.moveAndCapture(v, error);
     capture_seconds_ += seconds(t);
     if (ok) {
-      result_->views.push_back({stage_, v});
+      TakenView taken{stage_, v};
+      taken.needed_uncovered = static_cast<int>(needed.size() - unobservedNeeded());
+      taken.needed = std::move(needed);
+      result_->views.push_back(std::move(taken));
       report();
     }
     return ok;
@@ -58,6 +85,9 @@ class MeteredBackend : public SensingBackend {
     stage_ = stage;
     report();
   }
+  // The cells the plan needs observed, by the latest f_orp: each view is credited with those it observes.
+  void watch(const ReachabilityResult& reach) { needed_ = requiredUnknown(reach); }
+  size_t unobservedNeeded() const { return inner_.map().cellsInState(CellState::kUnobserved, needed_).size(); }
   // Wall clock spent outside the robot's own computation.
   double idleSeconds() const { return capture_seconds_ + callback_seconds_; }
 
@@ -81,6 +111,7 @@ class MeteredBackend : public SensingBackend {
   const ProgressCallback& progress_;
   PipelineResult* result_;  // views are recorded here; attempts read from it
   Stage stage_ = Stage::kIas;
+  VoxelSet needed_;
   double capture_seconds_ = 0.0, callback_seconds_ = 0.0;
 };
 
@@ -119,15 +150,6 @@ VoxelSet surroundingsUnknown(const WorldModel& map, const ReachabilityResult& re
     }
     cells = cells.unionWith(VoxelSet(std::move(box)));
   }
-  return cells;
-}
-
-// The unknown cells the plan cannot do without: V_target's and the blockers' pick volumes'. While
-// any is unobserved no placement matters (the planner's precheck refuses), so FAS looks there first.
-VoxelSet requiredUnknown(const ReachabilityResult& reach) {
-  VoxelSet cells = reach.target.unobserved;
-  for (const auto& pick : reach.picks)
-    if (pick) cells = cells.unionWith(pick->unobserved);
   return cells;
 }
 
@@ -208,7 +230,7 @@ std::string PipelineOptions::validate() const {
     return "unknown planner '" + planner + "' (one of " + joined(planners) + ")";
   if (!(call_budget > 0.0) || !std::isfinite(call_budget)) return "call_budget must be a positive number of seconds";
   if (!(time_limit >= 0.0)) return "time_limit must be a number of seconds >= 0";
-  if (max_sas_rounds < 0) return "max_sas_rounds must be >= 0";
+  if (max_sas_views < 0) return "max_sas_views must be >= 0";
   if (max_tree_nodes < 100 || max_tree_nodes > 10000000) return "max_tree_nodes must be in [100, 10000000]";
   if (max_confirm_rounds < 0) return "max_confirm_rounds must be >= 0";
   if (sensing.max_views < 1) return "sensing.max_views must be >= 1";
@@ -219,16 +241,26 @@ std::string PipelineOptions::validate() const {
 ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
                                       ViewpointSource& selector, SensingBackend& backend,
                                       const viewpoint_selection::SensingParams& sensing,
-                                      const ReachabilityOptions& reachability, int max_rounds, double call_budget,
-                                      const Budget& run, int* views) {
-  auto forp = [&] { return planReachability(robot, backend.map(), grasps, reachability, callBudget(call_budget, run)); };
+                                      const ReachabilityOptions& reachability, int max_views, double call_budget,
+                                      const Budget& run, int* views,
+                                      const std::function<void(const ReachabilityResult&)>& on_forp) {
+  auto forp = [&] {
+    ReachabilityResult r = planReachability(robot, backend.map(), grasps, reachability, callBudget(call_budget, run));
+    if (on_forp) on_forp(r);
+    return r;
+  };
+  // One view at a time, each chosen for all the needed cells together, and f_orp after each: a
+  // view changes which cells are needed (a pocket it shrinks below an object's volume drops out,
+  // f_orp may choose another grasp), so the next view is chosen for what is needed then.
+  viewpoint_selection::SensingParams one_view = sensing;
+  one_view.max_views = 1;
   ReachabilityResult reach = forp();
-  size_t last_region = SIZE_MAX;
-  for (int round = 0; round < max_rounds && reach.ok && !run.stopRequested(); ++round) {
-    const VoxelSet region = requiredUnknown(reach);
-    if (region.empty() || region.size() >= last_region) break;
-    last_region = region.size();
-    const SensingResult sensed = viewpoint_selection::regionSensing(selector, backend, region, sensing);
+  size_t last_needed = SIZE_MAX;
+  for (int taken = 0; taken < max_views && reach.ok && !run.stopRequested(); ++taken) {
+    const VoxelSet needed = requiredUnknown(reach);
+    if (needed.empty() || needed.size() >= last_needed || !pathsMeetUnknown(robot, backend.map(), reach)) break;
+    last_needed = needed.size();
+    const SensingResult sensed = viewpoint_selection::regionSensing(selector, backend, needed, one_view);
     if (views != nullptr) *views += static_cast<int>(sensed.views.size());
     if (sensed.views.empty()) break;  // the map is unchanged: f_orp would say the same
     reach = forp();
@@ -300,16 +332,21 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
   }
 
   std::vector<VoxelSet> futile;  // FAS clusters whose sensing uncovered nothing (map unchanged there)
+  // A FAS round takes one view, for the best region it can uncover anything of, then plans again.
+  viewpoint_selection::SensingParams fas_view = options.sensing;
+  fas_view.max_views = 1;
   for (int attempt = 0;; ++attempt) {
     // 2.-3. f_orp, with SAS around it for the variants that have it.
     if (usesSas(options.variant)) {
       metered.enter(Stage::kSas);
       res.reachability = sweptVolumeSensing(robot_, grasps_, selector, metered, options.sensing, options.reachability,
-                                            options.max_sas_rounds, options.call_budget, total, nullptr);
+                                            options.max_sas_views, options.call_budget, total, nullptr,
+                                            [&](const ReachabilityResult& r) { metered.watch(r); });
     } else {
       metered.enter(Stage::kReachability);
       res.reachability = planReachability(robot_, backend.map(), grasps_, options.reachability,
                                           callBudget(options.call_budget, total));
+      metered.watch(res.reachability);
     }
     // An f_orp failure counts once the objects it names are seen well: sense them up close first.
     for (int round = 0; round < options.max_confirm_rounds && !res.reachability.ok && !total.stopRequested() &&
@@ -321,6 +358,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
       if (viewpoint_selection::regionSensing(selector, metered, around, options.sensing).views.empty()) break;
       res.reachability = planReachability(robot_, backend.map(), grasps_, options.reachability,
                                           callBudget(options.call_budget, total));
+      metered.watch(res.reachability);
     }
     res.map = backend.map();  // the snapshot the planner searches (the backend's map may change later)
     if (total.stopRequested()) return stopped(stageName(usesSas(options.variant) ? Stage::kSas : Stage::kReachability));
@@ -329,6 +367,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
 
     // 4. The planner.
     metered.enter(Stage::kPlanning);
+    res.needed_unknown_at_plan = static_cast<int>(metered.unobservedNeeded());
     const Clock::time_point call_start = Clock::now();
     const SearchProblem problem(robot_, res.map, res.reachability, grasps_, options.search);
     const std::unique_ptr<RetrievalPlanner> planner = makePlanner(options.planner, true, options.max_tree_nodes);
@@ -355,7 +394,8 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
     // pick (while those are unobserved no opened place can help: the paper's FAS weighs the
     // complete robot motion), then those cells where no cluster holds them (above the objects'
     // height, or in clusters too small to rank), then the other clusters as ranked.
-    const VoxelSet required = requiredUnknown(res.reachability);
+    const VoxelSet required =
+        pathsMeetUnknown(robot_, res.map, res.reachability) ? requiredUnknown(res.reachability) : VoxelSet();
     std::vector<VoxelSet> regions, others;
     VoxelSet clustered;
     for (UnobservedCluster& c : clusters) {
@@ -369,7 +409,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBac
       if (total.stopRequested()) return stopped("FAS sensing");
       if (std::find(futile.begin(), futile.end(), region) != futile.end()) continue;
       const size_t before = backend.map().cellsInState(CellState::kUnobserved, region).size();
-      viewpoint_selection::regionSensing(selector, metered, region, options.sensing);
+      viewpoint_selection::regionSensing(selector, metered, region, fas_view);
       if (backend.map().cellsInState(CellState::kUnobserved, region).size() < before) {
         uncovered = true;
         break;

@@ -8,6 +8,7 @@
 
 #include "retrieval_core/scene_file.h"
 #include "retrieval_core/scene_generator.h"
+#include "retrieval_planner/collision_world.h"
 #include "retrieval_planner/pipeline.h"
 #include "retrieval_planner/routed_sensing.h"
 #include "retrieval_sim_adapters/sim_robot.h"
@@ -188,6 +189,117 @@ TEST(Pipeline, IasOnlyPlansOnceWithoutSasViews) {
   if (!r.success) {
     EXPECT_EQ(r.reason, PipelineFailure::kPlanningFailed) << r.message;
   }
+}
+
+// The per-view figures against a brute-force count: a backend in between keeps the map before and
+// after every capture, and each view's needed cells are checked cell by cell on the two.
+class SnapshotBackend : public viewpoint_selection::SensingBackend {
+ public:
+  explicit SnapshotBackend(viewpoint_selection::SensingBackend& inner) : inner_(inner) {}
+  bool moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) override {
+    retrieval_core::WorldModel before = inner_.map();
+    if (!inner_.moveAndCapture(v, error)) return false;
+    snapshots.push_back({std::move(before), inner_.map()});
+    return true;
+  }
+  const retrieval_core::WorldModel& map() const override { return inner_.map(); }
+  retrieval_core::JointVector currentJoints() const override { return inner_.currentJoints(); }
+  bool targetDetected() const override { return inner_.targetDetected(); }
+  std::vector<std::pair<retrieval_core::WorldModel, retrieval_core::WorldModel>> snapshots;
+
+ private:
+  viewpoint_selection::SensingBackend& inner_;
+};
+
+TEST(Pipeline, GainPerViewMatchesABruteForceCount) {
+  SensedScene run(kFasSeed);
+  SnapshotBackend snap(run.backend);
+  const PipelineResult r =
+      RetrievalPipeline(robot(), grasps()).run(options(SensingVariant::kMas, "or_mcts", kFasSeed), snap, run.selector);
+  ASSERT_EQ(r.views.size(), snap.snapshots.size());
+  int sas_with_gain = 0, fas = 0;
+  for (size_t i = 0; i < r.views.size(); ++i) {
+    const TakenView& v = r.views[i];
+    const auto& [before, after] = snap.snapshots[i];
+    int uncovered = 0;
+    for (uint32_t c = 0; c < before.grid().size(); ++c) {
+      if (!v.needed.contains(c)) continue;
+      EXPECT_EQ(before.state(c), retrieval_core::CellState::kUnobserved) << "view " << i << " cell " << c;
+      uncovered += after.state(c) != retrieval_core::CellState::kUnobserved;
+    }
+    EXPECT_EQ(v.needed_uncovered, uncovered) << "view " << i << " (" << stageName(v.stage) << ")";
+    if (v.stage == Stage::kIas) EXPECT_TRUE(v.needed.empty()) << "IAS comes before any f_orp";
+    sas_with_gain += v.stage == Stage::kSas && uncovered > 0;
+    fas += v.stage == Stage::kFas;
+  }
+  EXPECT_GE(sas_with_gain, 1);  // the counts compared include real gains, not only zeros
+  EXPECT_GE(fas, 1);
+}
+
+// A target behind one can, nothing else: the first f_orp's unknown cells are V_target's (the can's
+// shadow) and the can's pick volume, and the one view chosen for both at once leaves none needed.
+TEST(Pipeline, OneSasViewSeesVTargetAndTheBlockersPickVolumeTogether) {
+  using namespace retrieval_planner_test;
+  Scene s = emptyCabinet(0.5, 0.8, 0.4);
+  s.objects = {cylinder("target", 0.30, 0.0, 0.034, 0.10, true), cylinder("blocker", 0.14, 0.0, 0.034, 0.10)};
+  SensedScene run(s, 1);
+  const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 1));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  ASSERT_EQ(r.reachability.blocking.size(), 1u);
+  ASSERT_TRUE(r.reachability.picks[0]);
+  EXPECT_EQ(r.sas_views, 1);
+  EXPECT_EQ(r.fas_views, 0);
+  EXPECT_EQ(r.needed_unknown_at_plan, 0);
+  for (const TakenView& v : r.views) {
+    if (v.stage != Stage::kSas) continue;
+    EXPECT_TRUE(v.needed.intersects(r.reachability.target.swept)) << "the view was chosen for V_target";
+    EXPECT_TRUE(v.needed.intersects(r.reachability.picks[0]->swept)) << "and for the can's pick volume";
+    EXPECT_GT(v.needed_uncovered, 0);  // the few it leaves are pockets too small to hide an object
+  }
+}
+
+// Generated paper-style scene 17: SAS stops while cells of the pick volume are still unknown,
+// because neither the target's motion nor the blocker's pick meets them (they lie in the volume's
+// one-cell margin or beside the path): the planner, which tests only those motions, plans.
+TEST(Pipeline, SasStopsWhenNoCheckedMotionMeetsUnknownSpace) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_17.yaml");
+  SensedScene run(s, 17);
+  const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 17));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_GE(r.sas_views, 1);
+  EXPECT_GT(r.needed_unknown_at_plan, 0) << "SAS went on until every needed cell was seen";
+  CollisionWorld static_obstacles(robot(), r.map);
+  static_obstacles.setAllEnabled(false);
+  EXPECT_TRUE(static_obstacles.pathValid(r.reachability.target.reach, &r.reachability.target.held));
+  for (const auto& pick : r.reachability.picks) {
+    ASSERT_TRUE(pick);
+    EXPECT_TRUE(static_obstacles.pathValid(pick->reach, &pick->held));
+  }
+}
+
+// The scene sensed densely first (DIAS), so that what is unknown is the shadow of a tall box at the
+// back, far from the target at the opening: MAS then takes no view at all (IAS: the target is
+// seen; SAS: no cell of V_target is unknown) and plans.
+TEST(Pipeline, SasTakesNoViewWhenTheUnknownLiesOnlyBehindAnObjectOutOfEveryPath) {
+  using namespace retrieval_planner_test;
+  Scene s = emptyCabinet(0.5, 0.8, 0.4);
+  const double box_front = 0.40 - 0.03;
+  s.objects = {cylinder("target", 0.10, 0.0, 0.034, 0.10, true), box("tall", 0.40, 0.25, 0.06, 0.16, 0.25)};
+  SensedScene run(s, 1);
+  run.go(options(SensingVariant::kDias, "or_mcts", 1));
+  const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 1));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_EQ(r.sas_views, 0);
+  EXPECT_EQ(r.totalViews(), 0);
+  const std::vector<uint8_t> unknown = r.map.unknownSpaceMask();
+  size_t cells = 0, behind = 0;
+  for (uint32_t c = 0; c < unknown.size(); ++c) {
+    if (!unknown[c]) continue;
+    ++cells;
+    behind += r.map.grid().centre(c).x() > box_front;
+  }
+  EXPECT_GT(cells, 500u) << "the box's shadow is still unknown";
+  EXPECT_GT(behind, 0.9 * cells) << behind << " of " << cells << " unknown cells behind the box's front face";
 }
 
 TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {

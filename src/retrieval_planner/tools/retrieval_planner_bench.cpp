@@ -98,10 +98,10 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
   cost->ias_views = static_cast<int>(ias.views.size());
   cost->target_found = ias.reason == StopReason::kTargetDetected;
   if (!cost->target_found) return backend.map();
-  // SAS: the unknown cells of V_target and of every blocker's pick volume, again (f_orp on the new
-  // map) while that region shrinks, at most three rounds (the pipeline's own SAS).
-  sweptVolumeSensing(robot, grasps, selector, backend, params, ReachabilityOptions{}, 3, budget, Budget(),
-                     &cost->sas_views);
+  // SAS: the pipeline's own (a view for the unknown cells of V_target and of every blocker's pick
+  // volume, f_orp on the new map, while those cells shrink).
+  sweptVolumeSensing(robot, grasps, selector, backend, params, ReachabilityOptions{},
+                     PipelineOptions{}.max_sas_views, budget, Budget(), &cost->sas_views);
   return backend.map();
 }
 

@@ -46,6 +46,10 @@ struct RunRecord {
   double planner_time = 0.0;  // s, the planner calls alone
   double total_time = 0.0;    // s, the whole session wall clock (home, sensing, routes, execution)
   int viewpoints = 0, ias_views = 0, sas_views = 0, fas_views = 0;
+  // Cells of V_target and the pick volumes (the plan's needs) the SAS and FAS views observed, and
+  // how many were still unobserved at the last planner call (PipelineResult's per-view figures).
+  int sas_uncovered = 0, fas_uncovered = 0, needed_unknown_at_plan = 0;
+  std::string view_log;  // per view "<stage>:<observed>/<unobserved before>" of those cells, space-separated
   int attempts = 0;
   int objects_moved = 0;
   double relocation_distance_cm = 0.0;

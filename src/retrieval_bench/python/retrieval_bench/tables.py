@@ -13,7 +13,7 @@ from . import paper
 
 COLUMNS = ["scene", "method", "seed", "objects", "cabinet_width", "cabinet_depth", "plan_success", "success",
            "failure_reason", "time", "planner_time", "total_time", "viewpoints", "ias_views", "sas_views",
-           "fas_views", "attempts", "objects_moved", "relocation_distance_cm", "coverage", "route_fallbacks",
+           "fas_views", "sas_uncovered", "fas_uncovered", "needed_unknown_at_plan", "view_log", "attempts", "objects_moved", "relocation_distance_cm", "coverage", "route_fallbacks",
            "max_rss_mb", "cpu_time", "budget", "time_limit", "message"]
 SUMMARY_KEYS = ["n", "success_rate", "plan_success_rate", "time_mean", "time_sd", "time_median", "viewpoints_mean",
                 "viewpoints_sd", "attempts_mean", "attempts_sd", "objects_moved_mean", "relocation_distance_cm_mean",
@@ -149,12 +149,39 @@ def tables_markdown(rows, summary, header_lines=()):
                      f"{_pm(s['attempts_mean'], s['attempts_sd'])} ({_paper_pm(p['attempts'])}) | "
                      f"{_pm(*e['moved'])} ({_paper_pm(p['moved'])}) | "
                      f"{_pm(*e['distance'], 1)} ({_paper_pm(p['distance'])}) | {ratio} | {e['failures']} |")
+    lines += stage_views_markdown(rows)
     if "oracle" in summary:
         s = summary["oracle"]
         e = _extra(rows, "oracle")
         lines += ["", f"Oracle (fewest moves on the true scene, our lower bound): plans {100 * s['plan_success_rate']:.0f} % "
                   f"of the scenes, {_pm(*e['moved'])} objects moved, {_pm(*e['distance'], 1)} cm."]
     return "\n".join(lines) + "\n"
+
+
+def stage_views_markdown(rows):
+    """Where each sensing variant's views go (runs that found a plan): views per stage, and per SAS
+    and FAS view the cells of V_target and the pick volumes it observed; the needed cells still
+    unobserved at the last planner call. Rows from before these columns existed are left out."""
+    lines = ["", "Views by stage (runs that found a plan; gain = cells of V_target and the pick volumes a view "
+             "observed; left = such cells unobserved at the last planner call)", "",
+             "| method | runs | IAS | SAS | SAS gain/view | FAS | FAS gain/view | left |", "|---|---|---|---|---|---|---|---|"]
+    shown = 0
+    for method, label, _ in paper.TABLE_I:
+        ok = [r for r in rows if r["method"] == method and int(r["plan_success"]) and r.get("sas_uncovered") not in (None, "")]
+        if not ok:
+            continue
+        shown += 1
+
+        def total(key):
+            return sum(_num(r, key) for r in ok)
+
+        def gain(uncovered, views):
+            return "–" if total(views) == 0 else f"{total(uncovered) / total(views):.0f}"
+
+        lines.append(f"| {label} | {len(ok)} | {total('ias_views') / len(ok):.2f} | {total('sas_views') / len(ok):.2f} | "
+                     f"{gain('sas_uncovered', 'sas_views')} | {total('fas_views') / len(ok):.2f} | "
+                     f"{gain('fas_uncovered', 'fas_views')} | {total('needed_unknown_at_plan') / len(ok):.1f} |")
+    return lines if shown else []
 
 
 def result_line(summary):

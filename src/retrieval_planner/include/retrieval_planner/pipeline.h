@@ -8,12 +8,13 @@
 //      target, or the unpickable objects in every path) are sensed up close and f_orp runs again,
 //      before the failure (target_ungraspable, target_out_of_reach, no_target_path,
 //      blocked_by_unpickable) is final;
-//   3. SAS (mas, ias_sas): pi_rs on the unknown cells of V_target and of the blockers' pick
-//      volumes, f_orp again, while that region shrinks (at most max_sas_rounds);
+//   3. SAS (mas, ias_sas): one view for all the unknown cells of V_target and of the blockers'
+//      pick volumes together, f_orp again, while those cells shrink and unknown space still meets
+//      the target's motion or a pick (the motions the planner tests; at most max_sas_views);
 //   4. the planner, with a per-call budget;
 //   5. on failure, FAS (mas, ias_fas): the failed tree's most promising node (the root state for
-//      planners without a tree), its unobserved clusters ranked (rankClusters), pi_rs on the best
-//      region a view can still uncover (first clusters meeting the unknown cells of V_target and
+//      planners without a tree), its unobserved clusters ranked (rankClusters), one view for the
+//      best region a view can still uncover (first clusters meeting the unknown cells of V_target and
 //      of the needed picks, then such cells no cluster holds, then the rest as ranked); then 2.-4.
 //      again. The run fails when no region can be uncovered any more (the scene is observed as
 //      far as it can be), at the time limit, or on cancel.
@@ -48,7 +49,7 @@ struct PipelineOptions {
   std::string planner = "or_mcts";
   double call_budget = 30.0;    // s per planner call and per f_orp (the paper's 30 s)
   double time_limit = 300.0;    // s, wall clock of the whole run (captures included)
-  int max_sas_rounds = 3;
+  int max_sas_views = 8;        // SAS views per attempt (f_orp after each)
   // Before an f_orp failure counts, the objects it is about are sensed up close (their unobserved
   // surroundings, pi_rs) and f_orp runs again, at most this many times: a half-seen object is not
   // called too wide.
@@ -100,6 +101,11 @@ using ProgressCallback = std::function<void(const PipelineProgress&)>;
 struct TakenView {
   Stage stage = Stage::kIas;  // kIas, kDias, kSas or kFas
   viewpoint_selection::Viewpoint view;
+  // The cells the plan needs observed (the unknown cells of V_target and of the blockers' pick
+  // volumes, by the last f_orp) still unobserved just before the view, and how many of them the
+  // view observed. Empty and 0 before the first f_orp (IAS, DIAS).
+  retrieval_core::VoxelSet needed;
+  int needed_uncovered = 0;
 };
 
 struct PipelineResult {
@@ -114,6 +120,7 @@ struct PipelineResult {
   int ias_views = 0, sas_views = 0, fas_views = 0;  // IAS counts DIAS's views too
   int totalViews() const { return ias_views + sas_views + fas_views; }
   int attempts = 0;                      // planner calls made
+  int needed_unknown_at_plan = 0;        // cells of V_target and pick volumes unobserved at the last planner call
   std::vector<double> call_times;        // s, wall clock of each planner call
   // s of everything the robot computes (viewpoint selection, f_orp, SAS, planner calls, FAS
   // ranking), i.e. the run's wall clock less the time spent inside moveAndCapture.
@@ -124,16 +131,18 @@ struct PipelineResult {
   double distance = 0.0;                 // m, the plan's relocation distance
 };
 
-// SAS (Algorithm 1 line 4) on its own: f_orp, then pi_rs on the unknown cells of V_target and of
-// every blocker's pick volume, f_orp again, while that region shrinks (at most `max_rounds`
-// sensing rounds). Each f_orp gets `call_budget` seconds, cut to what is left of `run` (whose
-// token also cancels). Returns f_orp on the final map; `views` (optional) counts the captures.
+// SAS (Algorithm 1 line 4) on its own: f_orp, then the best view for the unknown cells of V_target
+// and of every blocker's pick volume together, f_orp again, while those cells shrink and unknown
+// space meets the target's motion or a blocker's pick (at most `max_views` views). Each f_orp gets `call_budget` seconds, cut to what is left of `run` (whose
+// token also cancels). Returns f_orp on the final map; `views` (optional) counts the captures;
+// `on_forp` (optional) sees every f_orp result as it comes.
 ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
                                       viewpoint_selection::ViewpointSource& selector,
                                       viewpoint_selection::SensingBackend& backend,
                                       const viewpoint_selection::SensingParams& sensing,
-                                      const ReachabilityOptions& reachability, int max_rounds, double call_budget,
-                                      const Budget& run, int* views);
+                                      const ReachabilityOptions& reachability, int max_views, double call_budget,
+                                      const Budget& run, int* views,
+                                      const std::function<void(const ReachabilityResult&)>& on_forp = {});
 
 class RetrievalPipeline {
  public:

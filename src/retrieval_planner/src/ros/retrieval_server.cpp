@@ -36,7 +36,7 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   defaults_.call_budget = positiveParam(pnh_, "call_budget", 30.0);
   defaults_.time_limit = positiveParam(pnh_, "time_limit", 300.0);
   defaults_.seed = static_cast<uint64_t>(paramAtLeast(pnh_, "seed", 1, 1));
-  defaults_.max_sas_rounds = paramAtLeast(pnh_, "max_sas_rounds", defaults_.max_sas_rounds, 0);
+  defaults_.max_sas_views = paramAtLeast(pnh_, "max_sas_views", defaults_.max_sas_views, 0);
   defaults_.sensing.max_views = paramAtLeast(pnh_, "max_views", defaults_.sensing.max_views, 1);
 
   link_params_.speed_scale = positiveParam(pnh_, "speed_scale", link_params_.speed_scale);
