@@ -69,7 +69,9 @@ class MeteredBackend : public SensingBackend {
     const bool ok = inner_.moveAndCapture(v, error);
     capture_seconds_ += seconds(t);
     if (ok) {
-      TakenView taken{stage_, v};
+      TakenView taken;
+      taken.stage = stage_;
+      taken.view = v;
       taken.needed_uncovered = static_cast<int>(needed.size() - unobservedNeeded());
       taken.needed = std::move(needed);
       result_->views.push_back(std::move(taken));

@@ -228,7 +228,7 @@ TEST(Pipeline, GainPerViewMatchesABruteForceCount) {
       uncovered += after.state(c) != retrieval_core::CellState::kUnobserved;
     }
     EXPECT_EQ(v.needed_uncovered, uncovered) << "view " << i << " (" << stageName(v.stage) << ")";
-    if (v.stage == Stage::kIas) EXPECT_TRUE(v.needed.empty()) << "IAS comes before any f_orp";
+    EXPECT_TRUE(v.stage != Stage::kIas || v.needed.empty()) << "view " << i << ": IAS comes before any f_orp";
     sas_with_gain += v.stage == Stage::kSas && uncovered > 0;
     fas += v.stage == Stage::kFas;
   }

@@ -73,8 +73,6 @@ class SearchProblem {
   // Non-target objects meeting V_target.
   std::vector<int> inTarget(const SearchState& s) const;
   bool terminal(const SearchState& s) const { return inTarget(s).empty(); }
-  // V_target has no unobserved cell (otherwise nothing can clear it).
-  bool targetSweptObserved() const { return reach_.ok && reach_.target.unobserved.empty(); }
 
   // The pick motion of an object at `s` (nullptr: no collision-free, fully observed one); at the
   // original pose with grasp -1 the first pick, with a grasp the pick by that grasp.
