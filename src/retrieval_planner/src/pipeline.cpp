@@ -273,10 +273,16 @@ ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, co
 RetrievalPipeline::RetrievalPipeline(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps)
     : robot_(robot), grasps_(grasps) {}
 
-PipelineResult RetrievalPipeline::run(const PipelineOptions& options, SensingBackend& backend,
+PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingBackend& backend,
                                       ViewpointSource& selector, const CancelToken* cancel,
                                       const ProgressCallback& progress) const {
   const Clock::time_point start = Clock::now();
+  // f_orp, the planner and FAS share the run's sweeps (none is made twice; the cache ends with the
+  // run, so a long-running server holds none between goals).
+  PipelineOptions options = requested;
+  const auto sweeps = std::make_shared<SweepCache>();
+  if (!options.reachability.sweep_cache) options.reachability.sweep_cache = sweeps;
+  if (!options.search.sweep_cache) options.search.sweep_cache = sweeps;
   PipelineResult res;
   if (const std::string error = options.validate(); !error.empty()) {
     res.reason = PipelineFailure::kInvalidInput;

@@ -187,7 +187,8 @@ std::optional<GraspMotion> bestGraspMotion(const MotionPlanner& planner, const S
   size_t best = 0;
   if (kept.size() > 1) {
     const SweptVolumeBuilder coarse(planner.world().robot(), map.cabinet(),
-                                    retrieval_core::CabinetGrid::forCabinet(map.cabinet(), 2.0 * map.grid().resolution));
+                                    retrieval_core::CabinetGrid::forCabinet(map.cabinet(), 2.0 * map.grid().resolution),
+                                    sweeper.cache());
     size_t best_size = SIZE_MAX;
     for (size_t k = 0; k < kept.size() && !budget.stopRequested(); ++k) {
       const size_t size = coarse.sweep(kept[k].reach, &kept[k].held, &budget).size();
@@ -212,7 +213,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   wopt.unobserved_is_obstacle = options.unobserved_blocks_paths;
   CollisionWorld world(robot, map, wopt);
   MotionPlanner planner(world, options.motion);
-  SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid());
+  SweptVolumeBuilder sweeper(robot, map.cabinet(), map.grid(), options.sweep_cache);
   auto name = [&](int i) { return map.objects[i].model.name; };
   auto stopped = [&](const std::string& what) {
     r.failure = ReachFailure::kStopped;

@@ -12,7 +12,7 @@ using retrieval_core::SceneObject;
 
 SearchProblem::SearchProblem(const retrieval_core::UR5eModel& robot, const retrieval_core::WorldModel& map,
                              const ReachabilityResult& reach, const GraspGenerator& grasps, const SearchOptions& options)
-    : map_(map), reach_(reach), options_(options), sweeper_(robot, map.cabinet(), map.grid()) {
+    : map_(map), reach_(reach), options_(options), sweeper_(robot, map.cabinet(), map.grid(), options.sweep_cache) {
   if (options_.lattice_step <= 0.0 || options_.place_margin < 0.0)
     throw std::invalid_argument("SearchProblem: lattice_step must be > 0 and place_margin >= 0");
   target_ = targetIndex(map);

@@ -9,9 +9,37 @@ namespace retrieval_planner {
 using retrieval_core::LinkShape;
 using retrieval_core::ShapeType;
 
+bool SweepCache::find(const std::string& key, VoxelSet* cells) const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = sweeps_.find(key);
+  if (it == sweeps_.end()) return false;
+  *cells = it->second;
+  return true;
+}
+
+void SweepCache::insert(const std::string& key, const VoxelSet& cells) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (cells.size() > max_cells_) return;
+  if (cells_ + cells.size() > max_cells_) {
+    sweeps_.clear();
+    cells_ = 0;
+  }
+  if (sweeps_.emplace(key, cells).second) cells_ += cells.size();
+}
+
+size_t SweepCache::entries() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return sweeps_.size();
+}
+
+size_t SweepCache::cells() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  return cells_;
+}
+
 SweptVolumeBuilder::SweptVolumeBuilder(const retrieval_core::UR5eModel& robot, const retrieval_core::Cabinet& cabinet,
-                                       const CabinetGrid& grid)
-    : robot_(robot), base_to_cabinet_(cabinet.pose().inverse()), grid_(grid) {}
+                                       const CabinetGrid& grid, std::shared_ptr<SweepCache> cache)
+    : robot_(robot), base_to_cabinet_(cabinet.pose().inverse()), grid_(grid), cache_(std::move(cache)) {}
 
 namespace {
 
@@ -377,8 +405,44 @@ void SweptVolumeBuilder::sweepSegment(const JointVector& a, const JointVector& b
   sweepSegment(m, b, sm, sb, held, depth + 1, marks);
 }
 
+std::string SweptVolumeBuilder::cacheKey(const JointPath& path, const HeldObject* held) const {
+  std::string key;
+  auto add = [&key](const void* data, size_t bytes) { key.append(static_cast<const char*>(data), bytes); };
+  const void* robot = &robot_;
+  add(&robot, sizeof robot);
+  add(base_to_cabinet_.data(), 16 * sizeof(double));
+  add(grid_.origin.data(), 3 * sizeof(double));
+  add(&grid_.resolution, sizeof grid_.resolution);
+  const int dims[3] = {grid_.nx, grid_.ny, grid_.nz};
+  add(dims, sizeof dims);
+  const uint8_t carrying = held != nullptr;
+  add(&carrying, 1);
+  if (held != nullptr) {  // what cabinetShapes uses of it
+    const auto shape = static_cast<int>(held->model.shape);
+    add(&shape, sizeof shape);
+    add(held->model.size.data(), 3 * sizeof(double));
+    add(held->object_in_grasp.data(), 16 * sizeof(double));
+  }
+  for (const JointVector& q : path) add(q.data(), sizeof(double) * static_cast<size_t>(q.size()));
+  return key;
+}
+
 VoxelSet SweptVolumeBuilder::sweep(const JointPath& path, const HeldObject* held, const Budget* budget,
                                    bool* complete) const {
+  if (complete) *complete = true;
+  if (!cache_) return computeSweep(path, held, budget, complete);
+  const std::string key = cacheKey(path, held);
+  VoxelSet cells;
+  if (cache_->find(key, &cells)) return cells;
+  bool done = true;
+  cells = computeSweep(path, held, budget, &done);
+  if (done) cache_->insert(key, cells);  // an interrupted sweep is no sweep of the path
+  if (complete) *complete = done;
+  return cells;
+}
+
+VoxelSet SweptVolumeBuilder::computeSweep(const JointPath& path, const HeldObject* held, const Budget* budget,
+                                          bool* complete) const {
   if (complete) *complete = true;
   if (path.empty()) return VoxelSet();
   Marks marks(grid_.size());

@@ -257,6 +257,89 @@ TEST(SweptVolume, DenseSamplingSkipsNoCell) {
   EXPECT_GT(checked, 0);
 }
 
+namespace {
+
+// The first grasp's reach of the scene's first object, and the object held by that grasp.
+struct ReachAndHeld {
+  JointPath path;
+  HeldObject held;
+};
+std::optional<ReachAndHeld> firstReach(const Scene& s, const MotionPlanner& planner) {
+  const SceneObject& o = s.objects[0];
+  for (const auto& g : grasps().grasps(o))
+    if (auto path = planner.reach(g.grasp_in_cabinet, o, nullptr, robot().homeConfiguration()))
+      return ReachAndHeld{*path, HeldObject{o, g.grasp_in_cabinet.inverse() * o.poseInCabinet()}};
+  return std::nullopt;
+}
+
+}  // namespace
+
+// A cache shared by builders gives every sweep exactly what a builder without one makes: the same
+// sweep again comes from it, another held object or grid is swept afresh, an interrupted sweep is
+// not kept.
+TEST(SweptVolume, CacheServesOnlyTheSameSweep) {
+  const Scene s = oneTarget(0.35, -0.1);
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);
+  MotionPlanner planner(world);
+  const auto reach = firstReach(s, planner);
+  ASSERT_TRUE(reach);
+  const CabinetGrid coarse_grid = CabinetGrid::forCabinet(s.cabinet, 0.02);
+  const SweptVolumeBuilder fresh(robot(), s.cabinet, map.grid()), fresh_coarse(robot(), s.cabinet, coarse_grid);
+  auto cache = std::make_shared<SweepCache>();
+  const SweptVolumeBuilder cached(robot(), s.cabinet, map.grid(), cache), cached_coarse(robot(), s.cabinet, coarse_grid, cache);
+
+  const VoxelSet empty_hand = fresh.sweep(reach->path), carrying = fresh.sweep(reach->path, &reach->held);
+  ASSERT_FALSE(empty_hand == carrying);
+  EXPECT_EQ(cached.sweep(reach->path), empty_hand);
+  EXPECT_EQ(cache->entries(), 1u);
+  EXPECT_EQ(cache->cells(), empty_hand.size());
+  EXPECT_EQ(cached.sweep(reach->path), empty_hand);  // from the cache: nothing added
+  EXPECT_EQ(cache->entries(), 1u);
+  EXPECT_EQ(cached.sweep(reach->path, &reach->held), carrying);
+  HeldObject taller = reach->held;
+  taller.model.size.z() += 0.05;
+  EXPECT_EQ(cached.sweep(reach->path, &taller), fresh.sweep(reach->path, &taller));
+  EXPECT_EQ(cached_coarse.sweep(reach->path), fresh_coarse.sweep(reach->path));
+  EXPECT_EQ(cache->entries(), 4u);
+
+  JointPath other = reach->path;
+  other.back()[0] += 0.01;
+  const Budget stopped(0.0);
+  bool complete = true;
+  cached.sweep(other, nullptr, &stopped, &complete);
+  EXPECT_FALSE(complete);
+  EXPECT_EQ(cache->entries(), 4u);
+  EXPECT_EQ(cached.sweep(other), fresh.sweep(other));
+  EXPECT_EQ(cache->entries(), 5u);
+}
+
+TEST(SweptVolume, CacheStaysWithinItsBound) {
+  const Scene s = oneTarget(0.35, -0.1);
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);
+  MotionPlanner planner(world);
+  const auto reach = firstReach(s, planner);
+  ASSERT_TRUE(reach);
+  const SweptVolumeBuilder fresh(robot(), s.cabinet, map.grid());
+  const VoxelSet a = fresh.sweep(reach->path), b = fresh.sweep(reach->path, &reach->held);
+  auto cache = std::make_shared<SweepCache>(a.size() + b.size() - 1);  // room for one of them, not both
+  const SweptVolumeBuilder cached(robot(), s.cabinet, map.grid(), cache);
+  EXPECT_EQ(cached.sweep(reach->path), a);
+  EXPECT_EQ(cached.sweep(reach->path, &reach->held), b);
+  EXPECT_EQ(cache->entries(), 1u) << "emptied before the second sweep went in";
+  EXPECT_EQ(cache->cells(), b.size());
+  EXPECT_EQ(cached.sweep(reach->path, &reach->held), b);
+  EXPECT_EQ(cache->entries(), 1u);
+
+  auto tiny = std::make_shared<SweepCache>(a.size() - 1);  // no sweep fits
+  const SweptVolumeBuilder none_kept(robot(), s.cabinet, map.grid(), tiny);
+  EXPECT_EQ(none_kept.sweep(reach->path), a);
+  EXPECT_EQ(tiny->entries(), 0u);
+}
+
 TEST(SweptVolume, ColumnMapMatchesVoxelIntersection) {
   const Scene s = oneTarget();
   const WorldModel map = WorldModel::fromScene(s, 0.01);

@@ -44,6 +44,8 @@ struct ReachabilityOptions {
   bool unobserved_blocks_paths = false;
   GraspChoice choice;
   MotionPlannerOptions motion;
+  // Sweeps shared with the other planning of a run (none: every sweep is made afresh).
+  std::shared_ptr<SweepCache> sweep_cache;
 };
 
 struct ReachabilityResult {

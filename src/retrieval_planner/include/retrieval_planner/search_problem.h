@@ -33,6 +33,8 @@ struct SearchOptions {
   // Also offer each position turned so that the grasp an object is carried by approaches straight
   // in (off: objects are set down as they stood, e.g. for a wrist that must not turn what it holds).
   bool turned_places = true;
+  // Sweeps shared with the other planning of a run (none: every sweep is made afresh).
+  std::shared_ptr<SweepCache> sweep_cache;
 };
 
 struct ObjectSlot {

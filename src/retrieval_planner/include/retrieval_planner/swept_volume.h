@@ -10,6 +10,10 @@
 // has that lowest cell below the object's top, so "is this object in V" becomes a footprint scan.
 #pragma once
 
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "retrieval_core/cabinet_grid.h"
@@ -23,10 +27,35 @@ namespace retrieval_planner {
 using retrieval_core::CabinetGrid;
 using retrieval_core::VoxelSet;
 
+// Sweeps already made, by everything a sweep depends on: the builder's robot, cabinet pose and
+// grid, the path, and the held object's shape, size and place in the grasp. A sweep is a pure
+// function of those, so the cache changes no result. It saves the work where a run plans the same
+// motion again: f_orp after every view, the search's problem at every attempt and FAS's what-if
+// problems each plan their motions from scratch, and in the heaviest runs two thirds of the sweeps
+// repeat one already made. Thread-safe; bounded by the cells it holds (emptied when a sweep would
+// take it past `max_cells`).
+class SweepCache {
+ public:
+  static constexpr size_t kDefaultMaxCells = size_t{16} << 20;  // 64 MB of cell indices
+  explicit SweepCache(size_t max_cells = kDefaultMaxCells) : max_cells_(max_cells) {}
+
+  bool find(const std::string& key, VoxelSet* cells) const;
+  void insert(const std::string& key, const VoxelSet& cells);
+  size_t entries() const;
+  size_t cells() const;
+
+ private:
+  mutable std::mutex mutex_;
+  std::unordered_map<std::string, VoxelSet> sweeps_;
+  size_t max_cells_, cells_ = 0;
+};
+
 class SweptVolumeBuilder {
  public:
+  // `cache` (optional, shared by the builders of a run) keeps the sweeps made for reuse.
   SweptVolumeBuilder(const retrieval_core::UR5eModel& robot, const retrieval_core::Cabinet& cabinet,
-                     const CabinetGrid& grid);
+                     const CabinetGrid& grid, std::shared_ptr<SweepCache> cache = nullptr);
+  const std::shared_ptr<SweepCache>& cache() const { return cache_; }
 
   // With a budget that asks to stop, the sweep ends early and `complete` (when given) is false.
   VoxelSet sweep(const JointPath& path, const HeldObject* held = nullptr, const Budget* budget = nullptr,
@@ -42,10 +71,14 @@ class SweptVolumeBuilder {
   void mark(const Sample& sample, Marks& marks, double slack = 0.0) const;
   void sweepSegment(const JointVector& a, const JointVector& b, const Sample& sa, const Sample& sb,
                     const HeldObject* held, int depth, Marks& marks) const;
+  VoxelSet computeSweep(const JointPath& path, const HeldObject* held, const Budget* budget, bool* complete) const;
+  // The cache key of a sweep by this builder: the bytes of all it depends on.
+  std::string cacheKey(const JointPath& path, const HeldObject* held) const;
 
   const retrieval_core::UR5eModel& robot_;
   Eigen::Isometry3d base_to_cabinet_;
   CabinetGrid grid_;
+  std::shared_ptr<SweepCache> cache_;
 };
 
 // Per floor column (i, j), the lowest k of a cell set; `none` where the column is empty.
