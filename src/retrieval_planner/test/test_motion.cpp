@@ -259,18 +259,29 @@ TEST(SweptVolume, DenseSamplingSkipsNoCell) {
 
 namespace {
 
-// The first grasp's reach of the scene's first object, and the object held by that grasp.
-struct ReachAndHeld {
+// A target alone, its map, the first of its grasps the arm reaches, that reach and the target held
+// by that grasp.
+struct OneReach {
+  Scene scene = oneTarget(0.35, -0.1);
+  WorldModel map = WorldModel::fromScene(scene, 0.01);
   JointPath path;
   HeldObject held;
+  bool found = false;
+  OneReach() {
+    CollisionWorld world(robot(), map);
+    world.setAllEnabled(false);
+    const MotionPlanner planner(world);
+    const SceneObject& o = scene.objects[0];
+    for (const auto& g : grasps().grasps(o)) {
+      if (auto reach = planner.reach(g.grasp_in_cabinet, o, nullptr, robot().homeConfiguration())) {
+        path = *reach;
+        held = HeldObject{o, g.grasp_in_cabinet.inverse() * o.poseInCabinet()};
+        found = true;
+        return;
+      }
+    }
+  }
 };
-std::optional<ReachAndHeld> firstReach(const Scene& s, const MotionPlanner& planner) {
-  const SceneObject& o = s.objects[0];
-  for (const auto& g : grasps().grasps(o))
-    if (auto path = planner.reach(g.grasp_in_cabinet, o, nullptr, robot().homeConfiguration()))
-      return ReachAndHeld{*path, HeldObject{o, g.grasp_in_cabinet.inverse() * o.poseInCabinet()}};
-  return std::nullopt;
-}
 
 }  // namespace
 
@@ -278,33 +289,31 @@ std::optional<ReachAndHeld> firstReach(const Scene& s, const MotionPlanner& plan
 // sweep again comes from it, another held object or grid is swept afresh, an interrupted sweep is
 // not kept.
 TEST(SweptVolume, CacheServesOnlyTheSameSweep) {
-  const Scene s = oneTarget(0.35, -0.1);
-  const WorldModel map = WorldModel::fromScene(s, 0.01);
-  CollisionWorld world(robot(), map);
-  world.setAllEnabled(false);
-  MotionPlanner planner(world);
-  const auto reach = firstReach(s, planner);
-  ASSERT_TRUE(reach);
-  const CabinetGrid coarse_grid = CabinetGrid::forCabinet(s.cabinet, 0.02);
-  const SweptVolumeBuilder fresh(robot(), s.cabinet, map.grid()), fresh_coarse(robot(), s.cabinet, coarse_grid);
+  const OneReach one;
+  ASSERT_TRUE(one.found);
+  const Cabinet& cabinet = one.scene.cabinet;
+  const CabinetGrid coarse_grid = CabinetGrid::forCabinet(cabinet, 0.02);
   auto cache = std::make_shared<SweepCache>();
-  const SweptVolumeBuilder cached(robot(), s.cabinet, map.grid(), cache), cached_coarse(robot(), s.cabinet, coarse_grid, cache);
+  const SweptVolumeBuilder fresh(robot(), cabinet, one.map.grid());
+  const SweptVolumeBuilder fresh_coarse(robot(), cabinet, coarse_grid);
+  const SweptVolumeBuilder cached(robot(), cabinet, one.map.grid(), cache);
+  const SweptVolumeBuilder cached_coarse(robot(), cabinet, coarse_grid, cache);
 
-  const VoxelSet empty_hand = fresh.sweep(reach->path), carrying = fresh.sweep(reach->path, &reach->held);
+  const VoxelSet empty_hand = fresh.sweep(one.path), carrying = fresh.sweep(one.path, &one.held);
   ASSERT_FALSE(empty_hand == carrying);
-  EXPECT_EQ(cached.sweep(reach->path), empty_hand);
+  EXPECT_EQ(cached.sweep(one.path), empty_hand);
   EXPECT_EQ(cache->entries(), 1u);
   EXPECT_EQ(cache->cells(), empty_hand.size());
-  EXPECT_EQ(cached.sweep(reach->path), empty_hand);  // from the cache: nothing added
+  EXPECT_EQ(cached.sweep(one.path), empty_hand);  // from the cache: nothing added
   EXPECT_EQ(cache->entries(), 1u);
-  EXPECT_EQ(cached.sweep(reach->path, &reach->held), carrying);
-  HeldObject taller = reach->held;
+  EXPECT_EQ(cached.sweep(one.path, &one.held), carrying);
+  HeldObject taller = one.held;
   taller.model.size.z() += 0.05;
-  EXPECT_EQ(cached.sweep(reach->path, &taller), fresh.sweep(reach->path, &taller));
-  EXPECT_EQ(cached_coarse.sweep(reach->path), fresh_coarse.sweep(reach->path));
+  EXPECT_EQ(cached.sweep(one.path, &taller), fresh.sweep(one.path, &taller));
+  EXPECT_EQ(cached_coarse.sweep(one.path), fresh_coarse.sweep(one.path));
   EXPECT_EQ(cache->entries(), 4u);
 
-  JointPath other = reach->path;
+  JointPath other = one.path;
   other.back()[0] += 0.01;
   const Budget stopped(0.0);
   bool complete = true;
@@ -316,27 +325,22 @@ TEST(SweptVolume, CacheServesOnlyTheSameSweep) {
 }
 
 TEST(SweptVolume, CacheStaysWithinItsBound) {
-  const Scene s = oneTarget(0.35, -0.1);
-  const WorldModel map = WorldModel::fromScene(s, 0.01);
-  CollisionWorld world(robot(), map);
-  world.setAllEnabled(false);
-  MotionPlanner planner(world);
-  const auto reach = firstReach(s, planner);
-  ASSERT_TRUE(reach);
-  const SweptVolumeBuilder fresh(robot(), s.cabinet, map.grid());
-  const VoxelSet a = fresh.sweep(reach->path), b = fresh.sweep(reach->path, &reach->held);
+  const OneReach one;
+  ASSERT_TRUE(one.found);
+  const SweptVolumeBuilder fresh(robot(), one.scene.cabinet, one.map.grid());
+  const VoxelSet a = fresh.sweep(one.path), b = fresh.sweep(one.path, &one.held);
   auto cache = std::make_shared<SweepCache>(a.size() + b.size() - 1);  // room for one of them, not both
-  const SweptVolumeBuilder cached(robot(), s.cabinet, map.grid(), cache);
-  EXPECT_EQ(cached.sweep(reach->path), a);
-  EXPECT_EQ(cached.sweep(reach->path, &reach->held), b);
+  const SweptVolumeBuilder cached(robot(), one.scene.cabinet, one.map.grid(), cache);
+  EXPECT_EQ(cached.sweep(one.path), a);
+  EXPECT_EQ(cached.sweep(one.path, &one.held), b);
   EXPECT_EQ(cache->entries(), 1u) << "emptied before the second sweep went in";
   EXPECT_EQ(cache->cells(), b.size());
-  EXPECT_EQ(cached.sweep(reach->path, &reach->held), b);
+  EXPECT_EQ(cached.sweep(one.path, &one.held), b);
   EXPECT_EQ(cache->entries(), 1u);
 
   auto tiny = std::make_shared<SweepCache>(a.size() - 1);  // no sweep fits
-  const SweptVolumeBuilder none_kept(robot(), s.cabinet, map.grid(), tiny);
-  EXPECT_EQ(none_kept.sweep(reach->path), a);
+  const SweptVolumeBuilder none_kept(robot(), one.scene.cabinet, one.map.grid(), tiny);
+  EXPECT_EQ(none_kept.sweep(one.path), a);
   EXPECT_EQ(tiny->entries(), 0u);
 }
 
