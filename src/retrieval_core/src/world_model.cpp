@@ -143,6 +143,41 @@ std::vector<uint8_t> WorldModel::objectMask(double margin) const {
   return mask;
 }
 
+namespace {
+
+// The side, in columns, of a square block of columns whose centres every footprint of width
+// WorldModel::kMinHiddenObjectWidth covers wherever it stands: such a footprint holds a disc of that
+// diameter, the disc's centre lies within half a cell diagonal of a point that n x n column centres
+// surround within (n - 1) half diagonals, so n half diagonals may reach the disc's radius. 1 (no
+// test) on grids too coarse for the width.
+int hiddenObjectBlock(double resolution) {
+  return std::max(1, static_cast<int>(std::floor(WorldModel::kMinHiddenObjectWidth / (std::sqrt(2.0) * resolution))));
+}
+
+}  // namespace
+
+// Whether the pocket's floor columns (those whose lowest cell is in it: an object stands on the
+// floor) hold a block x block square. `columns` is a zeroed scratch per floor column, left zeroed.
+bool WorldModel::holdsBlock(const std::vector<uint32_t>& pocket, int block, std::vector<uint8_t>* columns) const {
+  if (block <= 1) return true;
+  const uint32_t layer = static_cast<uint32_t>(grid_.nx) * static_cast<uint32_t>(grid_.ny);
+  std::vector<uint32_t> floor;
+  for (uint32_t idx : pocket)
+    if (idx < layer) floor.push_back(idx);
+  for (uint32_t col : floor) (*columns)[col] = 1;
+  bool found = false;
+  for (size_t f = 0; f < floor.size() && !found; ++f) {  // each floor column as a block's low corner
+    const int i0 = static_cast<int>(floor[f] % grid_.nx), j0 = static_cast<int>(floor[f] / grid_.nx);
+    if (i0 + block > grid_.nx || j0 + block > grid_.ny) continue;
+    bool full = true;
+    for (int j = j0; j < j0 + block && full; ++j)
+      for (int i = i0; i < i0 + block && full; ++i) full = (*columns)[static_cast<size_t>(j) * grid_.nx + i] != 0;
+    found = full;
+  }
+  for (uint32_t col : floor) (*columns)[col] = 0;
+  return found;
+}
+
 std::vector<uint8_t> WorldModel::unknownSpaceMask() const {
   std::vector<uint8_t> unknown = objectMask(0.5 * grid_.resolution);  // 1 = the object's, for now
   for (uint32_t c = 0; c < grid_.size(); ++c) unknown[c] = state(c) == CellState::kUnobserved && !unknown[c] ? 2 : 0;
@@ -156,9 +191,12 @@ std::vector<uint8_t> WorldModel::unknownSpaceMask() const {
         free_below = free_below || state(idx) == CellState::kFree;
       }
     }
-  // Region growing over the candidates (2); pockets too small to hide an object drop out (0).
+  // Region growing over the candidates (2); pockets too small or too thin to hide an object drop
+  // out (0).
   const double cell_volume = grid_.resolution * grid_.resolution * grid_.resolution;
   const size_t min_cells = static_cast<size_t>(std::ceil(kMinHiddenObjectVolume / cell_volume));
+  const int block = hiddenObjectBlock(grid_.resolution);
+  std::vector<uint8_t> floor_columns(static_cast<size_t>(grid_.nx) * grid_.ny, 0);
   static const int nb[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
   std::vector<uint32_t> pocket, stack;
   for (uint32_t start = 0; start < grid_.size(); ++start) {
@@ -179,7 +217,7 @@ std::vector<uint8_t> WorldModel::unknownSpaceMask() const {
         stack.push_back(idx);
       }
     }
-    const uint8_t verdict = pocket.size() >= min_cells ? 1 : 0;
+    const uint8_t verdict = pocket.size() >= min_cells && holdsBlock(pocket, block, &floor_columns) ? 1 : 0;
     for (uint32_t idx : pocket) unknown[idx] = verdict;
   }
   return unknown;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "retrieval_core/world_model.h"
 
@@ -139,6 +140,35 @@ TEST(WorldModel, UnknownSpaceLeavesOutCellsAboveAnObservedFreeCell) {
   unknown = map.unknownSpaceMask();
   for (int k = 2; k < 8; ++k) EXPECT_TRUE(unknown[g.linear(5, 10, k)]);
   EXPECT_FALSE(unknown[g.linear(7, 12, 4)]);
+}
+
+// A pocket standing on the floor whose floor columns hold no 2 x 2 square (at 1 cm: a 3 cm
+// footprint, the thinnest class's, covers the centres of such a square wherever it stands) cannot
+// hide an object, however large it is; two columns wide, it can.
+TEST(WorldModel, UnknownSpaceLeavesOutPocketsTooThinToHideAnObject) {
+  const Scene s = oneCanScene();
+  WorldModel map = WorldModel::fromScene(s, 0.01);
+  const CabinetGrid& g = map.grid();
+  ASSERT_EQ(2, static_cast<int>(std::floor(WorldModel::kMinHiddenObjectWidth / (std::sqrt(2.0) * g.resolution))));
+  const auto wall = [&](int i0, int j0, int width) {  // 20 columns long, 10 cells high
+    std::vector<uint32_t> cells;
+    for (int k = 0; k < 10; ++k)
+      for (int j = j0; j < j0 + 20; ++j)
+        for (int i = i0; i < i0 + width; ++i) cells.push_back(g.linear(i, j, k));
+    return cells;
+  };
+  const std::vector<uint32_t> sliver = wall(5, 5, 1), strip = wall(12, 5, 2);
+  ASSERT_GT(sliver.size() * std::pow(g.resolution, 3), WorldModel::kMinHiddenObjectVolume);
+  for (uint32_t c : sliver) map.setState(c, CellState::kUnobserved);
+  for (uint32_t c : strip) map.setState(c, CellState::kUnobserved);
+  std::vector<uint8_t> unknown = map.unknownSpaceMask();
+  for (uint32_t c : sliver) EXPECT_FALSE(unknown[c]) << "one column wide: no object fits";
+  for (uint32_t c : strip) EXPECT_TRUE(unknown[c]);
+  // Joined to a pocket an object fits in, the sliver is part of its unknown space.
+  for (int k = 0; k < 10; ++k)
+    for (int i = 6; i < 12; ++i) map.setState(g.linear(i, 10, k), CellState::kUnobserved);
+  unknown = map.unknownSpaceMask();
+  for (uint32_t c : sliver) EXPECT_TRUE(unknown[c]);
 }
 
 TEST(VoxelSet, SetOperations) {

@@ -82,14 +82,20 @@ class WorldModel {
   //    height leaves no object above it there;
   //  - lies in a 6-connected pocket of such cells of at least kMinHiddenObjectVolume: a smaller
   //    pocket among observed cells cannot hide an object (the smallest YCB-like class we know is
-  //    about 170 cm^3), e.g. the few cells in the shadow of a box's top edge no view reaches.
+  //    about 170 cm^3), e.g. the few cells in the shadow of a box's top edge no view reaches;
+  //  - and whose floor cells (an object stands on the floor) cover a square of columns that every
+  //    footprint kMinHiddenObjectWidth across covers (the thinnest class we know, the gelatin box,
+  //    is 3 cm): a thinner pocket cannot hide an object either, e.g. the sliver between the back of
+  //    a thin box and the free space behind it, where a finger of its grasp goes.
   static constexpr double kMinHiddenObjectVolume = 1e-4;  // m^3 (100 cm^3)
+  static constexpr double kMinHiddenObjectWidth = 0.03;   // m
   std::vector<uint8_t> unknownSpaceMask() const;
 
   std::vector<ObjectEstimate> objects;
 
  private:
   void refreshState(uint32_t cell);
+  bool holdsBlock(const std::vector<uint32_t>& pocket, int block, std::vector<uint8_t>* columns) const;
 
   Cabinet cabinet_;
   CabinetGrid grid_;
