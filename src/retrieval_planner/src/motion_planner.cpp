@@ -98,11 +98,19 @@ std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const Joi
     const double limit = std::min(options_.max_time, budget.remaining());
     const Clock::time_point until =
         Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(limit, 0.0)));
-    ob::PlannerTerminationCondition ptc([&] { return budget.stopRequested() || Clock::now() >= until; });
+    int iterations = 0;  // RRTConnect asks once per iteration
+    const ob::PlannerTerminationCondition ptc([&] {
+      return ++iterations > options_.max_iterations || budget.stopRequested() || Clock::now() >= until;
+    });
     if (ss.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) continue;
     og::PathGeometric& path = ss.getSolutionPath();
-    const double st = std::min(options_.simplify_time, std::max(budget.remaining(), 0.0));
-    simplifier.simplify(path, st);
+    const Clock::time_point simplified_by =
+        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
+                           std::max(0.0, std::min(options_.simplify_time, budget.remaining()))));
+    int checks = 0;
+    simplifier.simplify(path, ob::PlannerTerminationCondition([&] {
+      return ++checks > options_.simplify_checks || budget.stopRequested() || Clock::now() >= simplified_by;
+    }));
     JointPath out;
     for (size_t k = 0; k < path.getStateCount(); ++k) {
       const auto* st8 = path.getState(k)->as<ob::RealVectorStateSpace::StateType>();

@@ -1,6 +1,7 @@
 // Planning scene, FCL validity, OMPL motion planning and swept-volume voxelisation.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <thread>
 
 #include "hand_scenes.h"
@@ -210,10 +211,67 @@ TEST_F(SealedPocket, BudgetIsHonoured) {
   }
 }
 
+// The iteration bound ends a run that has time left: a watchdog that would cancel it after 20 s
+// has not fired when it returns.
+TEST_F(SealedPocket, IterationBoundEndsARunWithTimeLeft) {
+  ASSERT_TRUE(goal.has_value());
+  MotionPlannerOptions opt;
+  opt.max_time = 30.0;
+  opt.max_iterations = 500;
+  MotionPlanner planner(*world, opt);
+  CancelToken watchdog;
+  std::atomic<bool> returned{false};
+  std::thread timer([&] {
+    for (int i = 0; i < 2000 && !returned; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    if (!returned) watchdog.cancel();
+  });
+  EXPECT_FALSE(planner.plan(robot().homeConfiguration(), *goal, nullptr, Budget(30.0, &watchdog)).has_value());
+  returned = true;
+  timer.join();
+  EXPECT_FALSE(watchdog.cancelled());
+}
+
+// A run is bounded by iterations, not the clock: the same seed gives the same path when both cores
+// are busy with other work.
+TEST(MotionPlanner, SameSeedSamePathOnABusyMachine) {
+  const Scene s = oneTarget(0.35, 0.15);
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  MotionPlanner planner(world);
+  std::optional<JointVector> goal;
+  for (const auto& g : grasps().grasps(s.objects[0])) {
+    for (const JointVector& q : planner.graspIK(g.grasp_in_cabinet, robot().homeConfiguration()))
+      if (world.valid(q) && !world.segmentValid(robot().homeConfiguration(), q)) {
+        goal = q;
+        break;
+      }
+    if (goal) break;
+  }
+  ASSERT_TRUE(goal.has_value());
+  seedMotionPlanning(3);
+  const auto quiet = planner.plan(robot().homeConfiguration(), *goal, nullptr, Budget(30.0));
+  ASSERT_TRUE(quiet.has_value());
+  std::atomic<bool> stop{false};
+  std::vector<std::thread> load;
+  for (int i = 0; i < 3; ++i)
+    load.emplace_back([&] {
+      volatile double x = 0.0;
+      while (!stop) x = x + 1.0;
+    });
+  seedMotionPlanning(3);
+  const auto busy = planner.plan(robot().homeConfiguration(), *goal, nullptr, Budget(30.0));
+  stop = true;
+  for (std::thread& t : load) t.join();
+  ASSERT_TRUE(busy.has_value());
+  ASSERT_EQ(busy->size(), quiet->size());
+  for (size_t i = 0; i < quiet->size(); ++i) EXPECT_EQ((*busy)[i], (*quiet)[i]) << "waypoint " << i;
+}
+
 TEST_F(SealedPocket, CancelStopsWithin50ms) {
   ASSERT_TRUE(goal.has_value());
   MotionPlannerOptions opt;
   opt.max_time = 30.0;
+  opt.max_iterations = 100000000;  // still running when cancelled
   MotionPlanner planner(*world, opt);
   CancelToken token;
   const Budget budget(30.0, &token);

@@ -15,10 +15,15 @@
 namespace retrieval_planner {
 
 struct MotionPlannerOptions {
-  double max_time = 2.0;           // per RRTConnect run, seconds (also bounded by the budget)
+  // An RRTConnect run ends after max_iterations iterations: a bound that gives the same answer
+  // however loaded the machine, so that a run is the same for a seed. max_time (and the budget) only
+  // guard against a machine too slow to do them in time.
+  int max_iterations = 4000;
+  double max_time = 3.0;           // per RRTConnect run, seconds
   int attempts = 1;                // RRTConnect runs per call until one gives a valid path
   double check_step = 0.02;        // rad between validity checks along a motion
-  double simplify_time = 0.2;      // seconds of path simplification
+  int simplify_checks = 400;       // path simplification: at most this many of its progress checks ...
+  double simplify_time = 0.5;      // ... and seconds
   double cartesian_step = 0.01;    // m between IK samples along a reach
   double max_joint_jump = 0.25;    // rad between consecutive IK samples (a larger jump = a branch flip)
   retrieval_core::ReachPathParams path;  // where reaches start outside the opening, how clear of the object they bend
