@@ -104,19 +104,28 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
   if (!request.execute) return finish(true, "", "planned: " + summary(r));
 
   res.executed = true;
-  const CollisionWorld world(robot_, r.map);  // with the map's objects, as the planner saw them
-  const MotionPlanner transit(world, options_.routes.motion);
   ExecutionOptions eo;
   eo.speed_scale = options_.speed_scale;
-  eo.transit_time = options_.transit_time;
   eo.cancel = cancel;
+  // To the plan's start the way views are reached: a route on the map, else via the start
+  // configuration (the last view may leave the arm deep in the cabinet, where no route out is found
+  // directly). Only a plan that can run moves the arm (executePlan says what is wrong with another).
+  if (validatePlan(r.plan, eo).empty()) {
+    const JointPath& first = r.plan.steps.empty() ? r.plan.target_reach : r.plan.steps.front().pick_path;
+    if (!sensing.moveTo(first.front(), &error)) {
+      res.execution.failed_stage = ExecutionStage::kTransit;
+      res.execution.message = error;
+      if (cancel != nullptr && cancel->cancelled()) return finish(false, "cancelled", "execution cancelled: " + error);
+      return finish(false, "execution_failed", "planned (" + summary(r) + "), moving to the plan's start failed: " + error);
+    }
+  }
   MappedArm mapped(arm_, perception_);
   const auto report = [&](const ExecutionProgress& p) {
     if (callbacks.execution)
       callbacks.execution((p.step >= 0 ? "step " + std::to_string(p.step) + " " : std::string()) + stageName(p.stage) +
                           (p.done ? " done" : ""));
   };
-  res.execution = executePlan(r.plan, mapped, eo, &transit, report);
+  res.execution = executePlan(r.plan, mapped, eo, nullptr, report);
   const ExecutionResult& ex = res.execution;
   // A cancel during a motion stops the arm: the path fails rather than being skipped.
   if (ex.cancelled || (cancel != nullptr && cancel->cancelled()))

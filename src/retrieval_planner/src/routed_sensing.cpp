@@ -33,7 +33,33 @@ bool RoutedSensing::moveAlongPlan(const JointVector& goal, std::string* error) {
              ", goal: " + (world.valid(goal) ? "free" : world.firstCollision(goal)) + ")";
     return false;
   }
-  return arm_.executePath(*path, error);
+  if (!arm_.executePath(*path, error)) return false;
+  follow(*path);
+  return true;
+}
+
+namespace {
+// Within the driver's start tolerance (rad, any joint): where a path may start from.
+bool same(const JointVector& a, const JointVector& b) { return (a - b).cwiseAbs().maxCoeff() < 0.01; }
+}  // namespace
+
+void RoutedSensing::follow(const JointPath& path) {
+  const JointVector& home = robot_.homeConfiguration();
+  if (same(path.back(), home)) trail_.clear();  // back at the start configuration: nothing to retrace
+  else if (same(path.front(), home)) trail_ = path;
+  else if (!trail_.empty() && same(trail_.back(), path.front())) trail_.insert(trail_.end(), path.begin() + 1, path.end());
+  else trail_.clear();  // from where no trail leads (the arm was moved by another client): none
+}
+
+bool RoutedSensing::retrace(std::string* error) {
+  if (trail_.empty() || !same(trail_.back(), arm_.joints())) {
+    *error = "no trail from the start configuration to where the arm stands";
+    return false;
+  }
+  const JointPath back(trail_.rbegin(), trail_.rend());
+  if (!arm_.executePath(back, error)) return false;
+  trail_.clear();
+  return true;
 }
 
 bool RoutedSensing::moveTo(const JointVector& goal, std::string* error) {
@@ -47,14 +73,15 @@ bool RoutedSensing::moveTo(const JointVector& goal, std::string* error) {
   // Back to the start configuration (outside the cabinet, camera on the opening), then on from there.
   if (log_) log_("direct route to the view failed (" + direct + "); going via the start configuration");
   const JointVector retract = robot_.homeConfiguration();
-  std::string via;
-  if (!moveAlongPlan(retract, &via)) {
-    // The straight joint move out; the arm refuses it if it collides.
-    if (!arm_.executePath({arm_.joints(), retract}, &via)) {
-      *error = "route to the view refused (" + direct + ") and retracting failed too (" + via + ")";
-      return false;
-    }
+  std::string via, back, straight;
+  // A route out planned on the map; else back the way the arm came (its routes were free, and
+  // sensing moves nothing); else the straight joint move out, which the arm refuses if it collides.
+  if (!moveAlongPlan(retract, &via) && !retrace(&back) && !arm_.executePath({arm_.joints(), retract}, &straight)) {
+    *error = "route to the view refused (" + direct + ") and retracting failed too (" + via + "; retracing: " + back +
+             "; straight: " + straight + ")";
+    return false;
   }
+  trail_.clear();
   if (!moveAlongPlan(goal, &via)) {
     *error = "route to the view refused (" + direct + "), and again from the start configuration (" + via + ")";
     return false;

@@ -5,8 +5,9 @@
 //   2. the map reset (when asked), the target set;
 //   3. the pipeline (Algorithm 1), sensing through RoutedSensing (the view-motion policy: a route
 //      on the map, the fallback via the start configuration);
-//   4. when asked, the plan executed (executePlan, the transit planned on the plan's map), the map
-//      updated at each pick (objectPicked) and place (objectPlaced at the pose the arm reports).
+//   4. when asked, the arm moved to the plan's start as to a view (RoutedSensing::moveTo: a route on
+//      the map, else via the start configuration), the plan executed (executePlan), the map updated
+//      at each pick (objectPicked) and place (objectPlaced at the pose the arm reports).
 // The action server runs it over the ROS bindings, the benchmark and the tests over the in-process
 // ones, so that what the benchmark measures is what a goal does.
 #pragma once
@@ -32,7 +33,6 @@ struct SessionRequest {
 
 struct SessionOptions {
   RouteOptions routes;        // the routes to views and to the start configuration
-  double transit_time = 5.0;  // s of motion planning for the transit to the plan's start
   double speed_scale = 0.5;   // of the velocity limits, for the execution time estimate
 };
 

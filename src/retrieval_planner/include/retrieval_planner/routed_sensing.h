@@ -2,7 +2,8 @@
 // (viewpoint_selection::SensingBackend) over the robot ports. A view is reached along a route
 // planned on the current map (MotionPlanner::connect with the map's objects, unobserved space an
 // obstacle); when that route is refused, via the start configuration outside the cabinet (planned,
-// or the straight joint move out, which the arm checks); then captured and fused. ROS-free: the
+// else back along the routes that led here, else the straight joint move out, which the arm
+// checks); then captured and fused. ROS-free: the
 // action server and the benchmark both sense through it.
 #pragma once
 
@@ -44,6 +45,10 @@ class RoutedSensing : public viewpoint_selection::SensingBackend {
  private:
   // Plans on map() from the arm's joints to `goal` and runs it; false with why.
   bool moveAlongPlan(const JointVector& goal, std::string* error);
+  // Extends the trail by a route just run from its end (or restarts it at the start configuration).
+  void follow(const JointPath& path);
+  // Runs the trail backwards, to the start configuration; false with why.
+  bool retrace(std::string* error);
 
   const retrieval_core::UR5eModel& robot_;
   retrieval_core::ArmBackend& arm_;
@@ -51,6 +56,8 @@ class RoutedSensing : public viewpoint_selection::SensingBackend {
   RouteOptions options_;
   const CancelToken* cancel_;
   std::function<void(const std::string&)> log_;
+  // The routes run since the arm left the start configuration, joined: the way back out.
+  JointPath trail_;
   int fallbacks_ = 0;
   double planning_ = 0.0;
 };

@@ -48,7 +48,6 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("fusion_ns", link_params_.fusion_ns, link_params_.fusion_ns);
   pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
   session_options_.routes.plan_time = positiveParam(pnh_, "view_plan_time", session_options_.routes.plan_time);
-  session_options_.transit_time = positiveParam(pnh_, "transit_time", session_options_.transit_time);
   session_options_.speed_scale = link_params_.speed_scale;
   perception_options_.settle_time = paramInRange(pnh_, "settle_time", perception_options_.settle_time, 0.0, 10.0);
   system_timeout_ = positiveParam(pnh_, "system_timeout", system_timeout_);
