@@ -1,8 +1,5 @@
 #include "retrieval_planner/retrieval_session.h"
 
-#include "retrieval_planner/collision_world.h"
-#include "retrieval_planner/motion_planner.h"
-
 namespace retrieval_planner {
 
 namespace {
@@ -64,6 +61,20 @@ std::string summary(const PipelineResult& r) {
          " planner calls, " + std::to_string(r.objects_moved) + " objects to move";
 }
 
+// The arm to the plan's start the way views are reached: a route on the map, else via the start
+// configuration (the last view may leave the arm deep in the cabinet, where no route out is found
+// directly). Reported as the transit stage. Only for a plan that can run (executePlan says what is
+// wrong with another, before anything moves).
+bool moveToPlanStart(RoutedSensing& sensing, const PlanResult& plan,
+                     const std::function<void(const std::string&)>& report, std::string* error) {
+  const JointPath& first = plan.steps.empty() ? plan.target_reach : plan.steps.front().pick_path;
+  const std::string stage = stageName(ExecutionStage::kTransit);
+  if (report) report(stage);
+  if (!sensing.moveTo(first.front(), error)) return false;
+  if (report) report(stage + " done");
+  return true;
+}
+
 }  // namespace
 
 RetrievalSession::RetrievalSession(const retrieval_core::UR5eModel& robot, const GraspGenerator& grasps,
@@ -107,17 +118,11 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
   ExecutionOptions eo;
   eo.speed_scale = options_.speed_scale;
   eo.cancel = cancel;
-  // To the plan's start the way views are reached: a route on the map, else via the start
-  // configuration (the last view may leave the arm deep in the cabinet, where no route out is found
-  // directly). Only a plan that can run moves the arm (executePlan says what is wrong with another).
-  if (validatePlan(r.plan, eo).empty()) {
-    const JointPath& first = r.plan.steps.empty() ? r.plan.target_reach : r.plan.steps.front().pick_path;
-    if (!sensing.moveTo(first.front(), &error)) {
-      res.execution.failed_stage = ExecutionStage::kTransit;
-      res.execution.message = error;
-      if (cancel != nullptr && cancel->cancelled()) return finish(false, "cancelled", "execution cancelled: " + error);
-      return finish(false, "execution_failed", "planned (" + summary(r) + "), moving to the plan's start failed: " + error);
-    }
+  if (validatePlan(r.plan, eo).empty() && !moveToPlanStart(sensing, r.plan, callbacks.execution, &error)) {
+    res.execution.failed_stage = ExecutionStage::kTransit;
+    res.execution.message = error;
+    if (cancel != nullptr && cancel->cancelled()) return finish(false, "cancelled", "execution cancelled: " + error);
+    return finish(false, "execution_failed", "planned (" + summary(r) + "), moving to the plan's start failed: " + error);
   }
   MappedArm mapped(arm_, perception_);
   const auto report = [&](const ExecutionProgress& p) {
