@@ -4,6 +4,8 @@
 #include <ros/package.h>
 #include <sensor_msgs/JointState.h>
 
+#include <malloc.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -157,9 +159,13 @@ bool SimDriver::setScene(const Scene& scene, std::string& message) {
       message = "the arm is executing a trajectory; scene not changed";
       return false;
     }
-    world_ = std::move(world);
+    world_ = std::move(world);  // the previous scene's world is freed here
     setJoints(world_->joints());
   }
+  // glibc keeps what was freed in its arenas: without this the node's resident memory stays at the
+  // high-water mark of the scenes and paths so far (a 30-goal soak: 40 MB at goal 10, 51 MB from goal
+  // 22 on, flat), which hides whether anything grows. Give it back.
+  malloc_trim(0);
   if (!home.ok)
     ROS_WARN_STREAM("sim: the home configuration is in collision in scene '" << scene.name << "': " << home.message);
   publishSceneTopics();
