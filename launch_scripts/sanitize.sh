@@ -4,16 +4,20 @@ set -uo pipefail
 
 usage() {
   cat <<'EOF2'
-Usage: launch_scripts/sanitize.sh [--package NAME] [--jobs N] [--no-build] [--help]
+Usage: launch_scripts/sanitize.sh [--package NAME] [--jobs N] [--time-scale S] [--no-build] [--help]
 
 Builds every gtest of the workspace (catkin_add_gtest; not the rostests, which need a master) in
 catkin_ws/build_sanitize with clang 14, -fsanitize=address,undefined (any UB is an error, leaks too),
 -O1 and assertions on, then runs each binary once. A binary fails when a test fails or a sanitizer
 reports; the reports are in catkin_ws/build_sanitize/sanitize_logs/. Ends with
 "sanitize: N binaries, N clean, N failed". Slow on 2 cores: the build runs under nice.
+The instrumented code runs 10-50x slower than the Release build, so the binaries run with
+RETRIEVAL_TIME_SCALE=S: every planner budget and time guard lasts S times longer, and the planners
+decide as in a Release build instead of running out of time (retrieval_planner/cancel.h).
 
   --package NAME  only this package's gtests
   --jobs N        build jobs (default 2)
+  --time-scale S  RETRIEVAL_TIME_SCALE of the runs (default 30)
   --no-build      run the binaries already built
 EOF2
 }
@@ -22,10 +26,13 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 package=""
 jobs=2
 build=1
+time_scale=30
 while [ $# -gt 0 ]; do
   case "$1" in
     --package) package="${2:?--package needs a name}"; shift ;;
     --jobs) jobs="${2:?--jobs needs a number}"; shift ;;
+    --time-scale) [[ "${2:-}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "sanitize.sh: --time-scale needs a number" >&2; exit 2; }
+                  time_scale="$2"; shift ;;
     --no-build) build=0 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "sanitize.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -63,6 +70,7 @@ logs="$build_dir/sanitize_logs"
 rm -rf "$logs"
 mkdir -p "$logs"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+export RETRIEVAL_TIME_SCALE="$time_scale"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/launch_scripts/lsan.supp:print_suppressions=0"
 clean=0 failed=0

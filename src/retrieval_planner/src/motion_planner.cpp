@@ -95,18 +95,14 @@ std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const Joi
   // the check below, is no proof, so up to `attempts` runs are made.
   for (int attempt = 0; attempt < std::max(1, options_.attempts) && !budget.stopRequested(); ++attempt) {
     if (attempt > 0) ss.clear();
-    const double limit = std::min(options_.max_time, budget.remaining());
-    const Clock::time_point until =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(std::max(limit, 0.0)));
+    const Clock::time_point until = deadlineAfter(std::min(options_.max_time, budget.remaining()));
     int iterations = 0;  // RRTConnect asks once per iteration
     const ob::PlannerTerminationCondition ptc([&] {
       return ++iterations > options_.max_iterations || budget.stopRequested() || Clock::now() >= until;
     });
     if (ss.solve(ptc) != ob::PlannerStatus::EXACT_SOLUTION) continue;
     og::PathGeometric& path = ss.getSolutionPath();
-    const Clock::time_point simplified_by =
-        Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(
-                           std::max(0.0, std::min(options_.simplify_time, budget.remaining()))));
+    const Clock::time_point simplified_by = deadlineAfter(std::min(options_.simplify_time, budget.remaining()));
     int checks = 0;
     simplifier.simplify(path, ob::PlannerTerminationCondition([&] {
       return ++checks > options_.simplify_checks || budget.stopRequested() || Clock::now() >= simplified_by;

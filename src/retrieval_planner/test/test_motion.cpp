@@ -207,7 +207,7 @@ TEST_F(SealedPocket, BudgetIsHonoured) {
   for (int trial = 0; trial < 5; ++trial) {
     const Budget budget(0.1);
     EXPECT_FALSE(planner.plan(robot().homeConfiguration(), *goal, nullptr, budget).has_value());
-    EXPECT_LT(budget.elapsed(), 0.2);
+    EXPECT_LT(budget.elapsed(), 0.2 * timeScale());  // the budget stretches with RETRIEVAL_TIME_SCALE
   }
 }
 
