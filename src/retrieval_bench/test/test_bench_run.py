@@ -28,6 +28,12 @@ def bench(*args):
     return subprocess.run([sys.executable, str(BENCH), *args], capture_output=True, text=True, env=env, check=False)
 
 
+def runner_binary():
+    sys.path.insert(0, str(HERE.parent / "python"))
+    from retrieval_bench import runner
+    return runner.find_binary()
+
+
 def rows(folder):
     with open(pathlib.Path(folder) / "runs.csv", newline="") as f:
         return list(csv.DictReader(f))
@@ -108,6 +114,17 @@ class BenchRun(unittest.TestCase):
             self.assertEqual({k: v for k, v in a.items() if not k.startswith("time_")},
                              {k: v for k, v in b.items() if not k.startswith("time_")}, method)
 
+    def test_a_scale_sweep_runs_each_count_of_objects(self):
+        out = pathlib.Path(self.tmp.name) / "sweep"
+        r = bench("--n", "1", "--objects", "5,7", "--methods", "ias/or_mcts", "--no-execute", "--out", str(out))
+        self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+        table = rows(out)
+        self.assertEqual(sorted((row["scene"], row["objects"]) for row in table),
+                         [("gen:paper:small:1:5", "5"), ("gen:paper:small:1:7", "7")])
+        scale = (out / "tables.md").read_text().split("| objects |")[1]
+        self.assertIn("\n| 5 | 1 |", scale)
+        self.assertIn("\n| 7 | 1 |", scale)
+
     def test_bad_arguments_are_refused_with_the_reason(self):
         r = bench("--n", "1", "--shard", "2/2", "--out", str(pathlib.Path(self.tmp.name) / "bad"))
         self.assertNotEqual(r.returncode, 0)
@@ -118,6 +135,20 @@ class BenchRun(unittest.TestCase):
         r = bench("--n", "1", "--noise", "0.5,0,0", "--out", str(pathlib.Path(self.tmp.name) / "bad3"))
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("depth_sigma must be in [0, 0.1] m", r.stderr)
+        r = bench("--n", "1", "--objects", "1-3", "--out", str(pathlib.Path(self.tmp.name) / "bad4"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--objects must be counts from 2 to 16", r.stderr)
+        r = bench("--n", "1", "--objects", "6", "--style", "easy", "--out", str(pathlib.Path(self.tmp.name) / "bad5"))
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("--objects is for generated paper-style scenes", r.stderr)
+        # The run binary checks a scene spec's count itself.
+        for spec, why in (("gen:paper:small:1:40", "objects must be from 2 to 16"),
+                          ("gen:easy:small:1:6", "a count of objects is for the paper style"),
+                          ("gen:paper:small:1:x", "objects must be a non-negative integer")):
+            r = subprocess.run([str(runner_binary()), "--scene", spec, "--method", "mas/or_mcts", "--check"],
+                               capture_output=True, text=True, check=False)
+            self.assertNotEqual(r.returncode, 0, spec)
+            self.assertIn(why, r.stderr, spec)
 
 
 if __name__ == "__main__":

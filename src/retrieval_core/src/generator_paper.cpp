@@ -1,5 +1,6 @@
 // The paper style (scene_generator.h): "an arbitrary target object surrounded by randomly placed
 // five to eight non-target objects" (paper §IV), any class, any yaw.
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -22,7 +23,8 @@ SceneObject uniformObject(Random& rng, const ObjectClass& cls, double x, double 
 
 }  // namespace
 
-bool attemptPaper(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& objects, int& target_index) {
+bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, std::vector<SceneObject>& objects,
+                  int& target_index) {
   objects.clear();
   const ReachabilityParams grasps = styleGraspParams(SceneStyle::kPaper);
   // 1. The target anywhere on the floor where some grasp of the set retrieves it alone.
@@ -36,13 +38,17 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>&
   if (!placed) return false;
   target.target = true;
 
-  // 2. The others packed around it: uniform in a disc about the target, uniform yaws.
-  const int n_others = rng.uniformInt(5, 8);
+  // 2. The others packed around it: uniform in a disc about the target, uniform yaws. The count is
+  //    drawn even when it is given, so that a given count changes nothing else of the scene; more
+  //    than eight get a wider disc (no denser than eight in the paper's).
+  int n_others = rng.uniformInt(5, 8);
+  if (others >= 0) n_others = others;
+  const double pack_radius = kPackRadius * std::sqrt(std::max(1.0, n_others / 8.0));
   std::vector<SceneObject> all{target};
   for (int k = 0; k < n_others; ++k) {
     bool ok = false;
     for (int i = 0; i < kPoseTries && !ok; ++i) {
-      const double rho = kPackRadius * std::sqrt(rng.uniform(0.0, 1.0)), phi = rng.uniform(-M_PI, M_PI);
+      const double rho = pack_radius * std::sqrt(rng.uniform(0.0, 1.0)), phi = rng.uniform(-M_PI, M_PI);
       const SceneObject o = uniformObject(rng, randomClass(rng, SceneStyle::kPaper),
                                           target.pose.x + rho * std::cos(phi), target.pose.y + rho * std::sin(phi));
       if (!fits(all, cabinet, o)) continue;

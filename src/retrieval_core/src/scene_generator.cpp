@@ -168,12 +168,20 @@ bool targetDirectlyRetrievable(const Scene& scene, SceneStyle style, ReachableGr
 }
 
 Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorStats* stats) {
+  return generateScene(seed, size, style, 0, stats);
+}
+
+Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, int objects, GeneratorStats* stats) {
+  if (objects != 0 && (style != SceneStyle::kPaper || objects < kMinSceneObjects || objects > kMaxSceneObjects))
+    throw std::invalid_argument("generateScene: a count of objects is for the paper style, from " +
+                                std::to_string(kMinSceneObjects) + " to " + std::to_string(kMaxSceneObjects) +
+                                " (got " + std::to_string(objects) + ")");
   constexpr int kMaxAttempts = 500;
   Random rng(seed);
   Scene scene;
   const bool large = size == SceneSize::kLarge;
   scene.name = std::string(style == SceneStyle::kEasy ? "easy_" : "") + (large ? "large_" : "small_") +
-               std::to_string(seed);
+               std::to_string(seed) + (objects != 0 ? "_n" + std::to_string(objects) : "");
   Cabinet c;
   c.height = large ? 0.55 : 0.40;
   c.depth = generator::roundTo(large ? rng.uniform(0.7, 0.9) : rng.uniform(0.5, 0.7), 0.001);
@@ -185,7 +193,8 @@ Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorSt
     int target_index = -1;
     const bool ok = style == SceneStyle::kEasy
                         ? generator::attemptEasy(attempt_rng, scene.cabinet, scene.objects, target_index)
-                        : generator::attemptPaper(attempt_rng, scene.cabinet, scene.objects, target_index);
+                        : generator::attemptPaper(attempt_rng, scene.cabinet, objects != 0 ? objects - 1 : -1,
+                                                  scene.objects, target_index);
     if (!ok) continue;
     // Check the finished scene as a whole, independently of how it was built.
     try {

@@ -73,7 +73,8 @@ TEST(SceneGenerator, ClassesFitTheStyles) {
 namespace {
 
 // The constraints every style keeps, on one scene.
-void expectCabinetAndLayout(const Scene& s, bool large, SceneStyle style) {
+// objects: the count asked of the generator (0: the style's 6-9).
+void expectCabinetAndLayout(const Scene& s, bool large, SceneStyle style, int objects = 0) {
   const std::string where = s.name;
   EXPECT_NO_THROW(validateScene(s)) << where;
   const Cabinet& c = s.cabinet;
@@ -86,8 +87,8 @@ void expectCabinetAndLayout(const Scene& s, bool large, SceneStyle style) {
   const Cabinet placed = defaultCabinetPlacement(c);
   EXPECT_TRUE(c.x == placed.x && c.y == placed.y && c.z == placed.z && c.yaw == placed.yaw) << where;
   const int n = static_cast<int>(s.objects.size());
-  EXPECT_GE(n, 6) << where;
-  EXPECT_LE(n, 9) << where;
+  EXPECT_GE(n, objects != 0 ? objects : 6) << where;
+  EXPECT_LE(n, objects != 0 ? objects : 9) << where;
   ASSERT_GE(s.targetIndex(), 0) << where;
   std::set<std::string> class_names;
   for (const ObjectClass& k : generatorObjectClasses(style)) class_names.insert(k.name);
@@ -159,6 +160,28 @@ TEST(SceneGenerator, EveryPaperSceneMeetsEveryConstraint) {
                 seconds / kPaperSeeds);
     EXPECT_GT(unpickable, 0);  // some obstacles cannot be moved: the paper style keeps them
   }
+}
+
+// The scale sweep's scenes: a given count of objects, every constraint still met, and the rest of
+// what the seed draws (the cabinet) as without a count.
+TEST(SceneGenerator, PaperSceneHasTheCountOfObjectsAsked) {
+  for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
+    for (int objects : {5, 12}) {
+      for (int seed = 0; seed < 4; ++seed) {
+        const Scene s = generateScene(seed, size, SceneStyle::kPaper, objects);
+        expectCabinetAndLayout(s, size == SceneSize::kLarge, SceneStyle::kPaper, objects);
+        const Scene plain = generateScene(seed, size, SceneStyle::kPaper);
+        EXPECT_EQ(s.cabinet.width, plain.cabinet.width);
+        EXPECT_EQ(s.cabinet.depth, plain.cabinet.depth);
+        EXPECT_NE(s.name, plain.name);
+      }
+    }
+  }
+  EXPECT_EQ(sceneToYaml(generateScene(3, SceneSize::kLarge, SceneStyle::kPaper, 0)),
+            sceneToYaml(generateScene(3, SceneSize::kLarge, SceneStyle::kPaper)));
+  EXPECT_THROW(generateScene(1, SceneSize::kSmall, SceneStyle::kPaper, 1), std::invalid_argument);
+  EXPECT_THROW(generateScene(1, SceneSize::kSmall, SceneStyle::kPaper, kMaxSceneObjects + 1), std::invalid_argument);
+  EXPECT_THROW(generateScene(1, SceneSize::kSmall, SceneStyle::kEasy, 7), std::invalid_argument);
 }
 
 // Paper style: every object's yaw is uniform on [-pi, pi). Chi-square over 8 bins against the

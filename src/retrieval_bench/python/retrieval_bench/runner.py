@@ -35,15 +35,33 @@ def find_binary(name="retrieval_bench_run"):
     return path
 
 
-def scene_specs(scenes_dir=None, n=100, seed=1, style=DEFAULT_STYLE):
+def scene_specs(scenes_dir=None, n=100, seed=1, style=DEFAULT_STYLE, objects=None):
     """Scene specs with their run seeds: every *.yaml of `scenes_dir` (sorted by name; seeds seed,
-    seed + 1, ...), or n generated scenes, alternately small and large, seeds seed .. seed + n - 1."""
+    seed + 1, ...), or n generated scenes, alternately small and large, seeds seed .. seed + n - 1;
+    with `objects` (counts), those n scenes once per count, each with that many objects."""
     if scenes_dir:
         files = sorted(pathlib.Path(scenes_dir).glob("*.yaml"))
         if not files:
             raise SystemExit(f"bench: no *.yaml scene file in {scenes_dir}")
         return [(f"file:{f.resolve()}", seed + i) for i, f in enumerate(files)]
-    return [(f"gen:{style}:{'large' if i % 2 else 'small'}:{seed + i}", seed + i) for i in range(n)]
+    plain = [(f"gen:{style}:{'large' if i % 2 else 'small'}:{seed + i}", seed + i) for i in range(n)]
+    if not objects:
+        return plain
+    return [(f"{spec}:{count}", run_seed) for count in objects for spec, run_seed in plain]
+
+
+def parse_objects(text):
+    """'5-12' or '5,8,12' -> the object counts of a scale sweep (2..16 each)."""
+    counts = []
+    try:
+        for part in text.split(","):
+            lo, _, hi = part.partition("-")
+            counts += range(int(lo), int(hi or lo) + 1)
+    except ValueError:
+        raise SystemExit(f"bench: --objects must be counts like 5-12 or 5,8,12 (got '{text}')")
+    if not counts or min(counts) < 2 or max(counts) > 16:
+        raise SystemExit(f"bench: --objects must be counts from 2 to 16 (got '{text}')")
+    return sorted(set(counts))
 
 
 def parse_shard(text):

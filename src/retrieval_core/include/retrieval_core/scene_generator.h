@@ -43,6 +43,11 @@ struct GeneratorStats {
 
 // Throws std::runtime_error when no valid scene was found (not observed with these classes).
 Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorStats* stats = nullptr);
+// The same with `objects` objects, the target included (paper style only; 0: the style's 6-9), for
+// the benchmark's scale sweep. Everything else the seed draws is as without it. Throws
+// std::invalid_argument outside [kMinSceneObjects, kMaxSceneObjects].
+constexpr int kMinSceneObjects = 2, kMaxSceneObjects = 16;
+Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, int objects, GeneratorStats* stats = nullptr);
 
 // The grasps each style promises the target is retrievable by (and blocked for): paper = the full
 // grasp set (the planner's), easy = its level and 20 deg grasps within 45 deg of straight in.
