@@ -44,7 +44,7 @@ struct GeneratorStats {
 // Throws std::runtime_error when no valid scene was found (not observed with these classes).
 Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorStats* stats = nullptr);
 // The same with `objects` objects, the target included (paper style only; 0: the style's 6-9), for
-// the benchmark's scale sweep. Everything else the seed draws is as without it. Throws
+// the benchmark's scale sweep. The seed's cabinet is the same as without it. Throws
 // std::invalid_argument outside [kMinSceneObjects, kMaxSceneObjects].
 constexpr int kMinSceneObjects = 2, kMaxSceneObjects = 16;
 Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, int objects, GeneratorStats* stats = nullptr);
