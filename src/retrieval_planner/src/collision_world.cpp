@@ -157,28 +157,58 @@ std::string CollisionWorld::firstCollision(const JointVector& q, const HeldObjec
     if (hit >= 0) return shapes[i].link + " (shape " + std::to_string(i) + ") vs " + name(hit);
   }
   if (held != nullptr) {
-    const Eigen::Isometry3d grasp = robot_.forward(q) * robot_.tool0ToGrasp();
-    fcl::CollisionObjectd obj(objectGeometry(held->model, options_.held_shrink));
-    Eigen::Isometry3d centre = grasp * held->object_in_grasp;
-    centre.translation() += centre.linear() * Eigen::Vector3d(0, 0, 0.5 * held->model.height() + options_.held_lift);
-    obj.setTransform(centre);
-    obj.computeAABB();
+    fcl::CollisionObjectd obj = heldShape(q, *held);
     const int hit = collidesWithWorld(obj);
     if (hit >= 0) return "held object vs " + name(hit);
   }
   return "";
 }
 
-bool CollisionWorld::robotClearOf(const JointVector& q, const SceneObject& object, double clearance) const {
+fcl::CollisionObjectd CollisionWorld::heldShape(const JointVector& q, const HeldObject& held) const {
+  const Eigen::Isometry3d grasp = robot_.forward(q) * robot_.tool0ToGrasp();
+  fcl::CollisionObjectd obj(objectGeometry(held.model, options_.held_shrink));
+  Eigen::Isometry3d centre = grasp * held.object_in_grasp;
+  centre.translation() += centre.linear() * Eigen::Vector3d(0, 0, 0.5 * held.model.height() + options_.held_lift);
+  obj.setTransform(centre);
+  obj.computeAABB();
+  return obj;
+}
+
+bool CollisionWorld::pathClearOf(const JointPath& path, const HeldObject* held, const SceneObject& object,
+                                 double clearance, double max_step) const {
   auto obj = makeObjectShape(object, -clearance);
+  fcl::CollisionRequestd request;
+  auto clearAt = [&](const JointVector& q) {
+    if (!robotMisses(q, *obj)) return false;
+    if (held == nullptr) return true;
+    fcl::CollisionObjectd carried = heldShape(q, *held);
+    if (!carried.getAABB().overlap(obj->getAABB())) return true;
+    fcl::CollisionResultd result;
+    return fcl::collide(&carried, obj.get(), request, result) == 0;
+  };
+  const double step = std::max(max_step, 1e-4);
+  for (size_t k = 0; k < path.size(); ++k) {
+    const JointVector& from = k == 0 ? path[0] : path[k - 1];
+    const int n = k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((path[k] - from).cwiseAbs().maxCoeff() / step)));
+    for (int i = 1; i <= n; ++i)
+      if (!clearAt(from + (path[k] - from) * (static_cast<double>(i) / n))) return false;
+  }
+  return true;
+}
+
+bool CollisionWorld::robotClearOf(const JointVector& q, const SceneObject& object, double clearance) const {
+  return robotMisses(q, *makeObjectShape(object, -clearance));
+}
+
+bool CollisionWorld::robotMisses(const JointVector& q, const fcl::CollisionObjectd& obj) const {
   const std::vector<Eigen::Isometry3d> poses = robot_.shapePoses(q);
   fcl::CollisionRequestd request;
   for (size_t i = 0; i < poses.size() && i < robot_shapes_.size(); ++i) {
     robot_shapes_[i]->setTransform(poses[i]);
     robot_shapes_[i]->computeAABB();
-    if (!robot_shapes_[i]->getAABB().overlap(obj->getAABB())) continue;
+    if (!robot_shapes_[i]->getAABB().overlap(obj.getAABB())) continue;
     fcl::CollisionResultd result;
-    if (fcl::collide(robot_shapes_[i].get(), obj.get(), request, result) > 0) return false;
+    if (fcl::collide(robot_shapes_[i].get(), &obj, request, result) > 0) return false;
   }
   return true;
 }

@@ -21,29 +21,22 @@ int targetIndex(const WorldModel& map) {
   return found;
 }
 
-std::vector<int> objectsIn(const WorldModel& map, const VoxelSet& volume, int exclude) {
+bool motionMeets(const MotionPlanner& planner, const WorldModel& map, const GraspMotion& motion,
+                 const retrieval_core::SceneObject& object) {
+  const MotionPlannerOptions& o = planner.options();
+  return map.objectCells(object).intersects(motion.swept) &&
+         !planner.world().pathClearOf(motion.reach, &motion.held, object, o.blocking_clearance, o.blocking_step);
+}
+
+std::vector<int> objectsMet(const MotionPlanner& planner, const WorldModel& map, const GraspMotion& motion) {
   std::vector<int> out;
   for (size_t i = 0; i < map.objects.size(); ++i)
-    if (static_cast<int>(i) != exclude && map.objectCells(map.objects[i].model).intersects(volume))
+    if (static_cast<int>(i) != motion.object && motionMeets(planner, map, motion, map.objects[i].model))
       out.push_back(static_cast<int>(i));
   return out;
 }
 
 namespace {
-
-// The robot along the path (joint segments at the planner's check step) keeps object_clearance
-// from `object`.
-bool pathClearOf(const MotionPlanner& planner, const JointPath& path, const retrieval_core::SceneObject& object) {
-  const double step = std::max(planner.options().check_step, 1e-4), clearance = planner.options().object_clearance;
-  for (size_t k = 0; k < path.size(); ++k) {
-    const JointVector from = k == 0 ? path[0] : path[k - 1];
-    const int n = k == 0 ? 1 : std::max(1, static_cast<int>(std::ceil((path[k] - from).cwiseAbs().maxCoeff() / step)));
-    for (int i = 1; i <= n; ++i)
-      if (!planner.world().robotClearOf(from + (path[k] - from) * (static_cast<double>(i) / n), object, clearance))
-        return false;
-  }
-  return true;
-}
 
 // `volume` with every cell beside one of its cells in the same layer (8-neighbourhood) added: the
 // placement test is per floor column.
@@ -127,7 +120,10 @@ bool sweepGraspMotion(const MotionPlanner& planner, const SweptVolumeBuilder& sw
     if (static_cast<int>(i) == m->object) continue;
     const retrieval_core::SceneObject& other = map.objects[i].model;
     const VoxelSet cells = map.objectCells(other);
-    if (!cells.intersects(m->swept) && !pathClearOf(planner, m->reach, other)) m->swept = m->swept.unionWith(cells);
+    if (!cells.intersects(m->swept) &&
+        !planner.world().pathClearOf(m->reach, nullptr, other, planner.options().object_clearance,
+                                     planner.options().check_step))
+      m->swept = m->swept.unionWith(cells);
   }
   std::vector<uint32_t> unknown;
   for (uint32_t cell : m->swept.cells())
@@ -228,11 +224,11 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
   // picked.
   std::vector<retrieval_core::SceneObject> models;
   for (const auto& e : map.objects) models.push_back(e.model);
-  // What never moves (the target for the picks, the unpickable ones for every path) is grown by
-  // what the swept volume adds around the robot (half a cell, the subdivision's slack of up to half
-  // a cell, one more cell sideways) and the hand's clearance, so that the volume of a path planned
-  // around it keeps its cells out.
-  const double margin = 2.0 * map.grid().resolution + options.motion.object_clearance;
+  // What never moves (the unpickable objects for every path, the ungraspable ones for the picks)
+  // is grown by the clearance that decides whether a path meets an object (motionMeets), plus 4 mm
+  // for what the robot moves between two of the planner's validity checks, so that a path planned
+  // around it is clear of it.
+  const double margin = options.motion.blocking_clearance + 0.004;
   // Objects the jaws fit around in no direction never move either: the blockers' picks keep clear
   // of them too (the target's path meets them only as blockers without a pick).
   std::vector<int> ungraspable;
@@ -272,7 +268,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
       return r;
     }
     r.target = std::move(*t);
-    r.blocking = objectsIn(map, r.target.swept, target);
+    r.blocking = objectsMet(planner, map, r.target);
     // A blocker's pick keeps clear of the target and ignores the other movable objects (their
     // blocking is the search's dependency). When its volume still meets what never moves (the
     // unpickable, the ungraspable), it is planned again around those, grown.
@@ -286,7 +282,7 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
         for (int u : r.unpickable) world.setEnabled(u, false);
         auto pick = bestGraspMotion(planner, sweeper, grasps, map, b, options.choice, budget);
         auto meetsFixed = [&](const GraspMotion& m) {
-          const std::vector<int> in = objectsIn(map, m.swept, b);
+          const std::vector<int> in = objectsMet(planner, map, m);
           for (int i : in)
             if (std::find(pick_fixed.begin(), pick_fixed.end(), i) != pick_fixed.end() ||
                 std::find(r.unpickable.begin(), r.unpickable.end(), i) != r.unpickable.end())

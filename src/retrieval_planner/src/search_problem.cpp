@@ -127,7 +127,7 @@ const std::vector<uint32_t>& SearchProblem::footprint(int obj, const ObjectSlot&
 }
 
 bool SearchProblem::footprintInTarget(int obj, const ObjectSlot& s) const {
-  return target_cols_.blocks(footprint(obj, s, false), heightCells(obj, false));
+  return target_cols_.blocks(footprint(obj, s, false), heightCells(obj, false)) && inTheWay(reach_.target, obj, s);
 }
 
 std::vector<int> SearchProblem::inTarget(const SearchState& s) const {
@@ -195,7 +195,18 @@ bool SearchProblem::pickBlocked(const SearchState& state, int obj, const ObjectS
 
 bool SearchProblem::blocksPick(int obj, const MotionEntry& pick, int other, const ObjectSlot& at) const {
   // The target is in the collision world the motion was planned in.
-  return other != obj && other != target_ && pick.columns.blocks(footprint(other, at, false), heightCells(other, false));
+  return other != obj && other != target_ && pick.columns.blocks(footprint(other, at, false), heightCells(other, false)) &&
+         inTheWay(*pick.motion, other, at);
+}
+
+bool SearchProblem::inTheWay(const GraspMotion& motion, int other, const ObjectSlot& at) const {
+  if (at.slot >= 0) return true;
+  const auto key = std::make_pair(&motion, other);
+  auto it = meets_.find(key);
+  if (it != meets_.end()) return it->second;
+  const MotionPlannerOptions& o = planner_->options();
+  const bool meets = !world_->pathClearOf(motion.reach, &motion.held, models_[other], o.blocking_clearance, o.blocking_step);
+  return meets_.emplace(key, meets).first->second;
 }
 
 int SearchProblem::nextAlternative(int obj) const {
@@ -330,7 +341,9 @@ bool SearchProblem::placementFeasible(const SearchState& s, int obj, int slot, R
   const MotionEntry& e = entry(obj, to);
   if (!e.motion) return false;
   for (size_t j = 0; j < models_.size(); ++j)
-    if (static_cast<int>(j) != obj && e.columns.blocks(footprint(static_cast<int>(j), s[j], false), heightCells(static_cast<int>(j), false)))
+    if (static_cast<int>(j) != obj &&
+        e.columns.blocks(footprint(static_cast<int>(j), s[j], false), heightCells(static_cast<int>(j), false)) &&
+        inTheWay(*e.motion, static_cast<int>(j), s[j]))
       return false;
   return true;
 }

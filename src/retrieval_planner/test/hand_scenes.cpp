@@ -126,11 +126,13 @@ std::string replayInSimulator(const Scene& truth, const PlanResult& plan, const 
                  "): released away from the planned place";
     }
     if (p.stage == ExecutionStage::kTargetGrasp && !p.done) {  // V_target must be empty before the target leaves
+      // Empty: the robot along the target's path, and the target carried back out, touch no other
+      // object where the simulator has it now.
       const Scene now = sim.scene();
-      const WorldModel after = WorldModel::fromScene(now, problem.map().grid().resolution);
+      const CollisionWorld world(robot(), WorldModel::fromScene(now, problem.map().grid().resolution));
+      const GraspMotion& out = problem.reachability().target;
       for (size_t i = 0; i < now.objects.size() && failed.empty(); ++i)
-        if (static_cast<int>(i) != target &&
-            after.objectCells(now.objects[i]).intersects(problem.reachability().target.swept))
+        if (static_cast<int>(i) != target && !world.pathClearOf(out.reach, &out.held, now.objects[i], 0.0, 0.002))
           failed = "object " + now.objects[i].name + " still in V_target";
     }
     if (!failed.empty()) stop.cancel();

@@ -107,7 +107,7 @@ TEST(AnyScene, TargetBehindUnpickableObjectsIsBlockedNamingThem) {
   EXPECT_STREQ(reachFailureName(r.bundle->reach.failure), "blocked_by_unpickable");
   ASSERT_FALSE(r.bundle->reach.unpickable.empty());
   for (int u : r.bundle->reach.unpickable) {
-    EXPECT_EQ(r.truth.objects[u].cls, "master_chef_can");
+    EXPECT_EQ(r.truth.objects[u].cls, "pitcher_base");
     EXPECT_NE(r.bundle->reach.message.find(r.truth.objects[u].name + " is too wide for the jaws"), std::string::npos)
         << r.bundle->reach.message;
   }

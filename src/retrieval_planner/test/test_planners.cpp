@@ -25,11 +25,19 @@ std::unique_ptr<Bundle> frozenBundle(const Scene& s, const SearchOptions& option
 
 // obj's first pick from its original pose sweeps cells in the columns of `other` where it stands
 // in the initial state.
-bool firstPickMeets(const SearchProblem& p, int obj, int other) {
+bool firstPickSweeps(const SearchProblem& p, int obj, int other) {
   const GraspMotion* m = p.pickMotion(obj, ObjectSlot{});
   const SearchState start = p.initial();
   return m != nullptr &&
          ColumnMap(m->swept, p.map().grid()).blocks(p.footprint(other, start[other], false), p.heightCells(other, false));
+}
+
+// ... and is in its way, as the search tests it: it also comes within the blocking clearance of it.
+bool firstPickInTheWay(const SearchProblem& p, int obj, int other) {
+  const GraspMotion* m = p.pickMotion(obj, ObjectSlot{});
+  const MotionPlannerOptions o;
+  return firstPickSweeps(p, obj, other) &&
+         !p.motionPlanner().world().pathClearOf(m->reach, &m->held, p.model(other), o.blocking_clearance, o.blocking_step);
 }
 
 }  // namespace
@@ -185,12 +193,14 @@ TEST(Planners, WideningOffersFartherPlacesWhenTheClosestLeadNowhere) {
   EXPECT_EQ(replayInSimulator(s, r1, *b->problem), "");
 }
 
-// Large scene 8 of the paper style (frozen in test/data): two objects of V_target whose first picks
-// each sweep the other, so neither could be moved first and the search died (no free space). An
-// alternative pick of one (another approach) leaves the other standing: it is a candidate, the plan
-// exists, its first move picks by that alternative, and the plan replays in the simulator.
+// Large scene 94 of the paper style (frozen in test/data): two objects of V_target whose first picks
+// are each in the other's way, so neither could be moved first and the search would die (no free
+// space). An alternative pick of one (another approach) leaves the other standing: it is a
+// candidate, the plan exists, its first move picks by that alternative, and the plan replays in the
+// simulator. (Large scene 8, this test's scene before blocking was checked exactly, holds no such
+// pair any more: one of its two picks is clear of the other.)
 TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
-  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_large_8.yaml");
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_large_94.yaml");
   auto b = frozenBundle(s);
   ASSERT_TRUE(b->reach.ok) << b->reach.message;
   const SearchProblem& p = *b->problem;
@@ -198,7 +208,7 @@ TEST(Planners, BlockersWhoseFirstPicksSweepEachOtherAreNoDeadEnd) {
   const std::vector<int> in_target = p.inTarget(start);
   int cycles = 0;
   for (int a : in_target)
-    for (int c : in_target) cycles += a < c && firstPickMeets(p, a, c) && firstPickMeets(p, c, a);
+    for (int c : in_target) cycles += a < c && firstPickInTheWay(p, a, c) && firstPickInTheWay(p, c, a);
   ASSERT_EQ(cycles, 1) << "the scene no longer holds the premise";
   EXPECT_FALSE(p.candidates(start).empty());
   const PlanResult r = run("or_mcts", *b, 20.0);
@@ -227,7 +237,7 @@ TEST(Planners, BlockerWhosePicksReachOverTheTargetIsMoved) {
   const std::vector<int> in_target = p.inTarget(start);
   ASSERT_NE(std::find(in_target.begin(), in_target.end(), box), in_target.end()) << "the scene no longer holds the premise";
   const int target = p.target();
-  ASSERT_TRUE(firstPickMeets(p, box, target))
+  ASSERT_TRUE(firstPickSweeps(p, box, target))
       << "the pick no longer reaches over the target: the scene no longer holds the premise";
   bool has_motion = false;
   const std::vector<int> blockers = p.pickBlockers(start, box, &has_motion);

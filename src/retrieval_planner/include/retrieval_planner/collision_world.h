@@ -63,6 +63,10 @@ class CollisionWorld {
   // surround the object it takes, not cut into it.
   // `clearance` grows the object (the simulator's Bullet shapes carry margins).
   bool robotClearOf(const JointVector& q, const SceneObject& object, double clearance = 0.003) const;
+  // The robot along `path` (joint interpolation, at most `max_step` rad apart), and `held` carried
+  // along it when given, keeps `clearance` from `object`, whatever is enabled.
+  bool pathClearOf(const JointPath& path, const HeldObject* held, const SceneObject& object, double clearance,
+                   double max_step) const;
   // What makes q invalid, for messages ("" when valid): "limits", or "<shape index> vs <obstacle>".
   std::string firstCollision(const JointVector& q, const HeldObject* held = nullptr) const;
   // Every configuration along the linear joint interpolation, at most `max_step` rad apart.
@@ -80,6 +84,10 @@ class CollisionWorld {
     bool enabled = true;
   };
   std::shared_ptr<fcl::CollisionObjectd> makeObjectShape(const SceneObject& object, double shrink) const;
+  // The robot at q does not touch `obj`.
+  bool robotMisses(const JointVector& q, const fcl::CollisionObjectd& obj) const;
+  // The held object's shape where the gripper at q carries it.
+  fcl::CollisionObjectd heldShape(const JointVector& q, const HeldObject& held) const;
   // Index of the first obstacle hit: walls/static first, then objects offset by walls_.size(); -1: none.
   int collidesWithWorld(fcl::CollisionObjectd& shape) const;
 

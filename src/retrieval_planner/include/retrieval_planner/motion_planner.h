@@ -33,6 +33,12 @@ struct MotionPlannerOptions {
   // by this (about what a joint step of check_step moves the hand between two checks), instead of
   // keeping their swept cells out of its columns.
   double target_clearance = 0.01;
+  // An object is in a motion's way (meets its swept volume V) only when the robot, or the object it
+  // carries back out, comes within blocking_clearance of it, checked exactly (FCL) along the motion
+  // every blocking_step rad. The volume's cells are padded for the grid (about 1.5 cm around the
+  // robot), so an object in a gap beside a path can meet them and still be clear of the path.
+  double blocking_clearance = 0.008;
+  double blocking_step = 0.005;
 };
 // These rules are also those of retrieval_core's reachability check (ReachabilityParams), which
 // the scene generator uses to promise retrievable targets; test_generator_agreement keeps them equal.

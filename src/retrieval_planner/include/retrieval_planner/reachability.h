@@ -95,7 +95,11 @@ ReachabilityResult planReachability(const retrieval_core::UR5eModel& robot, cons
 // Index of the target in map.objects (model.target), -1 when none or several are flagged.
 int targetIndex(const retrieval_core::WorldModel& map);
 
-// Objects (indices into map.objects, the target excluded) whose cells meet `volume`.
-std::vector<int> objectsIn(const retrieval_core::WorldModel& map, const VoxelSet& volume, int exclude);
+// Does `motion` meet `object`: its cells meet the motion's swept volume, and the robot along the
+// motion or the object carried back out comes within the planner's blocking_clearance of it.
+bool motionMeets(const MotionPlanner& planner, const retrieval_core::WorldModel& map, const GraspMotion& motion,
+                 const retrieval_core::SceneObject& object);
+// The objects of the map (indices, motion.object excluded) the motion meets.
+std::vector<int> objectsMet(const MotionPlanner& planner, const retrieval_core::WorldModel& map, const GraspMotion& motion);
 
 }  // namespace retrieval_planner

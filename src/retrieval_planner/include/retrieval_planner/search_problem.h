@@ -142,6 +142,11 @@ class SearchProblem {
   bool pickBlocked(const SearchState& state, int obj, const ObjectSlot& pick) const;
   // `other`, standing at `at`, is in the way of obj's motion `pick`.
   bool blocksPick(int obj, const MotionEntry& pick, int other, const ObjectSlot& at) const;
+  // Once their columns meet, is `other` standing at `at` in the way of `motion`? At its original
+  // pose only when the motion really comes within blocking_clearance of it (CollisionWorld::
+  // pathClearOf, cached): it stands where it was seen. Placed, always: a release may land up to a
+  // centimetre off, which the cells' padding covers.
+  bool inTheWay(const GraspMotion& motion, int other, const ObjectSlot& at) const;
   // The yaw obj is turned to at a turned slot when carried by `grasp`; nullopt when that grasp
   // cannot turn it (a top grasp) or it would hardly turn (then the unturned slot is the same place).
   std::optional<double> turnedYaw(int obj, int grasp) const;
@@ -170,6 +175,7 @@ class SearchProblem {
   mutable std::map<std::pair<int, ObjectSlot>, MotionEntry> motions_;
   mutable std::map<std::tuple<int, int, int, bool>, std::vector<uint32_t>> footprints_;  // obj, slot, grasp, grown
   mutable std::map<std::tuple<int, int, int>, std::vector<int>> by_distance_;             // obj, from slot, grasp
+  mutable std::map<std::pair<const GraspMotion*, int>, bool> meets_;  // (motion, other at its original pose)
   mutable size_t motions_computed_ = 0;
   mutable const Budget* budget_ = nullptr;
 };

@@ -1,4 +1,5 @@
-# The target stands behind a ring of coffee cans too wide for the jaws: every path meets one.
+# The target stands behind a ring of pitchers too wide for the jaws and too tall to reach over:
+# every path meets one.
 name: behind_unpickable
 cabinet:
   pose: {x: 0.30, y: 0.0, z: 0.25, yaw: 0.0}
@@ -7,10 +8,10 @@ cabinet:
   height: 0.40
 objects:
   - {name: soup_0, class: tomato_soup_can, shape: cylinder, radius: 0.034, height: 0.10, x: 0.45, y: 0.0, target: true}
-  - {name: coffee_1, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.30, y: 0.0}
-  - {name: coffee_2, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.30, y: 0.13}
-  - {name: coffee_3, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.30, y: -0.13}
-  - {name: coffee_4, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.42, y: 0.16}
-  - {name: coffee_5, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.42, y: -0.16}
-  - {name: coffee_6, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.53, y: 0.12}
-  - {name: coffee_7, class: master_chef_can, shape: cylinder, radius: 0.051, height: 0.14, x: 0.53, y: -0.12}
+  - {name: pitcher_1, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.30, y: 0.0}
+  - {name: pitcher_2, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.30, y: 0.13}
+  - {name: pitcher_3, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.30, y: -0.13}
+  - {name: pitcher_4, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.42, y: 0.16}
+  - {name: pitcher_5, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.42, y: -0.16}
+  - {name: pitcher_6, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.53, y: 0.12}
+  - {name: pitcher_7, class: pitcher_base, shape: cylinder, radius: 0.054, height: 0.30, x: 0.53, y: -0.12}
