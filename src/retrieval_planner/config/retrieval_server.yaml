@@ -10,6 +10,7 @@ speed_scale: 0.5        # of the UR5e velocity limits, for every trajectory sent
 view_plan_time: 5.0     # s of motion planning per route to a view or to a plan's start
 settle_time: 0.1        # s the arm stands still before a capture (tf at the cloud's stamp must be the still pose)
 start_from_home: true   # each goal first moves the arm to the start configuration (runs independent of the last)
+max_partial_rounds: 3   # executing goals: partial plans (relocations clear of unknown space) run before sensing again
 system_timeout: 30.0    # s a goal waits for the driver, fusion and viewpoint selection to be up (and for the scene loaded last to reach them)
 place_time: 30.0        # s of motion planning of a /place_object goal (0 in the goal)
 max_tree_nodes: 100000  # nodes of an MCTS planner's search tree per call (memory bound)

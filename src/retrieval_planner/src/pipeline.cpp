@@ -6,6 +6,7 @@
 
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/collision_world.h"
+#include "retrieval_planner/partial_plan.h"
 
 namespace retrieval_planner {
 
@@ -425,11 +426,53 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
       futile.push_back(region);
     }
     if (total.stopRequested()) return stopped("FAS sensing");
-    if (!uncovered)
+    if (uncovered) continue;
+    const std::string exhausted = "planner failed (" + failed + ") and FAS can uncover nothing more (" +
+                                  std::to_string(regions.size()) + " unobserved regions, after " +
+                                  std::to_string(res.attempts) + " attempts)";
+    if (!options.partial_plans) return finish(PipelineFailure::kSceneExhausted, exhausted);
+
+    // 6. The planner with the needed unknown cells assumed free; its leading relocations that meet
+    // no unknown space of the map as it is now are run before anything more is sensed.
+    const WorldModel now = backend.map();
+    const VoxelSet assumed = res.map.cellsInState(CellState::kUnobserved, requiredUnknown(res.reachability));
+    // A view since the snapshot that found another object: the snapshot's plan may not know it.
+    if (assumed.empty() || now.objects.size() != res.map.objects.size())
+      return finish(PipelineFailure::kSceneExhausted, exhausted);
+    metered.enter(Stage::kPlanning);
+    const WorldModel hopeful_map = assumedFree(res.map, assumed);
+    const SearchProblem hopeful(robot_, hopeful_map, res.reachability, grasps_, options.search);
+    const Clock::time_point hopeful_start = Clock::now();
+    PlanResult plan = makePlanner(options.planner, true, options.max_tree_nodes)
+                          ->plan(hopeful, callBudget(options.call_budget, total),
+                                 options.seed + static_cast<uint64_t>(attempt) + 1);
+    res.call_times.push_back(seconds(hopeful_start));
+    ++res.attempts;
+    if (total.stopRequested()) return stopped("planning with unknown cells assumed free");
+    if (!plan.success)
       return finish(PipelineFailure::kSceneExhausted,
-                    "planner failed (" + failed + ") and FAS can uncover nothing more (" +
-                        std::to_string(regions.size()) + " unobserved regions, after " +
-                        std::to_string(res.attempts) + " attempts)");
+                    exhausted + "; with " + std::to_string(assumed.size()) + " unknown cells assumed free too (" +
+                        failureName(plan.reason) + ": " + plan.message + ")");
+    const size_t runnable = leadingStepsValid(robot_, now, hopeful, plan);
+    if (runnable == plan.steps.size() && targetPathsValid(robot_, now, hopeful, plan)) {
+      res.plan = std::move(plan);  // nothing it does meets an assumed cell: a plan like any other
+      return finish(PipelineFailure::kNone, "plan found at attempt " + std::to_string(res.attempts) + " (" +
+                                                std::to_string(assumed.size()) + " unknown cells assumed free, none met): " +
+                                                std::to_string(res.plan.objects_moved) + " objects moved");
+    }
+    if (runnable == 0)
+      return finish(PipelineFailure::kSceneExhausted,
+                    exhausted + "; with " + std::to_string(assumed.size()) +
+                        " unknown cells assumed free, the plan's first relocation meets them");
+    const size_t planned = plan.steps.size();
+    keepLeadingSteps(runnable, &plan);
+    res.plan = std::move(plan);
+    res.partial = true;
+    res.assumed_free_cells = static_cast<int>(assumed.size());
+    return finish(PipelineFailure::kNone,
+                  "partial plan: " + std::to_string(runnable) + " of " + std::to_string(planned) +
+                      " relocations meet no unknown space (" + std::to_string(assumed.size()) +
+                      " cells no view observes assumed free); sense again after them");
   }
 }
 

@@ -17,7 +17,7 @@ struct PlanPath {
   const JointPath* path;
 };
 
-std::vector<PlanPath> planPaths(const PlanResult& plan) {
+std::vector<PlanPath> planPaths(const PlanResult& plan, bool relocations_only) {
   std::vector<PlanPath> out;
   for (size_t i = 0; i < plan.steps.size(); ++i) {
     const int s = static_cast<int>(i);
@@ -25,6 +25,7 @@ std::vector<PlanPath> planPaths(const PlanResult& plan) {
     out.push_back({ExecutionStage::kPlace, s, &plan.steps[i].place_path});
     out.push_back({ExecutionStage::kRetreat, s, &plan.steps[i].retreat_path});
   }
+  if (relocations_only) return out;
   out.push_back({ExecutionStage::kTargetReach, -1, &plan.target_reach});
   out.push_back({ExecutionStage::kTargetRetrieve, -1, &plan.target_retrieve});
   return out;
@@ -81,8 +82,9 @@ std::string validatePlan(const PlanResult& plan, const ExecutionOptions& options
   for (size_t i = 0; i < plan.steps.size(); ++i)
     if (plan.steps[i].label <= 0)
       return stepTag(static_cast<int>(i)) + "grasps label " + std::to_string(plan.steps[i].label) + " (labels are > 0)";
+  if (options.relocations_only && plan.steps.empty()) return "relocations only, but the plan has no step";
   const JointPath* previous = nullptr;
-  for (const PlanPath& p : planPaths(plan)) {
+  for (const PlanPath& p : planPaths(plan, options.relocations_only)) {
     if (p.path->empty()) return pathName(p) + " is empty";
     for (size_t w = 0; w < p.path->size(); ++w)
       if (!(*p.path)[w].allFinite()) return pathName(p) + ": waypoint " + std::to_string(w) + " is not finite";
@@ -179,6 +181,10 @@ ExecutionResult executePlan(const PlanResult& plan, ArmBackend& arm, const Execu
         !move(ExecutionStage::kRetreat, s, st.retreat_path))
       return result;
     ++result.steps_done;
+  }
+  if (options.relocations_only) {
+    result.success = true;
+    return result;
   }
   if (!move(ExecutionStage::kTargetReach, -1, plan.target_reach) ||
       !gripper(ExecutionStage::kTargetGrasp, -1, plan.target_label) ||

@@ -149,6 +149,36 @@ TEST(ExecutePlan, RunsEveryActionInOrderAndAccounts) {
   EXPECT_EQ(events[25].step, -1);
 }
 
+TEST(ExecutePlan, RelocationsOnlyRunsTheStepsAndLeavesTheTarget) {
+  PlanResult partial = syntheticPlan();
+  partial.target_reach.clear();  // a partial plan (PipelineResult::partial) has no target paths
+  partial.target_retrieve.clear();
+  FakeArm whole;
+  const ExecutionResult refused = executePlan(partial, whole);
+  EXPECT_EQ(refused.failed_stage, ExecutionStage::kValidate);
+  EXPECT_TRUE(contains(refused.message, "target reach path is empty")) << refused.message;
+  EXPECT_TRUE(whole.calls.empty());
+
+  ExecutionOptions options;
+  options.relocations_only = true;
+  FakeArm arm;
+  const ExecutionResult r = executePlan(partial, arm, options);
+  ASSERT_TRUE(r.success) << r.message;
+  const std::vector<std::string> expected = {"path", "grasp 2", "path", "release", "path",
+                                             "path", "grasp 3", "path", "release", "path"};
+  EXPECT_EQ(arm.calls, expected);
+  EXPECT_EQ(r.steps_done, 2u);
+  EXPECT_NEAR(r.path_length, 0.8, 1e-12);
+
+  PlanResult nothing = partial;
+  nothing.steps.clear();
+  FakeArm idle;
+  const ExecutionResult empty = executePlan(nothing, idle, options);
+  EXPECT_EQ(empty.failed_stage, ExecutionStage::kValidate);
+  EXPECT_TRUE(contains(empty.message, "no step")) << empty.message;
+  EXPECT_TRUE(idle.calls.empty());
+}
+
 TEST(ExecutePlan, StopsAtTheFirstRefusalNamingStepAndReason) {
   FakeArm arm;
   arm.refuse_at = 6;  // the grasp of step 1

@@ -17,7 +17,11 @@
 //      best region a view can still uncover (first clusters meeting the unknown cells of V_target and
 //      of the needed picks, then such cells no cluster holds, then the rest as ranked); then 2.-4.
 //      again. The run fails when no region can be uncovered any more (the scene is observed as
-//      far as it can be), at the time limit, or on cancel.
+//      far as it can be), at the time limit, or on cancel;
+//   6. with partial_plans, before that failure: the planner once more on the map with the unknown
+//      cells of V_target and of the needed picks assumed free (partial_plan.h); when the plan's
+//      first relocations meet no unknown space, they are the result (PipelineResult::partial): the
+//      caller executes them and runs the pipeline again, now that those blockers stand elsewhere.
 // The planner only ever sees the backend's map (a snapshot per attempt), never ground truth.
 // Deterministic for a fixed seed: OMPL's process-global RNG (RRTConnect in f_orp's and finishPlan's
 // fallbacks) is restarted from the seed at the start of each run (wall-clock budgets remain).
@@ -54,6 +58,8 @@ struct PipelineOptions {
   // surroundings, pi_rs) and f_orp runs again, at most this many times: a half-seen object is not
   // called too wide.
   int max_confirm_rounds = 2;
+  // Step 6 (for callers that execute the result and then run again; RetrievalSession).
+  bool partial_plans = false;
   uint64_t seed = 1;            // planner seeds: seed, seed + 1, ... per attempt
   size_t max_tree_nodes = 100000;  // nodes of an MCTS planner's tree, per call (memory bound)
   viewpoint_selection::SensingParams sensing;  // IAS / DIAS / pi_rs
@@ -113,6 +119,11 @@ struct PipelineResult {
   PipelineFailure reason = PipelineFailure::kNone;
   std::string message;
   PlanResult plan;                       // the last planner call's result (joint paths on success)
+  // Success with only the leading relocations of a plan made with unobservable cells assumed free
+  // (step 6): plan.steps are those; the target's paths are not to be run. Execute the steps, then
+  // run the pipeline again.
+  bool partial = false;
+  int assumed_free_cells = 0;            // cells assumed free for that plan
   ReachabilityResult reachability;       // f_orp of the last attempt (V_target, O, picks)
   retrieval_core::WorldModel map;        // the map the last planner call saw
   std::vector<TakenView> views;          // every capture, in order

@@ -53,6 +53,9 @@ struct ExecutionOptions {
   // Consecutive paths of a plan must join within this (rad, any joint).
   double join_tolerance = 1e-6;
   double transit_time = 5.0;            // seconds of motion planning for the transit
+  // Run the relocation steps only (a partial plan, PipelineResult::partial): the target's paths are
+  // neither required nor run, and success means every step ran.
+  bool relocations_only = false;
   const CancelToken* cancel = nullptr;  // polled before every action
 };
 
@@ -66,7 +69,7 @@ struct ExecutionProgress {
 using ExecutionProgressCallback = std::function<void(const ExecutionProgress&)>;
 
 struct ExecutionResult {
-  bool success = false;  // every action ran: the target is held, out of the cabinet
+  bool success = false;  // every action ran: the target is held, out of the cabinet (relocations_only: moved)
   bool cancelled = false;
   size_t steps_done = 0;    // relocation steps finished (retreat included)
   size_t actions_done = 0;  // paths executed + grasps + releases
@@ -78,7 +81,8 @@ struct ExecutionResult {
 };
 
 // "" when the plan can be executed: it succeeded, every path is non-empty and finite, each path
-// starts where the previous one ended, labels are > 0. Otherwise what is wrong, naming the path.
+// starts where the previous one ended, labels are > 0 (with relocations_only, the target's paths
+// are not looked at, and a plan must have a step). Otherwise what is wrong, naming the path.
 std::string validatePlan(const PlanResult& plan, const ExecutionOptions& options = {});
 
 // Runs the plan on `arm`: when the arm stands farther than start_tolerance from the plan's first

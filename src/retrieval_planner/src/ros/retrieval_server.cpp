@@ -49,6 +49,8 @@ RetrievalServer::RetrievalServer(ros::NodeHandle nh, ros::NodeHandle pnh) : nh_(
   pnh_.param("arm_action", link_params_.arm_action, link_params_.arm_action);
   session_options_.routes.plan_time = positiveParam(pnh_, "view_plan_time", session_options_.routes.plan_time);
   session_options_.speed_scale = link_params_.speed_scale;
+  session_options_.max_partial_rounds =
+      paramAtLeast(pnh_, "max_partial_rounds", session_options_.max_partial_rounds, 0);
   perception_options_.settle_time = paramInRange(pnh_, "settle_time", perception_options_.settle_time, 0.0, 10.0);
   system_timeout_ = positiveParam(pnh_, "system_timeout", system_timeout_);
   const double place_time = positiveParam(pnh_, "place_time", 30.0);
