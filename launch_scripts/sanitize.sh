@@ -4,7 +4,7 @@ set -uo pipefail
 
 usage() {
   cat <<'EOF2'
-Usage: launch_scripts/sanitize.sh [--package NAME] [--jobs N] [--time-scale S] [--no-build] [--help]
+Usage: launch_scripts/sanitize.sh [--package NAME] [--test NAME]... [--jobs N] [--time-scale S] [--no-build] [--help]
 
 Builds every gtest of the workspace (catkin_add_gtest; not the rostests, which need a master) in
 catkin_ws/build_sanitize with clang 14, -fsanitize=address,undefined (any UB is an error, leaks too),
@@ -16,6 +16,7 @@ RETRIEVAL_TIME_SCALE=S: every planner budget and time guard lasts S times longer
 decide as in a Release build instead of running out of time (retrieval_planner/cancel.h).
 
   --package NAME  only this package's gtests
+  --test NAME     only this gtest binary (e.g. test_session; repeat for more)
   --jobs N        build jobs (default 2)
   --time-scale S  RETRIEVAL_TIME_SCALE of the runs (default 30)
   --no-build      run the binaries already built
@@ -24,12 +25,14 @@ EOF2
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 package=""
+tests=()
 jobs=2
 build=1
 time_scale=30
 while [ $# -gt 0 ]; do
   case "$1" in
     --package) package="${2:?--package needs a name}"; shift ;;
+    --test) tests+=("${2:?--test needs a gtest binary name}"); shift ;;
     --jobs) jobs="${2:?--jobs needs a number}"; shift ;;
     --time-scale) [[ "${2:-}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "sanitize.sh: --time-scale needs a number" >&2; exit 2; }
                   time_scale="$2"; shift ;;
@@ -57,9 +60,10 @@ while IFS= read -r dir; do
   pkg="$(basename "$(dirname "$(dirname "$dir")")")"
   name="$(basename "$dir" .dir)"
   name="${name#run_tests_"${pkg}"_gtest_}"
-  [ -z "$package" ] || [ "$pkg" = "$package" ] && gtests+=("$pkg/$name")
+  { [ -z "$package" ] || [ "$pkg" = "$package" ]; } && { [ ${#tests[@]} = 0 ] || [[ " ${tests[*]} " == *" $name "* ]]; } &&
+    gtests+=("$pkg/$name")
 done < <(find "$build_dir" -mindepth 3 -maxdepth 3 -type d -path '*/CMakeFiles/run_tests_*_gtest_*.dir' | sort)
-[ ${#gtests[@]} -gt 0 ] || { echo "sanitize.sh: no gtests found${package:+ for $package}" >&2; exit 1; }
+[ ${#gtests[@]} -gt 0 ] || { echo "sanitize.sh: no gtests found${package:+ in $package}${tests[*]:+ named ${tests[*]}}" >&2; exit 1; }
 
 if [ "$build" = 1 ]; then
   clang_build sanitize "$flags" "$jobs" -DCATKIN_ENABLE_TESTING=ON -- "${gtests[@]#*/}" ||

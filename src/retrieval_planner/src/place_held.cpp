@@ -138,7 +138,9 @@ PlaceResult placeHeldObject(const retrieval_core::UR5eModel& robot, const HeldIt
     if (!arm.executePath(withoutRepeats(*transit), &error)) return fail("the transit to " + where(pose) + " was refused: " + error);
     if (!arm.executePath(withoutRepeats(*insertion), &error)) return fail("the insertion to " + where(pose) + " was refused: " + error);
     if (!arm.release(&res.placed, &error)) return fail("the release at " + where(pose) + " failed: " + error);
-    if (!perception.objectPlaced(held.label, res.placed, &error))
+    // The model goes where the insertion carried it (the spot planned for it), not to the pose the
+    // arm reports for the object, whose frame may be a quarter turn from the model's (carriedPose).
+    if (!perception.objectPlaced(held.label, pose, &error))
       return fail("released at " + where(res.placed) + ", but the map update failed: " + error);
     const JointPath retreat = withoutRepeats(JointPath(insertion->rbegin(), insertion->rend()));
     if (!arm.executePath(retreat, &error))

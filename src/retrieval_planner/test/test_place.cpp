@@ -82,13 +82,14 @@ TEST(PlaceHeld, TheRetrievedTargetGoesBackAndTheNextRetrievalRuns) {
   EXPECT_NEAR(std::hypot(now.x - held->object.model.pose.x, now.y - held->object.model.pose.y), 0.0, 0.01);
   EXPECT_EQ(placed.spots_tried, 1);
   EXPECT_NO_THROW(retrieval_core::validateScene(run.sim.sim().scene()));  // inside, no overlap
-  // The map has it back, where it stands.
+  // The map has its model back, on the spot planned for it: the one it came from.
   bool mapped = false;
   for (const auto& e : run.sim.perception().map().objects)
     if (e.label == held->label) {
       mapped = true;
-      EXPECT_NEAR(e.model.pose.x, placed.placed.x, 1e-6);
-      EXPECT_NEAR(e.model.pose.y, placed.placed.y, 1e-6);
+      EXPECT_NEAR(e.model.pose.x, held->object.model.pose.x, 1e-6);
+      EXPECT_NEAR(e.model.pose.y, held->object.model.pose.y, 1e-6);
+      EXPECT_NEAR(std::remainder(e.model.pose.yaw - held->object.model.pose.yaw, 2 * M_PI), 0.0, 1e-6);
     }
   EXPECT_TRUE(mapped) << "the placed target is not in the map";
 
