@@ -1,8 +1,8 @@
 // The perception port (retrieval_core::PerceptionBackend) over the running system: a capture is
 // /sim/capture after the arm stood still ~settle_time, then fusion's verdict and the map it
-// publishes from it; ~reset and ~set_target wait for the map fusion republishes; pick and place
-// call ~object_picked / ~object_placed. map() is the map fusion published last (tree + objects),
-// read once per call that changes it.
+// publishes from it; ~reset, ~set_target, ~object_picked and ~object_placed wait for the map fusion
+// republishes (a session that plans again after a partial plan must see where the objects went).
+// map() is the map fusion published last (tree + objects), read once per call that changes it.
 #pragma once
 
 #include <string>
@@ -29,10 +29,14 @@ class RosPerception : public retrieval_core::PerceptionBackend {
   const retrieval_core::WorldModel& map() const override { return map_; }
   bool reset(std::string* error) override;
   bool setTarget(const std::string& name_or_class, std::string* error) override;
-  bool objectPicked(int label, std::string* error) override { return link_.fusionPicked(label, error); }
+  bool objectPicked(int label, std::string* error) override;
   bool objectPlaced(int label, const retrieval_core::Pose2D& pose, std::string* error) override;
 
  private:
+  // Runs a fusion call that makes fusion republish its map, then waits for that map and reads it.
+  template <class Call>
+  bool republished(const std::string& what, Call call, std::string* error);
+
   SystemLink& link_;
   RosPerceptionOptions options_;
   retrieval_core::WorldModel map_;
