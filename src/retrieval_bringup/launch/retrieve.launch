@@ -5,6 +5,11 @@
        [viz:=true viz_output_dir:=DIR] (the off-screen renderer writing each goal's stage strip into DIR)
      then: rosrun retrieval_bringup retrieve_client.py TARGET (see the script for options) -->
 <launch>
+  <!-- Every node: glibc's malloc raises its mmap threshold to the largest block freed so far, so the
+       large per-call buffers (grids sized by the cabinet) came from the heap once a large cabinet had
+       been seen, and stayed resident: each node's memory climbed with the largest cabinet so far (the
+       soak's warm-up). With a fixed threshold they go back to the system when freed. -->
+  <env name="MALLOC_MMAP_THRESHOLD_" value="131072"/>
   <arg name="scene_file" default="$(find ur5e_bullet_sim)/scenes/default.yaml"/>
   <arg name="size" default=""/>
   <arg name="seed" default="0"/>
