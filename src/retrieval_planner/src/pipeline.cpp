@@ -468,7 +468,6 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
     keepLeadingSteps(runnable, &plan);
     res.plan = std::move(plan);
     res.partial = true;
-    res.assumed_free_cells = static_cast<int>(assumed.size());
     return finish(PipelineFailure::kNone,
                   "partial plan: " + std::to_string(runnable) + " of " + std::to_string(planned) +
                       " relocations meet no unknown space (" + std::to_string(assumed.size()) +

@@ -175,7 +175,7 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
   };
   // Moves to the plan's start and executes it (its relocations only when partial); false on failure,
   // with `res` finished.
-  const auto execute = [&](const PipelineResult& r, bool* ok) {
+  const auto execute = [&](const PipelineResult& r) {
     res.executed = true;
     ExecutionOptions options = eo;
     options.relocations_only = r.partial;
@@ -183,20 +183,18 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
     if (validatePlan(r.plan, options).empty() && !moveToPlanStart(sensing, r.plan, callbacks.execution, &error)) {
       res.execution.failed_stage = ExecutionStage::kTransit;
       res.execution.message = error;
-      *ok = false;
-      if (cancel != nullptr && cancel->cancelled()) return finish(false, "cancelled", "execution cancelled: " + error);
-      return finish(false, "execution_failed", what + " (" + summary(r) + "), moving to the plan's start failed: " + error);
+      if (cancel != nullptr && cancel->cancelled()) finish(false, "cancelled", "execution cancelled: " + error);
+      else finish(false, "execution_failed", what + " (" + summary(r) + "), moving to the plan's start failed: " + error);
+      return false;
     }
     addExecution(executePlan(r.plan, mapped, options, nullptr, report), &res.execution);
     const ExecutionResult& ex = res.execution;
-    *ok = ex.success;
     // A cancel during a motion stops the arm: the path fails rather than being skipped.
-    if (ex.cancelled || (cancel != nullptr && cancel->cancelled())) {
-      *ok = false;
-      return finish(false, "cancelled", "execution cancelled: " + ex.message);
-    }
-    if (!ex.success) return finish(false, "execution_failed", what + " (" + summary(r) + "), execution failed: " + ex.message);
-    return res;
+    if (ex.cancelled || (cancel != nullptr && cancel->cancelled()))
+      finish(false, "cancelled", "execution cancelled: " + ex.message);
+    else if (!ex.success)
+      finish(false, "execution_failed", what + " (" + summary(r) + "), execution failed: " + ex.message);
+    return ex.success && !ex.cancelled && !(cancel != nullptr && cancel->cancelled());
   };
 
   PipelineResult earlier;  // the rounds whose partial plans were executed, folded together
@@ -223,9 +221,7 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
     if (callbacks.execution)
       callbacks.execution("partial plan " + std::to_string(res.partial_rounds + 1) + ": " +
                           std::to_string(r.plan.steps.size()) + " relocations, then sensing again");
-    bool ok = false;
-    execute(r, &ok);
-    if (!ok) return res;
+    if (!execute(r)) return res;
     ++res.partial_rounds;
     earlier = r;
   }
@@ -233,9 +229,7 @@ SessionResult RetrievalSession::run(const SessionRequest& request, viewpoint_sel
   const std::string rounds =
       res.partial_rounds == 0 ? "" : " (after " + std::to_string(res.partial_rounds) + " partial plans executed)";
   if (!request.execute) return finish(true, "", "planned: " + summary(r));
-  bool ok = false;
-  execute(r, &ok);
-  if (!ok) return res;
+  if (!execute(r)) return res;
   return finish(true, "",
                 "retrieved: " + summary(r) + rounds + ", executed in " + std::to_string(res.execution.steps_done) +
                     " relocations; the gripper holds label " + std::to_string(r.plan.target_label));

@@ -123,7 +123,6 @@ struct PipelineResult {
   // (step 6): plan.steps are those; the target's paths are not to be run. Execute the steps, then
   // run the pipeline again.
   bool partial = false;
-  int assumed_free_cells = 0;            // cells assumed free for that plan
   ReachabilityResult reachability;       // f_orp of the last attempt (V_target, O, picks)
   retrieval_core::WorldModel map;        // the map the last planner call saw
   std::vector<TakenView> views;          // every capture, in order
