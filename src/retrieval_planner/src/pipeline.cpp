@@ -61,6 +61,7 @@ class MeteredBackend : public SensingBackend {
       : inner_(inner), run_(run), progress_(progress), result_(result) {}
 
   bool moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) override {
+    unreachable_ = false;
     if (run_.stopRequested()) {
       *error = run_.cancelled() ? "cancelled" : "time limit reached";
       return false;
@@ -69,6 +70,7 @@ class MeteredBackend : public SensingBackend {
     const Clock::time_point t = Clock::now();
     const bool ok = inner_.moveAndCapture(v, error);
     capture_seconds_ += seconds(t);
+    unreachable_ = !ok && inner_.lastViewUnreachable() && !run_.stopRequested();
     if (ok) {
       TakenView taken;
       taken.stage = stage_;
@@ -83,6 +85,7 @@ class MeteredBackend : public SensingBackend {
   const WorldModel& map() const override { return inner_.map(); }
   retrieval_core::JointVector currentJoints() const override { return inner_.currentJoints(); }
   bool targetDetected() const override { return inner_.targetDetected(); }
+  bool lastViewUnreachable() const override { return unreachable_; }
 
   void enter(Stage stage) {
     stage_ = stage;
@@ -115,6 +118,7 @@ class MeteredBackend : public SensingBackend {
   PipelineResult* result_;  // views are recorded here; attempts read from it
   Stage stage_ = Stage::kIas;
   VoxelSet needed_;
+  bool unreachable_ = false;
   double capture_seconds_ = 0.0, callback_seconds_ = 0.0;
 };
 
@@ -237,6 +241,7 @@ std::string PipelineOptions::validate() const {
   if (max_tree_nodes < 100 || max_tree_nodes > 10000000) return "max_tree_nodes must be in [100, 10000000]";
   if (max_confirm_rounds < 0) return "max_confirm_rounds must be >= 0";
   if (sensing.max_views < 1) return "sensing.max_views must be >= 1";
+  if (sensing.view_retries < 0) return "sensing.view_retries must be >= 0";
   if (!(sensing.coverage_goal > 0.0 && sensing.coverage_goal <= 1.0)) return "sensing.coverage_goal must be in (0, 1]";
   return "";
 }

@@ -90,7 +90,12 @@ bool RoutedSensing::moveTo(const JointVector& goal, std::string* error) {
 }
 
 bool RoutedSensing::moveAndCapture(const viewpoint_selection::Viewpoint& v, std::string* error) {
-  return moveTo(v.joints, error) && perception_.capture(error);
+  unreachable_ = false;
+  if (!moveTo(v.joints, error)) {
+    unreachable_ = !(cancel_ != nullptr && cancel_->cancelled());
+    return false;
+  }
+  return perception_.capture(error);
 }
 
 }  // namespace retrieval_planner

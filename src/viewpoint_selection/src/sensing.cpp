@@ -20,15 +20,23 @@ const char* stopReasonName(StopReason r) {
 
 namespace {
 
-bool take(SensingBackend& backend, const Viewpoint& v, SensingResult* result) {
+enum class Taken { kYes, kChooseAgain, kFailed };
+
+// Moves to v and captures. A view the backend cannot reach is to be chosen again while the loop's
+// retries last; any other failure ends the loop.
+Taken take(SensingBackend& backend, const Viewpoint& v, const SensingParams& params, SensingResult* result) {
   std::string error;
-  if (!backend.moveAndCapture(v, &error)) {
-    result->reason = StopReason::kBackendFailure;
-    result->message = "moveAndCapture failed: " + error;
-    return false;
+  if (backend.moveAndCapture(v, &error)) {
+    result->views.push_back(v);
+    return Taken::kYes;
   }
-  result->views.push_back(v);
-  return true;
+  if (backend.lastViewUnreachable() && result->unreachable < params.view_retries) {
+    ++result->unreachable;
+    return Taken::kChooseAgain;
+  }
+  result->reason = StopReason::kBackendFailure;
+  result->message = "moveAndCapture failed: " + error;
+  return Taken::kFailed;
 }
 
 // Repeats the best coverage view until `done` says stop.
@@ -55,7 +63,7 @@ SensingResult coverageLoop(ViewpointSource& selector, SensingBackend& backend, c
                        std::to_string(static_cast<long>(min_gain)) + " cells";
       break;
     }
-    if (!take(backend, s.best, &result)) break;
+    if (take(backend, s.best, params, &result) == Taken::kFailed) break;
   }
   result.coverage = backend.map().coverage();
   return result;
@@ -77,12 +85,16 @@ bool senseRegion(RegionContext& ctx, const VoxelSet& region, int depth) {
     ctx.result.reason = StopReason::kViewCap;
     return false;
   }
-  const Selection s = ctx.selector.selectRegion(map, unobserved, ctx.backend.currentJoints());
-  if (!s.ok) {
-    ctx.result.message = s.message;
-    return true;  // this branch cannot be helped; its siblings may
+  for (;;) {
+    const Selection s = ctx.selector.selectRegion(map, unobserved, ctx.backend.currentJoints());
+    if (!s.ok) {
+      ctx.result.message = s.message;
+      return true;  // this branch cannot be helped; its siblings may
+    }
+    const Taken taken = take(ctx.backend, s.best, ctx.params, &ctx.result);
+    if (taken == Taken::kFailed) return false;
+    if (taken == Taken::kYes) break;
   }
-  if (!take(ctx.backend, s.best, &ctx.result)) return false;
   const VoxelSet left = ctx.backend.map().cellsInState(CellState::kUnobserved, unobserved);
   // A view that observed none of the cells it was aimed at would be chosen again: stop the branch.
   if (left.size() == unobserved.size() || depth >= ctx.params.max_depth) return true;

@@ -190,3 +190,72 @@ TEST(Sensing, ABackendFailureStopsTheLoopWithItsReason) {
   EXPECT_NE(r.message.find("driver unreachable"), std::string::npos);
   EXPECT_TRUE(r.views.empty());
 }
+
+// The first `refuse` views it is sent to cannot be reached (no route): nothing moves or is captured.
+struct UnreachableAtFirst : FakeSensing {
+  UnreachableAtFirst(const Scene& scene, const UR5eModel& model, int refuse, double resolution = 0.01)
+      : FakeSensing(scene, model, resolution), refuse(refuse) {}
+  bool moveAndCapture(const Viewpoint& v, std::string* error) override {
+    unreachable = refused < refuse;
+    if (unreachable) {
+      ++refused;
+      refused_views.push_back(v.camera_in_cabinet);
+      *error = "route to the view refused";
+      return false;
+    }
+    return FakeSensing::moveAndCapture(v, error);
+  }
+  bool lastViewUnreachable() const override { return unreachable; }
+  int refuse, refused = 0;
+  bool unreachable = false;
+  std::vector<Eigen::Isometry3d> refused_views;
+};
+
+// IAS with two retries on generated scene 3, its first `refuse` views unreachable.
+struct RefusingIas {
+  explicit RefusingIas(int refuse)
+      : fake(retrieval_core::generateScene(3, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kEasy), model,
+             refuse),
+        selector(model, CameraIntrinsics::wristCamera(), params(3)) {
+    sp.view_retries = 2;
+    result = runIAS(selector, fake, sp);
+  }
+  const UR5eModel model;
+  SensingParams sp;
+  UnreachableAtFirst fake;
+  ViewpointSelector selector;
+  SensingResult result;
+};
+
+TEST(Sensing, AViewThatCannotBeReachedIsChosenAnew) {
+  const RefusingIas ias(2);
+  const SensingResult& r = ias.result;
+  EXPECT_EQ(r.reason, StopReason::kTargetDetected) << r.message;
+  EXPECT_EQ(ias.fake.refused, 2);
+  EXPECT_EQ(r.unreachable, 2);
+  ASSERT_GE(r.views.size(), 1u);
+  EXPECT_EQ(static_cast<int>(r.views.size()), ias.fake.captures());  // the refused views are not counted
+  // The view taken is a new choice, not the refused one sent again.
+  EXPECT_GT((r.views.front().camera_in_cabinet.translation() - ias.fake.refused_views.back().translation()).norm(), 1e-6);
+
+  // pi_rs the same way: the L behind the board is sensed although its first view is refused.
+  const UR5eModel model;
+  UnreachableAtFirst region_fake(lScene(), model, 1, 0.02);
+  const VoxelSet region = lRegion(region_fake.truth());
+  presetKnownExcept(region_fake, region);
+  ViewpointSelector region_selector(model, CameraIntrinsics::wristCamera(), params(5));
+  const SensingResult rr = regionSensing(region_selector, region_fake, region, ias.sp);
+  EXPECT_NE(rr.reason, StopReason::kBackendFailure) << rr.message;
+  EXPECT_EQ(rr.unreachable, 1);
+  EXPECT_GE(rr.views.size(), 1u);
+  EXPECT_GT(region_fake.map().coverage(region), 0.0);
+}
+
+TEST(Sensing, ViewsThatCannotBeReachedBeyondTheRetriesEndTheLoop) {
+  const RefusingIas ias(1000);
+  const SensingResult& r = ias.result;
+  EXPECT_EQ(r.reason, StopReason::kBackendFailure);
+  EXPECT_NE(r.message.find("route to the view refused"), std::string::npos) << r.message;
+  EXPECT_EQ(ias.fake.refused, ias.sp.view_retries + 1);
+  EXPECT_TRUE(r.views.empty());
+}

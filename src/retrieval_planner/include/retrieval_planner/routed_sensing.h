@@ -38,6 +38,7 @@ class RoutedSensing : public viewpoint_selection::SensingBackend {
   const retrieval_core::WorldModel& map() const override { return perception_.map(); }
   retrieval_core::JointVector currentJoints() const override { return arm_.joints(); }
   bool targetDetected() const override;
+  bool lastViewUnreachable() const override { return unreachable_; }
 
   int fallbacks() const { return fallbacks_; }               // routes that went via the start configuration
   double routePlanningSeconds() const { return planning_; }  // wall clock spent planning routes
@@ -58,6 +59,7 @@ class RoutedSensing : public viewpoint_selection::SensingBackend {
   std::function<void(const std::string&)> log_;
   // The routes run since the arm left the start configuration, joined: the way back out.
   JointPath trail_;
+  bool unreachable_ = false;  // the last moveAndCapture found no route to its view
   int fallbacks_ = 0;
   double planning_ = 0.0;
 };
