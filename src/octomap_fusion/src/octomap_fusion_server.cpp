@@ -76,6 +76,7 @@ void OctomapFusionServer::readParameters() {
   pnh_.param("objects/cluster_tolerance", p.tracker.clustering.tolerance, 0.012);
   pnh_.param("objects/cluster_min_points", p.tracker.clustering.min_points, 30);
   pnh_.param("objects/floor_margin", p.tracker.clustering.floor_margin, 0.008);
+  pnh_.param("objects/label_vote_cell", p.tracker.label_vote.cell, 0.01);
   pnh_.param("objects/target", target_, std::string());
   pnh_.param("cabinet_frame", cabinet_frame_, std::string("cabinet"));
   pnh_.param("max_cloud_age", max_cloud_age_, 10.0);

@@ -7,6 +7,7 @@
 #include "octomap_fusion/object_tracker.h"
 #include "octomap_fusion/primitive_fit.h"
 #include "octomap_fusion/segmentation.h"
+#include "retrieval_core/random.h"
 #include "synthetic_camera.h"
 
 using namespace octomap_fusion;
@@ -56,6 +57,44 @@ TEST(Segmentation, ByLabelSplitsObjectsAndDropsWalls) {
   ASSERT_TRUE(segs.count(1) && segs.count(2));
   for (const auto& p : segs.at(1)) EXPECT_LT(std::hypot(p.x() - 0.25, p.y() - 0.12), 0.035 + 1e-3);
   for (const auto& p : segs.at(2)) EXPECT_LT(std::hypot(p.x() - 0.35, p.y() + 0.12), 0.09);
+}
+
+// A segmentation network's stray labels: a share of the box's returns given the can's label,
+// scattered over the box (seeded, so the same pixels every run).
+FilteredCloud withStrayLabels(FilteredCloud f, double share) {
+  retrieval_core::Random rng(11);
+  for (size_t i = 0; i < f.ends.size(); ++i)
+    if (f.hit[i] && f.labels[i] == 2 && rng.uniform() < share) f.labels[i] = 1;
+  return f;
+}
+
+size_t onTheBox(const Points& pts) {
+  size_t n = 0;
+  for (const auto& p : pts) n += std::hypot(p.x() - 0.35, p.y() + 0.12) < 0.09;
+  return n;
+}
+
+TEST(Segmentation, StrayLabelsScatteredOverAnotherObjectAreVotedBack) {
+  const Scene s = twoObjects();
+  const FilteredCloud clean = view(s);
+  const FilteredCloud stray = withStrayLabels(clean, 0.05);
+  const auto kept_all = segmentByLabel(stray, LabelVoteParams{0.0});
+  ASSERT_TRUE(kept_all.count(1));
+  ASSERT_GT(onTheBox(kept_all.at(1)), 20u) << "the test's stray labels reach the can's segment without the vote";
+
+  const auto segs = segmentByLabel(stray);
+  ASSERT_TRUE(segs.count(1) && segs.count(2));
+  EXPECT_EQ(onTheBox(segs.at(1)), 0u);
+  for (const auto& p : segs.at(1)) EXPECT_LT(std::hypot(p.x() - 0.25, p.y() - 0.12), 0.035 + 1e-3);
+  // The stray returns are the box's again, and the can keeps its own.
+  EXPECT_EQ(segs.at(1).size(), segmentByLabel(clean, LabelVoteParams{0.0}).at(1).size());
+  EXPECT_EQ(segs.at(2).size(), segmentByLabel(clean, LabelVoteParams{0.0}).at(2).size());
+  // So the can is fitted as without the stray labels.
+  const PrimitiveFit f = fitPrimitive(segs.at(1), ShapeType::kCylinder);
+  ASSERT_TRUE(f.valid);
+  EXPECT_NEAR(f.model.pose.x, 0.25, 0.01);
+  EXPECT_NEAR(f.model.pose.y, 0.12, 0.01);
+  EXPECT_NEAR(f.model.radius(), 0.034, 0.01);
 }
 
 TEST(Segmentation, ClusteringWithoutLabelsFindsEachObject) {
@@ -204,6 +243,7 @@ TEST(ObjectTracker, TracksAtMostMaxTracksObjects) {
   const Scene s = twoObjects();
   TrackerParams params;
   params.max_tracks = 3;
+  params.label_vote.cell = 0.0;  // every return its own label, as the bound is tested on
   ObjectTracker t(params);
   t.update(view(s));  // labels 1 and 2
   FilteredCloud noisy = view(s);

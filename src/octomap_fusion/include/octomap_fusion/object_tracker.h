@@ -34,6 +34,7 @@ struct TrackerParams {
   // labels >= kFirstClusterLabel only mark the map (a cloud of random labels cannot exhaust memory).
   int max_tracks = 256;
   ClusterParams clustering;
+  LabelVoteParams label_vote;  // labelled clouds: stray labels voted away before they reach a track
 };
 
 class ObjectTracker {

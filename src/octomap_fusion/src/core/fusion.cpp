@@ -42,6 +42,7 @@ std::string validate(const FusionParams& p) {
   if (!(t.clustering.tolerance > 0.0)) e << "cluster tolerance must be > 0; ";
   if (t.clustering.min_points < 1 || t.clustering.max_points < t.clustering.min_points)
     e << "need 1 <= cluster min_points <= max_points; ";
+  if (!(t.label_vote.cell >= 0.0 && t.label_vote.cell <= 0.05)) e << "label_vote cell must lie in [0, 0.05] m (0 = no vote); ";
   return e.str();
 }
 

@@ -85,7 +85,7 @@ void ObjectTracker::update(const FilteredCloud& cloud, const retrieval_core::Wor
     touched.insert(t.estimate.label);
   };
   if (cloud.has_labels) {
-    for (const auto& [label, pts] : segmentByLabel(cloud)) {
+    for (const auto& [label, pts] : segmentByLabel(cloud, params_.label_vote)) {
       const bool known = tracks_.count(static_cast<int>(label)) > 0;
       if (label >= static_cast<uint32_t>(kFirstClusterLabel) || (!known && full())) {
         ++untracked_;

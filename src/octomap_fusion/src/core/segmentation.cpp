@@ -6,14 +6,72 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
+#include <unordered_map>
+#include <utility>
 
 namespace octomap_fusion {
 
-std::map<uint32_t, Points> segmentByLabel(const FilteredCloud& cloud) {
+namespace {
+
+using CellKey = uint64_t;
+
+CellKey cellKey(int x, int y, int z) {
+  const auto axis = [](int v) { return static_cast<uint64_t>(static_cast<int64_t>(v) + (1 << 20)) & 0x1FFFFF; };
+  return (axis(z) << 42) | (axis(y) << 21) | axis(x);
+}
+
+// Each hit's label after the vote of LabelVoteParams (0 for misses).
+std::vector<uint32_t> votedLabels(const FilteredCloud& cloud, double cell) {
+  std::vector<uint32_t> voted(cloud.ends.size(), 0);
+  std::vector<Eigen::Vector3i> at(cloud.ends.size());
+  // Label counts per cell, few labels each.
+  std::unordered_map<CellKey, std::vector<std::pair<uint32_t, int>>> counts;
+  for (size_t i = 0; i < cloud.ends.size(); ++i) {
+    if (!cloud.hit[i]) continue;
+    at[i] = (cloud.ends[i] / static_cast<float>(cell)).array().floor().cast<int>();
+    auto& c = counts[cellKey(at[i].x(), at[i].y(), at[i].z())];
+    const auto it = std::find_if(c.begin(), c.end(), [&](const auto& e) { return e.first == cloud.labels[i]; });
+    if (it == c.end()) c.emplace_back(cloud.labels[i], 1);
+    else ++it->second;
+  }
+  // The neighbourhood's counts per cell, each cell once.
+  std::unordered_map<CellKey, std::vector<std::pair<uint32_t, int>>> around;
+  for (size_t i = 0; i < cloud.ends.size(); ++i) {
+    if (!cloud.hit[i]) continue;
+    const Eigen::Vector3i& c = at[i];
+    auto [entry, fresh] = around.try_emplace(cellKey(c.x(), c.y(), c.z()));
+    auto& sum = entry->second;
+    if (fresh)
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx) {
+            const auto n = counts.find(cellKey(c.x() + dx, c.y() + dy, c.z() + dz));
+            if (n == counts.end()) continue;
+            for (const auto& [label, k] : n->second) {
+              const auto it = std::find_if(sum.begin(), sum.end(), [&](const auto& e) { return e.first == label; });
+              if (it == sum.end()) sum.emplace_back(label, k);
+              else it->second += k;
+            }
+          }
+    uint32_t best = cloud.labels[i];
+    int most = 0;
+    for (const auto& [label, k] : sum)
+      if (label == best) most = k;
+    for (const auto& [label, k] : sum)
+      if (k > most) best = label, most = k;
+    voted[i] = best;
+  }
+  return voted;
+}
+
+}  // namespace
+
+std::map<uint32_t, Points> segmentByLabel(const FilteredCloud& cloud, const LabelVoteParams& vote) {
   std::map<uint32_t, Points> out;
   if (!cloud.has_labels) return out;
+  const std::vector<uint32_t> labels = vote.cell > 0.0 ? votedLabels(cloud, vote.cell) : cloud.labels;
   for (size_t i = 0; i < cloud.ends.size(); ++i)
-    if (cloud.hit[i] && cloud.labels[i] != 0) out[cloud.labels[i]].push_back(cloud.ends[i]);
+    if (cloud.hit[i] && labels[i] != 0) out[labels[i]].push_back(cloud.ends[i]);
   return out;
 }
 
