@@ -272,6 +272,7 @@ void RetrievalServer::execute(const retrieval_msgs::RetrieveObjectGoalConstPtr& 
     result.execution_success = ex.success;
     result.execution_message = ex.message;
     result.execution_steps_done = static_cast<uint32_t>(ex.steps_done);
+    result.partial_rounds = static_cast<uint32_t>(s.partial_rounds);
     result.execution_time = ex.execution_time;
     if (first_executed < arm.executed().size())
       result.executed_trajectories.assign(arm.executed().begin() + first_executed, arm.executed().end());

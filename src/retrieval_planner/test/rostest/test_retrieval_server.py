@@ -5,6 +5,7 @@ an executing goal leaves the target in the gripper out of the cabinet, and the s
 next goal after each; /place_object puts the retrieved target back so that the next executing goal
 runs; a goal sent the moment a scene load returns runs on the new scene. Only this test calls the
 simulator's ~ground_truth (for evaluation)."""
+import os
 import sys
 import unittest
 
@@ -16,7 +17,7 @@ from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import Pose2D
 from retrieval_msgs.msg import (LabelTable, PlaceObjectAction, PlaceObjectGoal, RetrieveObjectAction,
                                 RetrieveObjectActionResult, RetrieveObjectGoal)
-from retrieval_msgs.srv import GenerateScene, Grasp, GroundTruth
+from retrieval_msgs.srv import GenerateScene, Grasp, GroundTruth, LoadScene
 from visualization_msgs.msg import MarkerArray
 
 def true_target():
@@ -230,6 +231,24 @@ class RetrievalServerTest(unittest.TestCase):
                                    reset_map=False, execute=False)
             self.assertEqual(state, GoalStatus.SUCCEEDED, "scene %d: %s: %s" % (seed, res.failure_reason, res.message))
             self.check_plan(res)
+
+    def test_9_a_partial_plan_runs_through_ros_and_the_next_round_retrieves(self):
+        """The frozen paper-style small scene 7: cells a plan needs are seen only once a blocker
+        has moved. The goal executes a partial plan, senses again on the map fusion republished
+        after the move, and retrieves the target (in process: Session tests on the same file)."""
+        path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "paper_small_7.yaml")
+        loaded = rospy.ServiceProxy("/sim/load_scene", LoadScene)(path=path)
+        self.assertTrue(loaded.success, loaded.message)
+        target, _ = true_target()
+        state, res = self.send(target=target[0]["name"], seed=7, reset_map=True, execute=True)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
+        self.assertGreaterEqual(res.partial_rounds, 1, res.message)
+        self.assertTrue(res.execution_success, res.execution_message)
+        # Every relocation of every round ran, and the target left the cabinet in the gripper.
+        self.assertGreater(res.execution_steps_done, 0)
+        self.assertEqual(res.execution_steps_done, res.objects_moved)
+        target, _ = true_target()
+        self.assertLess(target[0]["x"], 0.0, "the target stands out of the cabinet (cabinet frame x < 0)")
 
     def test_7_server_still_answers(self):
         state, res = self.send(target="no_such_thing")
