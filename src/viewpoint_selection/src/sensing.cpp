@@ -22,15 +22,15 @@ namespace {
 
 enum class Taken { kYes, kChooseAgain, kFailed };
 
-// Moves to v and captures. A view the backend cannot reach is to be chosen again while the loop's
-// retries last; any other failure ends the loop.
-Taken take(SensingBackend& backend, const Viewpoint& v, const SensingParams& params, SensingResult* result) {
+// Moves to v and captures. A view the backend cannot reach is to be chosen again while `retries`
+// last; any other failure ends the loop.
+Taken take(SensingBackend& backend, const Viewpoint& v, int retries, SensingResult* result) {
   std::string error;
   if (backend.moveAndCapture(v, &error)) {
     result->views.push_back(v);
     return Taken::kYes;
   }
-  if (backend.lastViewUnreachable() && result->unreachable < params.view_retries) {
+  if (backend.lastViewUnreachable() && result->unreachable < retries) {
     ++result->unreachable;
     return Taken::kChooseAgain;
   }
@@ -63,7 +63,7 @@ SensingResult coverageLoop(ViewpointSource& selector, SensingBackend& backend, c
                        std::to_string(static_cast<long>(min_gain)) + " cells";
       break;
     }
-    if (take(backend, s.best, params, &result) == Taken::kFailed) break;
+    if (take(backend, s.best, params.view_retries, &result) == Taken::kFailed) break;
   }
   result.coverage = backend.map().coverage();
   return result;
@@ -85,16 +85,13 @@ bool senseRegion(RegionContext& ctx, const VoxelSet& region, int depth) {
     ctx.result.reason = StopReason::kViewCap;
     return false;
   }
-  for (;;) {
-    const Selection s = ctx.selector.selectRegion(map, unobserved, ctx.backend.currentJoints());
-    if (!s.ok) {
-      ctx.result.message = s.message;
-      return true;  // this branch cannot be helped; its siblings may
-    }
-    const Taken taken = take(ctx.backend, s.best, ctx.params, &ctx.result);
-    if (taken == Taken::kFailed) return false;
-    if (taken == Taken::kYes) break;
+  const Selection s = ctx.selector.selectRegion(map, unobserved, ctx.backend.currentJoints());
+  if (!s.ok) {
+    ctx.result.message = s.message;
+    return true;  // this branch cannot be helped; its siblings may
   }
+  // An unreachable view ends pi_rs like any failure: its caller senses on or plans with what it has.
+  if (take(ctx.backend, s.best, 0, &ctx.result) != Taken::kYes) return false;
   const VoxelSet left = ctx.backend.map().cellsInState(CellState::kUnobserved, unobserved);
   // A view that observed none of the cells it was aimed at would be chosen again: stop the branch.
   if (left.size() == unobserved.size() || depth >= ctx.params.max_depth) return true;

@@ -238,17 +238,22 @@ TEST(Sensing, AViewThatCannotBeReachedIsChosenAnew) {
   // The view taken is a new choice, not the refused one sent again.
   EXPECT_GT((r.views.front().camera_in_cabinet.translation() - ias.fake.refused_views.back().translation()).norm(), 1e-6);
 
-  // pi_rs the same way: the L behind the board is sensed although its first view is refused.
+}
+
+TEST(Sensing, RegionSensingEndsAtAViewThatCannotBeReached) {
+  // pi_rs's callers go on with what they have; choosing anew would cost two route plans a view.
   const UR5eModel model;
-  UnreachableAtFirst region_fake(lScene(), model, 1, 0.02);
-  const VoxelSet region = lRegion(region_fake.truth());
-  presetKnownExcept(region_fake, region);
-  ViewpointSelector region_selector(model, CameraIntrinsics::wristCamera(), params(5));
-  const SensingResult rr = regionSensing(region_selector, region_fake, region, ias.sp);
-  EXPECT_NE(rr.reason, StopReason::kBackendFailure) << rr.message;
-  EXPECT_EQ(rr.unreachable, 1);
-  EXPECT_GE(rr.views.size(), 1u);
-  EXPECT_GT(region_fake.map().coverage(region), 0.0);
+  UnreachableAtFirst fake(lScene(), model, 1, 0.02);
+  const VoxelSet region = lRegion(fake.truth());
+  presetKnownExcept(fake, region);
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(5));
+  SensingParams sp;
+  sp.view_retries = 2;
+  const SensingResult r = regionSensing(selector, fake, region, sp);
+  EXPECT_EQ(r.reason, StopReason::kBackendFailure);
+  EXPECT_EQ(fake.refused, 1);
+  EXPECT_TRUE(r.views.empty());
+  EXPECT_EQ(fake.map().coverage(region), 0.0);
 }
 
 TEST(Sensing, ViewsThatCannotBeReachedBeyondTheRetriesEndTheLoop) {

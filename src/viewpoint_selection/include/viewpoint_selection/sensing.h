@@ -3,7 +3,9 @@
 //  - DIAS: best coverage view until the cabinet's coverage reaches a goal (95 %) or the best view
 //    predicts less than a minimum gain (cells inside objects are never observable).
 //  - pi_rs(region): recursive greedy region-specific sensing.
-// In all three, a view the backend cannot reach is chosen anew, up to SensingParams::view_retries.
+// In IAS and DIAS, where a failed view ends the search for the target, a view the backend cannot
+// reach is chosen anew, up to SensingParams::view_retries; pi_rs ends at it (its caller senses on
+// or plans with what it has, and a retry costs two route plans).
 // Tests and the benchmark bind SensingBackend to the simulator and fusion cores (or a fake camera);
 // the ROS pipeline binds it to the driver and fusion nodes.
 #pragma once
@@ -43,7 +45,7 @@ const char* stopReasonName(StopReason reason);
 struct SensingResult {
   StopReason reason = StopReason::kNoUsefulView;
   std::vector<Viewpoint> views;  // the views taken, in order
-  int unreachable = 0;           // views chosen that the backend could not reach (chosen anew)
+  int unreachable = 0;           // IAS, DIAS: views chosen that the backend could not reach (chosen anew)
   double coverage = 0.0;         // cabinet coverage (IAS, DIAS) or region coverage (pi_rs) at the end
   std::string message;
 };
@@ -54,8 +56,8 @@ struct SensingParams {
   double min_gain = 50;          // DIAS: stop when the best predicted gain is below this many cells
   size_t min_region_cluster = 5; // pi_rs: leftover clusters smaller than this are not chased
   int max_depth = 4;             // pi_rs recursion depth
-  // Per loop (IAS, DIAS, a pi_rs call): views the backend cannot reach after which the selector
-  // is asked again (it samples its candidates anew) rather than the loop ending.
+  // IAS, DIAS: views the backend cannot reach after which the selector is asked again (it samples
+  // its candidates anew) rather than the loop ending.
   int view_retries = 2;
 };
 
