@@ -6,6 +6,7 @@
 #include <pcl/segmentation/extract_clusters.h>
 
 #include <algorithm>
+#include <cmath>
 #include <unordered_map>
 #include <utility>
 
@@ -14,44 +15,50 @@ namespace octomap_fusion {
 namespace {
 
 using CellKey = uint64_t;
+using LabelCounts = std::vector<std::pair<uint32_t, int>>;  // few labels each
 
-CellKey cellKey(int x, int y, int z) {
-  const auto axis = [](int v) { return static_cast<uint64_t>(static_cast<int64_t>(v) + (1 << 20)) & 0x1FFFFF; };
-  return (axis(z) << 42) | (axis(y) << 21) | axis(x);
+// The cell of `p` (cabinet frame, m), clamped to the 21 bits a key holds per axis.
+Eigen::Vector3i cellOf(const Eigen::Vector3f& p, double cell) {
+  const float size = static_cast<float>(cell);
+  const auto axis = [size](float v) { return static_cast<int>(std::clamp(std::floor(v / size), -1048575.0f, 1048575.0f)); };
+  return {axis(p.x()), axis(p.y()), axis(p.z())};
+}
+
+CellKey cellKey(const Eigen::Vector3i& c) {
+  const auto axis = [](int v) { return static_cast<uint64_t>(v + (1 << 20)) & 0x1FFFFF; };
+  return (axis(c.z()) << 42) | (axis(c.y()) << 21) | axis(c.x());
+}
+
+void add(LabelCounts& counts, uint32_t label, int k) {
+  const auto it = std::find_if(counts.begin(), counts.end(), [&](const auto& e) { return e.first == label; });
+  if (it == counts.end()) counts.emplace_back(label, k);
+  else it->second += k;
 }
 
 // Each hit's label after the vote of LabelVoteParams (0 for misses).
 std::vector<uint32_t> votedLabels(const FilteredCloud& cloud, double cell) {
   std::vector<uint32_t> voted(cloud.ends.size(), 0);
   std::vector<Eigen::Vector3i> at(cloud.ends.size());
-  // Label counts per cell, few labels each.
-  std::unordered_map<CellKey, std::vector<std::pair<uint32_t, int>>> counts;
+  std::unordered_map<CellKey, LabelCounts> counts;
   for (size_t i = 0; i < cloud.ends.size(); ++i) {
     if (!cloud.hit[i]) continue;
-    at[i] = (cloud.ends[i] / static_cast<float>(cell)).array().floor().cast<int>();
-    auto& c = counts[cellKey(at[i].x(), at[i].y(), at[i].z())];
-    const auto it = std::find_if(c.begin(), c.end(), [&](const auto& e) { return e.first == cloud.labels[i]; });
-    if (it == c.end()) c.emplace_back(cloud.labels[i], 1);
-    else ++it->second;
+    at[i] = cellOf(cloud.ends[i], cell);
+    add(counts[cellKey(at[i])], cloud.labels[i], 1);
   }
-  // The neighbourhood's counts per cell, each cell once.
-  std::unordered_map<CellKey, std::vector<std::pair<uint32_t, int>>> around;
+  // The counts of each cell's 3 x 3 x 3 neighbourhood, summed once per cell.
+  std::unordered_map<CellKey, LabelCounts> around;
   for (size_t i = 0; i < cloud.ends.size(); ++i) {
     if (!cloud.hit[i]) continue;
     const Eigen::Vector3i& c = at[i];
-    auto [entry, fresh] = around.try_emplace(cellKey(c.x(), c.y(), c.z()));
-    auto& sum = entry->second;
+    auto [entry, fresh] = around.try_emplace(cellKey(c));
+    LabelCounts& sum = entry->second;
     if (fresh)
       for (int dz = -1; dz <= 1; ++dz)
         for (int dy = -1; dy <= 1; ++dy)
           for (int dx = -1; dx <= 1; ++dx) {
-            const auto n = counts.find(cellKey(c.x() + dx, c.y() + dy, c.z() + dz));
+            const auto n = counts.find(cellKey(c + Eigen::Vector3i(dx, dy, dz)));
             if (n == counts.end()) continue;
-            for (const auto& [label, k] : n->second) {
-              const auto it = std::find_if(sum.begin(), sum.end(), [&](const auto& e) { return e.first == label; });
-              if (it == sum.end()) sum.emplace_back(label, k);
-              else it->second += k;
-            }
+            for (const auto& [label, k] : n->second) add(sum, label, k);
           }
     uint32_t best = cloud.labels[i];
     int most = 0;
