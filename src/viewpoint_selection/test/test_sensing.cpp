@@ -74,7 +74,9 @@ TEST(RegionSensing, RecursionObservesAnLShapedRegionThatOneViewCannot) {
   const Scene scene = lScene();
   SensingParams sp;
   sp.max_views = 8;
-  sp.coverage_goal = 0.95;
+  // Nearly all of the L: the best single view's share depends on the last bits of the ray casts
+  // (0.885 with gcc -O3, 0.956-0.965 with clang -O1), and the premise must hold for both.
+  sp.coverage_goal = 0.99;
 
   FakeSensing once(scene, model, 0.02);
   const VoxelSet region = lRegion(once.truth());
