@@ -1,6 +1,7 @@
 # Sourced by fuzz.sh and sanitize.sh: build catkin targets with clang 14 and instrumentation flags in
 # a build space of their own (catkin_ws/build_<name>, devel_<name>), never touching the Release build.
 # clang_build NAME "COMPILE_FLAGS" JOBS [CMAKE_ARGS...] -- [MAKE_TARGETS...]
+# COMPILE_FLAGS carry the optimisation level (-O1, -O2) with the instrumentation.
 
 clang_build() {
   local name="$1" flags="$2" jobs="$3"
@@ -14,11 +15,11 @@ clang_build() {
   ws="$(cd "$(dirname "${BASH_SOURCE[0]}")/../catkin_ws" && pwd)"
   [ -L "$ws/src" ] || ln -sfn ../src "$ws/src"
   echo "clang_build: catkin_ws/build_$name ($jobs jobs, nice): ${*:-all}"
-  # -O1 with assertions on (Eigen's bounds checks too), line tables for the sanitizers' stack traces.
+  # Assertions on (Eigen's bounds checks too), line tables for the sanitizers' stack traces.
   (cd "$ws" && CC=clang-14 CXX=clang++-14 nice -n 10 catkin_make --build "build_$name" \
     -DCATKIN_DEVEL_PREFIX="$ws/devel_$name" -DCMAKE_BUILD_TYPE=Instrumented \
-    -DCMAKE_C_FLAGS_INSTRUMENTED="-O1 -gline-tables-only -fno-omit-frame-pointer $flags" \
-    -DCMAKE_CXX_FLAGS_INSTRUMENTED="-O1 -gline-tables-only -fno-omit-frame-pointer $flags" \
+    -DCMAKE_C_FLAGS_INSTRUMENTED="-gline-tables-only -fno-omit-frame-pointer $flags" \
+    -DCMAKE_CXX_FLAGS_INSTRUMENTED="-gline-tables-only -fno-omit-frame-pointer $flags" \
     -DCMAKE_EXE_LINKER_FLAGS_INSTRUMENTED="$flags" -DCMAKE_SHARED_LINKER_FLAGS_INSTRUMENTED="$flags" \
     -DCMAKE_MODULE_LINKER_FLAGS_INSTRUMENTED="$flags" \
     -DPYTHON_EXECUTABLE=/usr/bin/python3 "${cmake_args[@]}" -j"$jobs" "$@" 2>&1 |

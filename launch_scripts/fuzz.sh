@@ -50,7 +50,7 @@ unset LD_PRELOAD  # the sanitizers' runtime must be the first library loaded (te
 source "$root/launch_scripts/clang_build.sh"
 build_dir="$root/catkin_ws/build_fuzz"
 if [ "$build" = 1 ]; then
-  clang_build fuzz "-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" "$jobs" \
+  clang_build fuzz "-O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" "$jobs" \
     -DRETRIEVAL_FUZZ=ON -DCATKIN_ENABLE_TESTING=OFF -- "${targets[@]/#/fuzz_}" ||
     { echo "fuzz.sh: build failed" >&2; exit 1; }
 fi
