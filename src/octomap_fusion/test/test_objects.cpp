@@ -199,6 +199,49 @@ TEST(ObjectTracker, LabelTableGivesClassAndTargetNeedsEnoughSeen) {
   EXPECT_FALSE(now[1].model.target);
 }
 
+TEST(ObjectTracker, ATargetOnceReportedStaysWhenALaterFitCoversLessOfIt) {
+  const Scene s = twoObjects();
+  const std::map<uint32_t, LabelInfo> labels{{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}};
+  const FilteredCloud front = view(s);
+  ObjectTracker probe;
+  probe.setLabelTable(labels);
+  probe.update(front);
+  const double first = probe.find(2)->seen_fraction;
+  ASSERT_GT(first, 0.0);
+
+  TrackerParams params;
+  params.target_seen_fraction = first;  // the first view just reports the target
+  ObjectTracker t(params);
+  t.setLabelTable(labels);
+  t.setTarget("crackers");
+  t.update(front);
+  ASSERT_EQ(t.estimates().size(), 2u);
+  // A column of the box's returns far behind it: the fit grows to hold it, and the larger box is
+  // seen on a smaller share of its surface.
+  FilteredCloud column;
+  column.origin = front.origin;
+  column.has_labels = true;
+  for (double z = 0.005; z < 0.2; z += 0.002) {
+    column.ends.emplace_back(0.52f, -0.12f, static_cast<float>(z));
+    column.labels.push_back(2);
+    column.hit.push_back(1);
+  }
+  t.update(column);
+  ASSERT_LT(t.find(2)->seen_fraction, first) << "the test's column must make the fit cover less of the box";
+  const auto est = t.estimates();
+  ASSERT_EQ(est.size(), 2u);
+  EXPECT_TRUE(est[1].model.target);
+  // A target is still held back until enough of it is seen, whatever the views did before.
+  TrackerParams strict;
+  strict.target_seen_fraction = 0.99;
+  ObjectTracker picky(strict);
+  picky.setLabelTable(labels);
+  picky.update(front);
+  picky.update(column);
+  picky.setTarget("crackers");
+  EXPECT_EQ(picky.estimates().size(), 1u);
+}
+
 TEST(ObjectTracker, ALateLabelTableRenamesKnownObjects) {
   const Scene s = twoObjects();
   ObjectTracker t;

@@ -24,7 +24,7 @@ struct LabelInfo {
 struct TrackerParams {
   double point_lattice = 0.002;         // m; one stored point per lattice cell per object
   int min_points = 30;                  // an object needs this many points to be reported
-  double target_seen_fraction = 0.3;    // the target is reported only once this share of it is seen
+  double target_seen_fraction = 0.3;    // the target is reported once this share of it is seen, then kept
   double association_margin = 0.02;     // m; a cluster joins a track whose footprint (grown by this) holds it
   // Boxes seen from one face only (primitive_fit.h BoxPrior): thinner fitted extents are grown
   // behind the face, up to the face's width but at most max_box_depth (min_box_extent 0 = never).
@@ -81,6 +81,9 @@ class ObjectTracker {
     retrieval_core::SceneObject seen;      // the fit without the prior: what clusters join by
     bool held = false;
     bool from_label = false;  // segmented by the camera's label (else by clustering)
+    // The target has been reported: a later fit that covers less of it (a view showed it larger)
+    // does not withdraw it, or the planner would lose the object it is retrieving.
+    bool target_reported = false;
   };
   void name(Track& track) const;
   void addPoints(Track& track, const Points& pts);

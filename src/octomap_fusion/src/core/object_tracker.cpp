@@ -51,6 +51,7 @@ void ObjectTracker::refit(Track& t, const retrieval_core::WorldModel* map) {
   e.model.size = fit.model.size;
   e.model.pose = fit.model.pose;
   e.seen_fraction = seenFraction(e.model, t.points);
+  if (e.model.target && e.seen_fraction >= params_.target_seen_fraction) t.target_reported = true;
 }
 
 void ObjectTracker::name(Track& t) const {
@@ -69,7 +70,10 @@ void ObjectTracker::setLabelTable(const std::map<uint32_t, LabelInfo>& table) {
 
 void ObjectTracker::setTarget(const std::string& name_or_class) {
   target_ = name_or_class;
-  for (auto& [label, t] : tracks_) t.estimate.model.target = isTarget(t.estimate);
+  for (auto& [label, t] : tracks_) {
+    t.estimate.model.target = isTarget(t.estimate);
+    t.target_reported = t.estimate.model.target && t.estimate.seen_fraction >= params_.target_seen_fraction;
+  }
 }
 
 bool ObjectTracker::isTarget(const ObjectEstimate& e) const {
@@ -133,7 +137,7 @@ std::vector<ObjectEstimate> ObjectTracker::estimates() const {
   std::vector<ObjectEstimate> out;
   for (const auto& [label, t] : tracks_) {
     if (t.held || static_cast<int>(t.points.size()) < params_.min_points) continue;
-    if (t.estimate.model.target && t.estimate.seen_fraction < params_.target_seen_fraction) continue;
+    if (t.estimate.model.target && !t.target_reported) continue;
     out.push_back(t.estimate);
   }
   return out;
