@@ -108,7 +108,8 @@ int main(int argc, char** argv) {
   }
   const UR5eModel model;
   const CameraIntrinsics intrinsics = CameraIntrinsics::wristCamera();
-  SelectorParams params;  // 100 candidates, 64x36 rays, 2 threads
+  SelectorParams params;  // 64x36 rays, 2 threads
+  params.sampler.candidates = 100;  // as the figures in the README were measured
 
   // --- Scoring speed: the large cabinet 0.9 x 1.2 x 0.55 at 1 cm, a cluttered scene, two map states.
   Scene scene = retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);

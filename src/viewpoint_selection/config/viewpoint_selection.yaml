@@ -1,5 +1,5 @@
 # Defaults of the viewpoint_selection nodelet / node (private parameters).
-candidates: 100              # feasible candidate views scored per request
+candidates: 300              # feasible candidate views scored per request
 max_attempts: 3000           # raw poses sampled at most per request
 ray_cols: 64                 # ray grid over the camera image (subsampled real intrinsics)
 ray_rows: 36

@@ -15,7 +15,9 @@
 namespace viewpoint_selection {
 
 struct SamplerParams {
-  int candidates = 100;     // feasible candidates wanted
+  // Feasible candidates wanted. 300 rather than 100: the best of more candidates sees more of a
+  // swept volume, and SAS takes fewer views (benchmark: 5.36 -> 5.05 views per run).
+  int candidates = 300;
   int max_attempts = 3000;  // raw poses tried at most per call
   // Camera position box, cabinet frame: x from in front of the opening to inside; y within the
   // side walls less a margin; z from z_min to the cabinet height plus z_above (above the top only in
