@@ -11,9 +11,9 @@ catkin_ws/build_sanitize with clang 14, -fsanitize=address,undefined (any UB is 
 -O2 and assertions on, then runs each binary once. A binary fails when a test fails or a sanitizer
 reports; the reports are in catkin_ws/build_sanitize/sanitize_logs/. Ends with
 "sanitize: N binaries, N clean, N failed". Slow on 2 cores: the build runs under nice.
--O2, not the -O1 sanitizers are often built with: at -O1 clang inlines little of Eigen, and every
-small matrix copy goes through ASan's checks (45-67x slower than Release on the scene generator).
-The instrumented code still runs several times slower than the Release build, so the binaries run with
+-O2 rather than -O1: at -O1 perf showed a quarter of the time in ASan's checks of Eigen temporaries
+that clang had not inlined. The instrumented code runs many times slower than the Release build (the
+scene generator's tests most: 98 s in Release, well over 20 min instrumented), so the binaries run with
 RETRIEVAL_TIME_SCALE=S: every planner budget and time guard lasts S times longer, and the planners
 decide as in a Release build instead of running out of time (retrieval_planner/cancel.h).
 
