@@ -170,7 +170,8 @@ TEST(Renderer, TranslucentVolumesShowWhatLiesBehind) {
   EXPECT_GT(p[0], 60);  // red shows through the blue
   EXPECT_GT(p[2], 60);
   scene.solids.back().colour.a = 1.0f;
-  const uint8_t* q = draw(scene, camera).pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
+  const Image opaque = draw(scene, camera);  // kept: a pixel pointer into a temporary would dangle
+  const uint8_t* q = opaque.pixel(static_cast<int>(px.x()), static_cast<int>(px.y()));
   EXPECT_EQ(q[0], 0);
   EXPECT_GT(q[2], 120);
 }
