@@ -16,7 +16,7 @@ namespace viewpoint_selection {
 
 struct SamplerParams {
   // Feasible candidates wanted. 300 rather than 100: the best of more candidates sees more of a
-  // swept volume, and SAS takes fewer views (benchmark: 5.36 -> 5.05 views per run).
+  // swept volume, and SAS takes fewer views (benchmark: 5.36 -> 5.08 views per MAS run).
   int candidates = 300;
   int max_attempts = 3000;  // raw poses tried at most per call
   // Camera position box, cabinet frame: x from in front of the opening to inside; y within the
