@@ -81,8 +81,10 @@ if [ "$build" = 1 ]; then
 fi
 
 logs="$build_dir/sanitize_logs"
-rm -rf "$logs"
 mkdir -p "$logs"
+# Only this run's binaries lose their old logs: a run of some binaries, alone or beside another
+# run, leaves the others' verdicts in place.
+for t in "${gtests[@]}"; do rm -f "$logs/${t#*/}.log" "$logs/${t#*/}.verdict"; done
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
 export RETRIEVAL_TIME_SCALE="$time_scale"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
