@@ -43,11 +43,12 @@ Scene frozen(uint64_t seed, SceneSize size) {
 
 struct SensedScene {
   explicit SensedScene(uint64_t seed, SceneSize size = SceneSize::kSmall) : SensedScene(frozen(seed, size), seed) {}
-  SensedScene(const Scene& s, uint64_t seed)
+  SensedScene(const Scene& s, uint64_t seed) : SensedScene(s, params(seed)) {}
+  SensedScene(const Scene& s, const viewpoint_selection::SelectorParams& selector_params)
       : scene(s),
         sim(scene, robot()),
         backend(robot(), sim.arm(), sim.perception(), RouteOptions{}, nullptr),
-        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), params(seed)) {
+        selector(robot(), retrieval_core::CameraIntrinsics::wristCamera(), selector_params) {
     std::string error;
     EXPECT_TRUE(sim.perception().setTarget(scene.target()->name, &error)) << error;
   }
@@ -263,7 +264,11 @@ TEST(Pipeline, OneSasViewSeesVTargetAndTheBlockersPickVolumeTogether) {
 // one-cell margin or beside the path): the planner, which tests only those motions, plans.
 TEST(Pipeline, SasStopsWhenNoCheckedMotionMeetsUnknownSpace) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_17.yaml");
-  SensedScene run(s, 17);
+  // Views chosen without refinement round the best candidates: the refined ones see every needed
+  // cell of this scene, and the stop this test is about never comes.
+  viewpoint_selection::SelectorParams unrefined = SensedScene::params(17);
+  unrefined.refine_best = 0;
+  SensedScene run(s, unrefined);
   const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 17));
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_GE(r.sas_views, 1);

@@ -110,6 +110,7 @@ int main(int argc, char** argv) {
   const CameraIntrinsics intrinsics = CameraIntrinsics::wristCamera();
   SelectorParams params;  // 64x36 rays, 2 threads
   params.sampler.candidates = 100;  // as the figures in the README were measured
+  params.refine_best = 0;           // nor refined around the best
 
   // --- Scoring speed: the large cabinet 0.9 x 1.2 x 0.55 at 1 cm, a cluttered scene, two map states.
   Scene scene = retrieval_core::generateScene(7, retrieval_core::SceneSize::kLarge, retrieval_core::SceneStyle::kEasy);

@@ -1,6 +1,9 @@
 # Defaults of the viewpoint_selection nodelet / node (private parameters).
 candidates: 300              # feasible candidate views scored per request
 max_attempts: 3000           # raw poses sampled at most per request
+refine_best: 8               # the best candidates refined by local perturbation (0: off)
+refine_samples: 16           # perturbed poses tried round each of them
+refine_sigma: 0.04           # m, Gaussian step of a perturbation, per axis
 ray_cols: 64                 # ray grid over the camera image (subsampled real intrinsics)
 ray_rows: 36
 camera_resolution_scale: 0.25  # CameraIntrinsics::wristCamera(scale), as the simulator renders

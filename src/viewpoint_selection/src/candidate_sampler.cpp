@@ -71,6 +71,38 @@ bool CandidateSampler::feasible(const WorldModel& map, const Eigen::Isometry3d& 
   return false;
 }
 
+std::vector<Viewpoint> CandidateSampler::keepFeasible(const WorldModel& map, std::vector<Viewpoint> poses,
+                                                      const JointVector& current, size_t limit) const {
+  std::vector<char> ok(poses.size(), 0);
+  const int workers = std::max(1, std::min(params_.threads, static_cast<int>(poses.size())));
+  auto work = [&](int w) {
+    for (size_t i = w; i < poses.size(); i += workers)
+      ok[i] = !std::isnan(poses[i].camera_in_cabinet.translation().x()) &&
+              feasible(map, poses[i].camera_in_cabinet, current, &poses[i]);
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
+  work(0);
+  for (std::thread& t : pool) t.join();
+  std::vector<Viewpoint> kept;
+  for (size_t i = 0; i < poses.size() && kept.size() < limit; ++i)
+    if (ok[i]) kept.push_back(std::move(poses[i]));
+  return kept;
+}
+
+Eigen::Vector3d CandidateSampler::aimPoint(const Eigen::Vector3d& focus, Random& rng) const {
+  return focus + Eigen::Vector3d(rng.normal(0, params_.focus_sigma), rng.normal(0, params_.focus_sigma),
+                                 rng.normal(0, params_.focus_sigma));
+}
+
+Eigen::Isometry3d CandidateSampler::cameraAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target,
+                                             double roll) const {
+  // A degenerate pose (too close to its target) is marked by a NaN translation and skipped.
+  if ((position - target).norm() < params_.min_focus_distance)
+    return Eigen::Isometry3d(Eigen::Translation3d(Eigen::Vector3d::Constant(NAN)));
+  return lookAt(position, target, roll);
+}
+
 std::vector<Viewpoint> CandidateSampler::sample(const WorldModel& map, const std::vector<Focus>& foci,
                                                 const JointVector& current, Random& rng) const {
   std::vector<Viewpoint> kept;
@@ -89,33 +121,41 @@ std::vector<Viewpoint> CandidateSampler::sample(const WorldModel& map, const std
       size_t f = 0;
       while (f + 1 < foci.size() && pick >= std::max(0.0, foci[f].weight)) pick -= std::max(0.0, foci[f++].weight);
       v.focus = foci[f].point;
-      const Eigen::Vector3d target =
-          v.focus + Eigen::Vector3d(rng.normal(0, params_.focus_sigma), rng.normal(0, params_.focus_sigma), rng.normal(0, params_.focus_sigma));
+      const Eigen::Vector3d target = aimPoint(v.focus, rng);
       const double x = rng.uniform(params_.x_min, params_.x_max);
       const double z_max = x < 0.0 ? cab.height + params_.z_above : cab.height - params_.z_min;
       const Eigen::Vector3d position(x, rng.uniform(-y_half, y_half), rng.uniform(params_.z_min, std::max(params_.z_min, z_max)));
-      const double roll = rng.normal(0, params_.roll_sigma);
-      // A degenerate pose (too close to its target) is marked by a NaN translation and skipped.
-      v.camera_in_cabinet = (position - target).norm() < params_.min_focus_distance
-                                ? Eigen::Isometry3d(Eigen::Translation3d(Eigen::Vector3d::Constant(NAN)))
-                                : lookAt(position, target, roll);
+      v.camera_in_cabinet = cameraAt(position, target, rng.normal(0, params_.roll_sigma));
     }
-    std::vector<char> ok(batch, 0);
-    const int workers = std::max(1, std::min(params_.threads, batch));
-    auto work = [&](int w) {
-      for (int i = w; i < batch; i += workers)
-        ok[i] = !std::isnan(poses[i].camera_in_cabinet.translation().x()) &&
-                feasible(map, poses[i].camera_in_cabinet, current, &poses[i]);
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work, w);
-    work(0);
-    for (std::thread& t : pool) t.join();
-    for (int i = 0; i < batch && static_cast<int>(kept.size()) < params_.candidates; ++i)
-      if (ok[i]) kept.push_back(poses[i]);
+    std::vector<Viewpoint> feasible_now = keepFeasible(map, std::move(poses), current, params_.candidates - kept.size());
+    kept.insert(kept.end(), feasible_now.begin(), feasible_now.end());
     attempts += batch;
   }
   return kept;
+}
+
+std::vector<Viewpoint> CandidateSampler::around(const WorldModel& map, const std::vector<Viewpoint>& seeds, int per_seed,
+                                                double sigma, const JointVector& current, Random& rng) const {
+  const retrieval_core::Cabinet& cab = map.cabinet();
+  const double y_half = std::max(0.0, 0.5 * cab.width - params_.side_margin);
+  std::vector<Viewpoint> poses;
+  for (const Viewpoint& seed : seeds)
+    for (int k = 0; k < per_seed; ++k) {
+      Viewpoint v;
+      v.focus = seed.focus;
+      const Eigen::Vector3d target = aimPoint(v.focus, rng);
+      Eigen::Vector3d position =
+          seed.camera_in_cabinet.translation() + Eigen::Vector3d(rng.normal(0, sigma), rng.normal(0, sigma), rng.normal(0, sigma));
+      // Within the sampling box, as sample() draws.
+      position.x() = std::clamp(position.x(), params_.x_min, params_.x_max);
+      position.y() = std::clamp(position.y(), -y_half, y_half);
+      const double z_max = position.x() < 0.0 ? cab.height + params_.z_above : cab.height - params_.z_min;
+      position.z() = std::clamp(position.z(), params_.z_min, std::max(params_.z_min, z_max));
+      v.camera_in_cabinet = cameraAt(position, target, rng.normal(0, params_.roll_sigma));
+      poses.push_back(std::move(v));
+    }
+  const size_t all = poses.size();
+  return keepFeasible(map, std::move(poses), current, all);
 }
 
 }  // namespace viewpoint_selection

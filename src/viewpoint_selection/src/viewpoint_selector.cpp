@@ -1,5 +1,8 @@
 #include "viewpoint_selection/viewpoint_selector.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace viewpoint_selection {
@@ -18,6 +21,8 @@ SelectorParams checked(const SelectorParams& p) {
 }  // namespace
 
 std::string SelectorParams::validate() const {
+  if (refine_best < 0 || refine_samples < 0) return "refine_best and refine_samples must be >= 0";
+  if (!(refine_sigma >= 0) || !std::isfinite(refine_sigma)) return "refine_sigma must be a distance >= 0";
   if (ray_cols < 1 || ray_rows < 1)
     return "ray grid must be at least 1x1 (got " + std::to_string(ray_cols) + "x" + std::to_string(ray_rows) + ")";
   const std::string s = sampler.validate();
@@ -79,23 +84,48 @@ Selection ViewpointSelector::select(const WorldModel& map, const std::vector<Foc
                      std::to_string(params_.sampler.max_attempts) + " sampled poses";
     return result;
   }
-  std::vector<Eigen::Isometry3d> cameras;
-  for (const Viewpoint& v : result.candidates) cameras.push_back(v.camera_in_cabinet);
-  const std::vector<double> gains = scorer_.score(map, cameras, region, params_.sampler.threads);
+  score(map, region, &result.candidates, 0);
+  refine(map, region, current, &result.candidates);
   size_t best = 0;
-  for (size_t i = 0; i < gains.size(); ++i) {
-    result.candidates[i].gain = gains[i];
-    if (gains[i] > gains[best]) best = i;  // first of equals wins: deterministic
-  }
-  if (!(gains[best] > 0)) {
+  for (size_t i = 0; i < result.candidates.size(); ++i)
+    if (result.candidates[i].gain > result.candidates[best].gain) best = i;  // first of equals wins: deterministic
+  const double best_gain = result.candidates[best].gain;
+  if (!(best_gain > 0)) {
     result.message = "no reachable view gains anything (" + std::to_string(result.candidates.size()) + " candidates)";
     return result;
   }
   result.ok = true;
   result.best = result.candidates[best];
   result.message = "best of " + std::to_string(result.candidates.size()) + " candidates gains " +
-                   std::to_string(static_cast<long>(gains[best])) + " cells";
+                   std::to_string(static_cast<long>(best_gain)) + " cells";
   return result;
+}
+
+void ViewpointSelector::score(const WorldModel& map, const VoxelSet* region, std::vector<Viewpoint>* views,
+                              size_t from) const {
+  std::vector<Eigen::Isometry3d> cameras;
+  for (size_t i = from; i < views->size(); ++i) cameras.push_back((*views)[i].camera_in_cabinet);
+  const std::vector<double> gains = scorer_.score(map, cameras, region, params_.sampler.threads);
+  for (size_t i = from; i < views->size(); ++i) (*views)[i].gain = gains[i - from];
+}
+
+void ViewpointSelector::refine(const WorldModel& map, const VoxelSet* region, const JointVector& current,
+                               std::vector<Viewpoint>* candidates) {
+  if (params_.refine_best == 0 || params_.refine_samples == 0) return;
+  std::vector<size_t> order(candidates->size());
+  std::iota(order.begin(), order.end(), 0);
+  const size_t seeds = std::min(order.size(), static_cast<size_t>(params_.refine_best));
+  std::partial_sort(order.begin(), order.begin() + seeds, order.end(), [&](size_t a, size_t b) {
+    return (*candidates)[a].gain > (*candidates)[b].gain || ((*candidates)[a].gain == (*candidates)[b].gain && a < b);
+  });
+  std::vector<Viewpoint> best;
+  for (size_t k = 0; k < seeds; ++k)
+    if ((*candidates)[order[k]].gain > 0) best.push_back((*candidates)[order[k]]);
+  if (best.empty()) return;  // nothing seen from any candidate: no neighbourhood to search
+  const size_t from = candidates->size();
+  for (Viewpoint& v : sampler_.around(map, best, params_.refine_samples, params_.refine_sigma, current, rng_))
+    candidates->push_back(std::move(v));
+  score(map, region, candidates, from);
 }
 
 }  // namespace viewpoint_selection

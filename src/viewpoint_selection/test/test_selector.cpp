@@ -195,3 +195,36 @@ TEST(Selector, BadParametersAndBadRegionsAreRefusedClearly) {
   EXPECT_FALSE(full.ok);
   EXPECT_NE(full.message.find("fully observed"), std::string::npos);
 }
+
+// Refinement adds the best candidates' neighbours to the random ones: the random candidates stay
+// what they were (the same stream, drawn first), the chosen view is never worse than the best of
+// them, the neighbours are feasible and inside the sampling box, and over a few seeds they do find
+// better views than the random candidates alone.
+TEST(Selector, RefinementKeepsTheRandomCandidatesAndFindsBetterViewsNearTheBest) {
+  const UR5eModel model;
+  WorldModel map = freeMap();
+  const VoxelSet region = boxCells(map, {0.45, -0.15, 0.0}, {0.6, 0.0, 0.12});
+  for (uint32_t c : region.cells()) map.setState(c, CellState::kUnobserved);
+  int improved = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    SelectorParams plain = fastParams(seed), refined = fastParams(seed);
+    plain.refine_best = 0;
+    refined.sampler.x_max = 0.2;  // the box the neighbours must keep to
+    plain.sampler.x_max = 0.2;
+    ViewpointSelector a(model, CameraIntrinsics::wristCamera(), plain), b(model, CameraIntrinsics::wristCamera(), refined);
+    const Selection sa = a.selectRegion(map, region, model.homeConfiguration());
+    const Selection sb = b.selectRegion(map, region, model.homeConfiguration());
+    ASSERT_TRUE(sa.ok && sb.ok) << sa.message << " / " << sb.message;
+    ASSERT_GT(sb.candidates.size(), sa.candidates.size()) << "seed " << seed << ": no neighbour was feasible";
+    for (size_t i = 0; i < sa.candidates.size(); ++i) {
+      EXPECT_TRUE(sa.candidates[i].camera_in_cabinet.isApprox(sb.candidates[i].camera_in_cabinet));
+      EXPECT_EQ(sa.candidates[i].gain, sb.candidates[i].gain);
+    }
+    EXPECT_GE(sb.best.gain, sa.best.gain);
+    improved += sb.best.gain > sa.best.gain;
+    const std::vector<Viewpoint> added(sb.candidates.begin() + sa.candidates.size(), sb.candidates.end());
+    expectFeasible(model, map, added);
+    for (const Viewpoint& v : added) EXPECT_LE(v.camera_in_cabinet.translation().x(), 0.2);
+  }
+  EXPECT_GE(improved, 3) << "of 12 seeds";
+}

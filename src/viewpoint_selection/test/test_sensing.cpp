@@ -82,7 +82,11 @@ TEST(RegionSensing, RecursionObservesAnLShapedRegionThatOneViewCannot) {
   const VoxelSet region = lRegion(once.truth());
   ASSERT_GT(region.size(), 50u);
   presetKnownExcept(once, region);
-  ViewpointSelector single(model, CameraIntrinsics::wristCamera(), params(5));
+  // Without refinement round the best candidates: refined, the selector finds a single view that
+  // sees the whole L (coverage 1.000), and the recursion this test is about has nothing to do.
+  SelectorParams unrefined = params(5);
+  unrefined.refine_best = 0;
+  ViewpointSelector single(model, CameraIntrinsics::wristCamera(), unrefined);
   const Selection s = single.selectRegion(once.map(), region, once.currentJoints());
   ASSERT_TRUE(s.ok) << s.message;
   std::string error;
@@ -92,7 +96,7 @@ TEST(RegionSensing, RecursionObservesAnLShapedRegionThatOneViewCannot) {
 
   FakeSensing fake(scene, model, 0.02);
   presetKnownExcept(fake, region);
-  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(5));
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), unrefined);
   const SensingResult r = regionSensing(selector, fake, region, sp);
   EXPECT_EQ(r.reason, StopReason::kCoverageReached) << r.message;
   EXPECT_GE(r.coverage, sp.coverage_goal) << r.message;

@@ -53,6 +53,12 @@ class CandidateSampler {
   std::vector<Viewpoint> sample(const retrieval_core::WorldModel& map, const std::vector<Focus>& foci,
                                 const retrieval_core::JointVector& current, retrieval_core::Random& rng) const;
 
+  // Up to per_seed feasible viewpoints near each of `seeds`: the camera moved by a Gaussian of
+  // `sigma` per axis and aimed at the seed's focus as sample() aims. Deterministic for `rng`.
+  std::vector<Viewpoint> around(const retrieval_core::WorldModel& map, const std::vector<Viewpoint>& seeds,
+                                int per_seed, double sigma, const retrieval_core::JointVector& current,
+                                retrieval_core::Random& rng) const;
+
   // The feasibility test on its own: fills `out` (joints, poses) and returns true when reachable and free.
   bool feasible(const retrieval_core::WorldModel& map, const Eigen::Isometry3d& camera_in_cabinet,
                 const retrieval_core::JointVector& current, Viewpoint* out) const;
@@ -60,6 +66,15 @@ class CandidateSampler {
   const SamplerParams& params() const { return params_; }
 
  private:
+  // `focus` perturbed by focus_sigma per axis: where a candidate looks.
+  Eigen::Vector3d aimPoint(const Eigen::Vector3d& focus, retrieval_core::Random& rng) const;
+  // The camera at `position` looking at `target`, rolled by `roll` (a NaN translation when closer
+  // than min_focus_distance).
+  Eigen::Isometry3d cameraAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target, double roll) const;
+  // The feasible ones of `poses`, in order, at most `limit`; tested on params.threads threads.
+  std::vector<Viewpoint> keepFeasible(const retrieval_core::WorldModel& map, std::vector<Viewpoint> poses,
+                                      const retrieval_core::JointVector& current, size_t limit) const;
+
   const retrieval_core::UR5eModel& model_;
   SamplerParams params_;
   ArmCollisionChecker checker_;

@@ -22,6 +22,13 @@ struct SelectorParams {
   SamplerParams sampler;
   int ray_cols = 64, ray_rows = 36;
   size_t min_frontier_cluster = 5;  // smaller frontier clusters are noise, not foci
+  // Local refinement: the refine_best best-scoring candidates are each perturbed refine_samples
+  // times (the camera moved by a Gaussian of refine_sigma per axis, aimed at the same focus) and the
+  // best of all is chosen. A view's gain changes smoothly with its pose away from occluding edges,
+  // so the neighbourhood of the best random candidates holds better views more often than the
+  // sampling box at large. 0 turns it off.
+  int refine_best = 8, refine_samples = 16;
+  double refine_sigma = 0.04;  // m
   uint64_t seed = 1;
 
   std::string validate() const;
@@ -51,6 +58,12 @@ class ViewpointSelector : public ViewpointSource {
  private:
   Selection select(const retrieval_core::WorldModel& map, const std::vector<Focus>& foci,
                    const retrieval_core::VoxelSet* region, const retrieval_core::JointVector& current, Selection result);
+  // Scores views[from..] for `region` (the whole cabinet when null).
+  void score(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet* region,
+             std::vector<Viewpoint>* views, size_t from) const;
+  // Appends the scored neighbours of the best scored candidates (SelectorParams::refine_*).
+  void refine(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet* region,
+              const retrieval_core::JointVector& current, std::vector<Viewpoint>* candidates);
 
   SelectorParams params_;
   CandidateSampler sampler_;

@@ -27,6 +27,9 @@ ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::Node
   p.sampler.max_attempts = positiveParam(pnh_, "max_attempts", p.sampler.max_attempts);
   p.sampler.threads = positiveParam(pnh_, "threads", p.sampler.threads);
   pnh_.param("collision_margin", p.sampler.collision_margin, p.sampler.collision_margin);
+  p.refine_best = retrieval_ros::paramAtLeast(pnh_, "refine_best", p.refine_best, 0);
+  p.refine_samples = retrieval_ros::paramAtLeast(pnh_, "refine_samples", p.refine_samples, 0);
+  p.refine_sigma = retrieval_ros::paramAtLeast(pnh_, "refine_sigma", p.refine_sigma, 0.0);
   p.ray_cols = positiveParam(pnh_, "ray_cols", p.ray_cols);
   p.ray_rows = positiveParam(pnh_, "ray_rows", p.ray_rows);
   const int seed = retrieval_ros::paramAtLeast(pnh_, "seed", static_cast<int>(p.seed), 0);
