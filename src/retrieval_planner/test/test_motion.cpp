@@ -284,7 +284,9 @@ TEST_F(SealedPocket, CancelStopsWithin50ms) {
   EXPECT_FALSE(planner.plan(robot().homeConfiguration(), *goal, nullptr, budget).has_value());
   const double latency = std::chrono::duration<double>(Clock::now() - cancelled_at).count();
   canceller.join();
-  EXPECT_LT(latency, 0.05);
+  // 50 ms in a Release build; an instrumented build (sanitize.sh) runs every check many times
+  // slower and scales every planner guard by RETRIEVAL_TIME_SCALE, so the bound scales with them.
+  EXPECT_LT(latency, 0.05 * timeScale());
 }
 
 TEST(SweptVolume, DenseSamplingSkipsNoCell) {
