@@ -324,7 +324,7 @@ TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {
   const PipelineResult l = f.go(o);
   EXPECT_FALSE(l.success);
   EXPECT_EQ(l.reason, PipelineFailure::kTimeLimit) << l.message;
-  EXPECT_LT(l.wall_time, 6.0);
+  EXPECT_LT(l.wall_time, 6.0 * timeScale());  // the limit stretches with RETRIEVAL_TIME_SCALE (sanitize.sh)
 
   // Cancelled at the first capture: no further capture, no planner call.
   SensedScene b(kEasySeed);
