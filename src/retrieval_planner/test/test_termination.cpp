@@ -1,5 +1,6 @@
 // Termination (OMPL 2denvs style: every planner, many seeded scenes): a 0.1 s budget returns by
-// 0.2 s whatever the scene, and a cancel stops a search within 50 ms.
+// 0.2 s whatever the scene, and a cancel stops a search within 50 ms (both times RETRIEVAL_TIME_SCALE,
+// as every budget, in the instrumented builds of sanitize.sh).
 #include <gtest/gtest.h>
 
 #include <thread>
@@ -19,7 +20,7 @@ TEST(Termination, TenthOfASecondBudgetReturnsByTwoTenths) {
       const Clock::time_point t0 = Clock::now();
       const PlanResult r = p->plan(*b->problem, Budget(0.1), seed);
       const double took = std::chrono::duration<double>(Clock::now() - t0).count();
-      EXPECT_LT(took, 0.2) << name << " seed " << seed;
+      EXPECT_LT(took, 0.2 * timeScale()) << name << " seed " << seed;  // budgets stretch with RETRIEVAL_TIME_SCALE
       EXPECT_LE(r.planning_time, took + 1e-6);
       if (!r.success) {
         EXPECT_NE(r.reason, FailureReason::kNone) << name;
@@ -59,7 +60,7 @@ TEST(Termination, CancelStopsTheOracleWithin50ms) {
   CancelToken token;
   PlanResult r;
   const double latency = cancelLatency(token, 0.3, [&] { r = oracle.plan(*b->problem, Budget(60.0, &token), 1); });
-  EXPECT_LT(latency, 0.05);
+  EXPECT_LT(latency, 0.05 * timeScale());
   if (latency > 0.0 && !r.success) {
     EXPECT_EQ(r.reason, FailureReason::kCancelled) << failureName(r.reason);
   }
@@ -74,7 +75,7 @@ TEST(Termination, CancelStopsEveryPlannerWithin50ms) {
       CancelToken token;
       PlanResult r;
       const double latency = cancelLatency(token, 0.02, [&] { r = p->plan(*b->problem, Budget(30.0, &token), seed); });
-      EXPECT_LT(latency, 0.05) << name << " seed " << seed;
+      EXPECT_LT(latency, 0.05 * timeScale()) << name << " seed " << seed;
       // Stopped by the cancel (not finished before it): then it says so.
       if (latency > 0.0 && !r.success) {
         EXPECT_EQ(r.reason, FailureReason::kCancelled) << name << " " << r.message;
