@@ -11,6 +11,10 @@
 namespace retrieval_core {
 namespace generator {
 
+// Draw order: every random draw is a statement of its own, never two in one call's arguments. The
+// order in which a call's arguments are evaluated is unspecified (GCC goes right to left, clang
+// left to right), and a seed must give the same scene whatever the compiler. Where draws once sat
+// in one call, they are now written in the order GCC drew them, so scenes are what they were.
 constexpr int kPoseTries = 200;
 constexpr double kObjectClearance = 0.0125;  // per object: 2.5 cm between neighbours, room for a finger
 constexpr double kWallMargin = 0.005;

@@ -27,8 +27,11 @@ double easyYaw(Random& rng, const ObjectClass& cls) {
 
 SceneObject easyPose(Random& rng, const Cabinet& c, const ObjectClass& cls) {
   const double r = 0.5 * std::hypot(cls.size.x(), cls.size.y()) + kWallMargin;
-  return makeObject(cls, rng.uniform(r, c.depth - r), rng.uniform(-0.5 * c.width + r, 0.5 * c.width - r),
-                    easyYaw(rng, cls));
+  // Yaw, y, x: one draw a statement (see "Draw order" in generator_common.h).
+  const double yaw = easyYaw(rng, cls);
+  const double y = rng.uniform(-0.5 * c.width + r, 0.5 * c.width - r);
+  const double x = rng.uniform(r, c.depth - r);
+  return makeObject(cls, x, y, yaw);
 }
 
 }  // namespace

@@ -31,8 +31,11 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, std::vector<S
   SceneObject target;
   bool placed = false;
   for (int i = 0; i < kPoseTries && !placed; ++i) {
-    target = uniformObject(rng, randomClass(rng, SceneStyle::kPaper), rng.uniform(0.0, cabinet.depth),
-                           rng.uniform(-0.5 * cabinet.width, 0.5 * cabinet.width));
+    // y, x, class, then the yaw: one draw a statement (see "Draw order" in generator_common.h).
+    const double y = rng.uniform(-0.5 * cabinet.width, 0.5 * cabinet.width);
+    const double x = rng.uniform(0.0, cabinet.depth);
+    const ObjectClass& cls = randomClass(rng, SceneStyle::kPaper);
+    target = uniformObject(rng, cls, x, y);
     placed = insideFloor(cabinet, target) && retrievableAlone(cabinet, target, grasps);
   }
   if (!placed) return false;

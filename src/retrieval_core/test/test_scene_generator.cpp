@@ -51,6 +51,27 @@ TEST(SceneGenerator, SameSeedSameScene) {
   EXPECT_FALSE(parseSceneStyle("hard", &style));
 }
 
+// A seed gives one scene on every machine and with every compiler: these files were written by a
+// GCC Release build, and a clang (sanitizer) build must generate them too. Before the generator
+// drew each random number in a statement of its own, clang (which evaluates a call's arguments left
+// to right, GCC right to left) generated other scenes for all 160 seeds tried.
+TEST(SceneGenerator, ASeedGivesTheSameSceneWithEveryCompiler) {
+  struct Golden {
+    const char* file;
+    SceneStyle style;
+    SceneSize size;
+    uint64_t seed;
+  };
+  const Golden goldens[] = {{"paper_small_1", SceneStyle::kPaper, SceneSize::kSmall, 1},
+                            {"paper_large_7", SceneStyle::kPaper, SceneSize::kLarge, 7},
+                            {"easy_small_2", SceneStyle::kEasy, SceneSize::kSmall, 2},
+                            {"easy_large_4", SceneStyle::kEasy, SceneSize::kLarge, 4}};
+  for (const Golden& g : goldens) {
+    const Scene expected = loadSceneFile(std::string(RETRIEVAL_TEST_DATA) + "/generated/" + g.file + ".yaml");
+    EXPECT_EQ(sceneToYaml(expected), sceneToYaml(generateScene(g.seed, g.size, g.style))) << g.file;
+  }
+}
+
 TEST(SceneGenerator, ClassesFitTheStyles) {
   ASSERT_GE(generatorObjectClasses(SceneStyle::kEasy).size(), 8u);
   for (const ObjectClass& c : generatorObjectClasses(SceneStyle::kEasy)) {

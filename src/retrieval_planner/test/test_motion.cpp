@@ -82,7 +82,8 @@ TEST(CollisionWorld, NeverLooserThanTheSimulator) {
   Random rng(3);
   int valid = 0, disagree = 0;
   for (int trial = 0; trial < 20; ++trial) {
-    const Scene s = oneTarget(rng.uniform(0.08, 0.40), rng.uniform(-0.3, 0.3));
+    const double y = rng.uniform(-0.3, 0.3);  // y before x: one draw a statement, GCC's old order
+    const Scene s = oneTarget(rng.uniform(0.08, 0.40), y);
     const WorldModel map = WorldModel::fromScene(s, 0.01);
     CollisionWorld world(robot(), map);
     world.setAllEnabled(false);
@@ -128,7 +129,8 @@ TEST(MotionPlanner, RrtConnectFindsValidPaths) {
   int solved = 0;
   const int trials = 10;
   for (int trial = 0; trial < trials; ++trial) {
-    const Scene s = oneTarget(rng.uniform(0.1, 0.35), rng.uniform(-0.25, 0.25));
+    const double y = rng.uniform(-0.25, 0.25);  // y before x: one draw a statement, GCC's old order
+    const Scene s = oneTarget(rng.uniform(0.1, 0.35), y);
     const WorldModel map = WorldModel::fromScene(s, 0.01);
     CollisionWorld world(robot(), map);  // the target is an obstacle: goals are pre-grasps
     MotionPlanner planner(world);
@@ -414,7 +416,9 @@ TEST(SweptVolume, ColumnMapMatchesVoxelIntersection) {
     for (int n = 0; n < 200; ++n) cells.push_back(static_cast<uint32_t>(rng.uniformInt(0, static_cast<int>(g.size()) - 1)));
     const VoxelSet v(cells);
     const ColumnMap cols(v, g);
-    SceneObject o = cylinder("o", rng.uniform(0.05, 0.45), rng.uniform(-0.35, 0.35), 0.04, rng.uniform(0.03, 0.3));
+    // One draw a statement, in GCC's old order (height, y, x): a seed gives the same on any compiler.
+    const double height = rng.uniform(0.03, 0.3), y = rng.uniform(-0.35, 0.35);
+    SceneObject o = cylinder("o", rng.uniform(0.05, 0.45), y, 0.04, height);
     const VoxelSet oc = map.objectCells(o);
     std::vector<uint32_t> fp;
     for (uint32_t c : oc.cells()) fp.push_back(c % static_cast<uint32_t>(g.nx * g.ny));

@@ -39,7 +39,8 @@ TEST(Oracle, AgreesWithBruteForce) {
     const int blockers = 1 + trial % 2;
     for (int i = 0; i < blockers; ++i) {
       for (int attempt = 0; attempt < 50; ++attempt) {
-        SceneObject o = cylinder("o" + std::to_string(i), rng.uniform(0.08, 0.26), ty + rng.uniform(-0.06, 0.06), 0.03);
+        const double y = ty + rng.uniform(-0.06, 0.06);  // y before x: one draw a statement, GCC's old order
+        SceneObject o = cylinder("o" + std::to_string(i), rng.uniform(0.08, 0.26), y, 0.03);
         bool clear = true;
         for (const auto& other : s.objects) clear = clear && !footprintsOverlap(o, other, 0.01);
         if (clear) {
