@@ -12,6 +12,21 @@ using retrieval_core::JointVector;
 using retrieval_core::Random;
 using retrieval_core::WorldModel;
 
+namespace {
+
+// A Gaussian offset of `sigma` per axis, drawn z, y, x. Each draw is its own statement: the order
+// of evaluation of a call's arguments is unspecified (GCC goes right to left, clang left to right),
+// and a seed must give the same candidates whatever the compiler. z, y, x is the order GCC always
+// drew them in, so the Release results stay as they were.
+Eigen::Vector3d gaussian3(Random& rng, double sigma) {
+  const double z = rng.normal(0, sigma);
+  const double y = rng.normal(0, sigma);
+  const double x = rng.normal(0, sigma);
+  return {x, y, z};
+}
+
+}  // namespace
+
 std::string SamplerParams::validate() const {
   if (candidates < 1) return "candidates must be >= 1 (got " + std::to_string(candidates) + ")";
   if (max_attempts < candidates) return "max_attempts must be >= candidates";
@@ -91,8 +106,16 @@ std::vector<Viewpoint> CandidateSampler::keepFeasible(const WorldModel& map, std
 }
 
 Eigen::Vector3d CandidateSampler::aimPoint(const Eigen::Vector3d& focus, Random& rng) const {
-  return focus + Eigen::Vector3d(rng.normal(0, params_.focus_sigma), rng.normal(0, params_.focus_sigma),
-                                 rng.normal(0, params_.focus_sigma));
+  return focus + gaussian3(rng, params_.focus_sigma);
+}
+
+double CandidateSampler::sideLimit(const retrieval_core::Cabinet& cab) const {
+  return std::max(0.0, 0.5 * cab.width - params_.side_margin);
+}
+
+double CandidateSampler::topLimit(const retrieval_core::Cabinet& cab, double x) const {
+  const double z_max = x < 0.0 ? cab.height + params_.z_above : cab.height - params_.z_min;
+  return std::max(params_.z_min, z_max);
 }
 
 Eigen::Isometry3d CandidateSampler::cameraAt(const Eigen::Vector3d& position, const Eigen::Vector3d& target,
@@ -110,7 +133,7 @@ std::vector<Viewpoint> CandidateSampler::sample(const WorldModel& map, const std
   for (const Focus& f : foci) total_weight += std::max(0.0, f.weight);
   if (foci.empty() || !(total_weight > 0)) return kept;
   const retrieval_core::Cabinet& cab = map.cabinet();
-  const double y_half = std::max(0.0, 0.5 * cab.width - params_.side_margin);
+  const double y_half = sideLimit(cab);
   int attempts = 0;
   while (static_cast<int>(kept.size()) < params_.candidates && attempts < params_.max_attempts) {
     // Draw a batch serially (the random stream decides everything), test it in parallel.
@@ -123,12 +146,13 @@ std::vector<Viewpoint> CandidateSampler::sample(const WorldModel& map, const std
       v.focus = foci[f].point;
       const Eigen::Vector3d target = aimPoint(v.focus, rng);
       const double x = rng.uniform(params_.x_min, params_.x_max);
-      const double z_max = x < 0.0 ? cab.height + params_.z_above : cab.height - params_.z_min;
-      const Eigen::Vector3d position(x, rng.uniform(-y_half, y_half), rng.uniform(params_.z_min, std::max(params_.z_min, z_max)));
+      const double z = rng.uniform(params_.z_min, topLimit(cab, x));  // z before y: see gaussian3()
+      const double y = rng.uniform(-y_half, y_half);
+      const Eigen::Vector3d position(x, y, z);
       v.camera_in_cabinet = cameraAt(position, target, rng.normal(0, params_.roll_sigma));
     }
     std::vector<Viewpoint> feasible_now = keepFeasible(map, std::move(poses), current, params_.candidates - kept.size());
-    kept.insert(kept.end(), feasible_now.begin(), feasible_now.end());
+    kept.insert(kept.end(), std::make_move_iterator(feasible_now.begin()), std::make_move_iterator(feasible_now.end()));
     attempts += batch;
   }
   return kept;
@@ -137,7 +161,7 @@ std::vector<Viewpoint> CandidateSampler::sample(const WorldModel& map, const std
 std::vector<Viewpoint> CandidateSampler::around(const WorldModel& map, const std::vector<Viewpoint>& seeds, int per_seed,
                                                 double sigma, const JointVector& current, Random& rng) const {
   const retrieval_core::Cabinet& cab = map.cabinet();
-  const double y_half = std::max(0.0, 0.5 * cab.width - params_.side_margin);
+  const double y_half = sideLimit(cab);
   std::vector<Viewpoint> poses;
   for (const Viewpoint& seed : seeds)
     for (int k = 0; k < per_seed; ++k) {
@@ -145,12 +169,11 @@ std::vector<Viewpoint> CandidateSampler::around(const WorldModel& map, const std
       v.focus = seed.focus;
       const Eigen::Vector3d target = aimPoint(v.focus, rng);
       Eigen::Vector3d position =
-          seed.camera_in_cabinet.translation() + Eigen::Vector3d(rng.normal(0, sigma), rng.normal(0, sigma), rng.normal(0, sigma));
+          seed.camera_in_cabinet.translation() + gaussian3(rng, sigma);
       // Within the sampling box, as sample() draws.
       position.x() = std::clamp(position.x(), params_.x_min, params_.x_max);
       position.y() = std::clamp(position.y(), -y_half, y_half);
-      const double z_max = position.x() < 0.0 ? cab.height + params_.z_above : cab.height - params_.z_min;
-      position.z() = std::clamp(position.z(), params_.z_min, std::max(params_.z_min, z_max));
+      position.z() = std::clamp(position.z(), params_.z_min, topLimit(cab, position.x()));
       v.camera_in_cabinet = cameraAt(position, target, rng.normal(0, params_.roll_sigma));
       poses.push_back(std::move(v));
     }

@@ -66,6 +66,10 @@ class CandidateSampler {
   const SamplerParams& params() const { return params_; }
 
  private:
+  // The sampling box, shared by sample() and around(): |y| up to sideLimit; z from z_min up to
+  // topLimit, which depends on x (above the cabinet top only in front of the opening).
+  double sideLimit(const retrieval_core::Cabinet& cab) const;
+  double topLimit(const retrieval_core::Cabinet& cab, double x) const;
   // `focus` perturbed by focus_sigma per axis: where a candidate looks.
   Eigen::Vector3d aimPoint(const Eigen::Vector3d& focus, retrieval_core::Random& rng) const;
   // The camera at `position` looking at `target`, rolled by `roll` (a NaN translation when closer
