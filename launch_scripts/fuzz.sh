@@ -45,13 +45,9 @@ for t in "${targets[@]}"; do
   [ -d "$root/src/retrieval_fuzz/corpus/$t" ] || { echo "fuzz.sh: no target '$t'" >&2; exit 2; }
 done
 
-unset LD_PRELOAD  # the sanitizers' runtime must be the first library loaded (test.sh preloads the loopback shim)
-# The instrumented libraries, not the Release ones a sourced devel/setup.bash puts on LD_LIBRARY_PATH
-# (searched before the binaries' RUNPATH: test.sh's fuzz runs loaded the Release libraries, and
-# only the targets' own files were instrumented).
-export LD_LIBRARY_PATH="$root/catkin_ws/devel_fuzz/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 # shellcheck source=clang_build.sh
 source "$root/launch_scripts/clang_build.sh"
+use_instrumented_libraries fuzz
 build_dir="$root/catkin_ws/build_fuzz"
 if [ "$build" = 1 ]; then
   clang_build fuzz "-O1 -fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined" "$jobs" \

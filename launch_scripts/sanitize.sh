@@ -49,13 +49,9 @@ while [ $# -gt 0 ]; do
   shift
 done
 
-unset LD_PRELOAD  # the sanitizers' runtime must be the first library loaded (test.sh preloads the loopback shim)
-# The instrumented libraries, not the Release ones a sourced devel/setup.bash puts on LD_LIBRARY_PATH
-# (searched before the binaries' RUNPATH: test.sh's fuzz runs loaded the Release libraries, and
-# only the targets' own files were instrumented).
-export LD_LIBRARY_PATH="$root/catkin_ws/devel_sanitize/lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 # shellcheck source=clang_build.sh
 source "$root/launch_scripts/clang_build.sh"
+use_instrumented_libraries sanitize
 flags="-O2 -fsanitize=address,undefined -fno-sanitize-recover=undefined"
 build_dir="$root/catkin_ws/build_sanitize"
 devel_dir="$root/catkin_ws/devel_sanitize"
