@@ -159,7 +159,12 @@ std::optional<JointPath> MotionPlanner::follow(const std::vector<Eigen::Isometry
   params.step = options_.cartesian_step;
   params.max_joint_jump = options_.max_joint_jump;
   params.check_step = options_.check_step;
-  auto valid = [&](const JointVector& q) { return world_.valid(q, held); };
+  // The object being reached is switched off in the world (the hand closes round it), but no
+  // link may cut into it on the way: checked only at the grasp, an upper arm passing over a tall
+  // box dipped into it (the simulator refused the path).
+  auto valid = [&](const JointVector& q) {
+    return world_.valid(q, held) && (clear_of == nullptr || world_.robotClearOf(q, *clear_of, 0.0));
+  };
   retrieval_core::ConfigurationTest clear;
   if (clear_of != nullptr)
     clear = [&](const JointVector& q) { return world_.robotClearOf(q, *clear_of, options_.object_clearance); };

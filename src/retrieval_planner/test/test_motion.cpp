@@ -124,6 +124,41 @@ TEST(MotionPlanner, ReachStartsOutsideAndIsSmooth) {
 }
 
 // OMPL 2denvs style: many seeded trials, each must succeed and validate in the simulator.
+// The object being reached is switched off in the world (the hand closes round it), yet no link
+// may pass through it on the way. A grasp's own reach, continued 12 cm on along its approach
+// (through the can) and then 20 cm sideways, ends with the robot clear of the can; it must be
+// refused all the same. (Checked only at the grasp, an upper arm passing over a tall box dipped
+// into it and the simulator refused the path.)
+TEST(MotionPlanner, FollowKeepsEveryLinkOutOfTheObjectItReaches) {
+  const Scene s = oneTarget(0.30, 0.0);
+  const SceneObject& can = s.objects[0];
+  const WorldModel map = WorldModel::fromScene(s, 0.01);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);
+  MotionPlanner planner(world);
+  const JointVector home = robot().homeConfiguration();
+  std::vector<Eigen::Isometry3d> through;
+  for (const auto& g : grasps().grasps(can)) {
+    for (const auto& waypoints : planner.reachWaypoints(g.grasp_in_cabinet, can, nullptr)) {
+      if (!planner.follow(waypoints, nullptr, home, nullptr, &can)) continue;
+      through = waypoints;
+      Eigen::Isometry3d on = g.grasp_in_cabinet;
+      on.translation() += 0.12 * g.grasp_in_cabinet.linear().col(2);
+      through.push_back(on);
+      on.translation().y() += g.grasp_in_cabinet.translation().y() > can.pose.y ? -0.20 : 0.20;
+      through.push_back(on);
+      break;
+    }
+    if (!through.empty()) break;
+  }
+  ASSERT_FALSE(through.empty()) << "no grasp of the can has a reach";
+  const auto unchecked = planner.follow(through, nullptr, home, nullptr, nullptr);
+  ASSERT_TRUE(unchecked.has_value()) << "the path itself must be feasible for the test to mean anything";
+  EXPECT_TRUE(world.robotClearOf(unchecked->back(), can, planner.options().object_clearance))
+      << "the path ends clear of the can";
+  EXPECT_FALSE(planner.follow(through, nullptr, home, nullptr, &can).has_value());
+}
+
 TEST(MotionPlanner, RrtConnectFindsValidPaths) {
   Random rng(11);
   int solved = 0;
