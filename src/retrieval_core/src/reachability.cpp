@@ -75,8 +75,11 @@ bool reachFollowable(const UR5eModel& model, const Cabinet& cabinet, const Scene
   OrientedBox carried = objectBox(cabinet, object, yaw, params.carry_lift, 0.0);
   carried.pose = (cabinet.pose() * grasp).inverse() * carried.pose;
   const OrientedBox* carried_ptr = params.carry ? &carried : nullptr;
+  // Every configuration keeps the arm out of the object itself (as the planner's reaches do), the
+  // grasp keeps object_clearance from it.
   auto clear = [&](const JointVector& q) {
     if (!configurationClear(model, q, walls, params, carried_ptr)) return false;
+    if (params.seat && !armClearsObject(model, cabinet, q, object, yaw, 0.0)) return false;
     for (const SceneObject& ob : params.obstacles)
       if (!armClearsObject(model, cabinet, q, ob, ob.pose.yaw, params.object_clearance)) return false;
     return true;

@@ -65,12 +65,13 @@ class MotionPlanner {
   // and segment checked (with `held` when not null: carrying, the first waypoint also leaves the
   // object's footprint outside the opening). Returns first waypoint ... grasp. Gives up (nullopt)
   // as soon as `budget` (when given) asks to stop. With `clear_of_object`, a branch only counts
-  // when it ends with the robot clear of `object` (the one being grasped).
+  // when no link touches `object` (the one being grasped) on the way and the grasp keeps
+  // object_clearance from it.
   std::optional<JointPath> reach(const Eigen::Isometry3d& grasp_in_cabinet, const SceneObject& object,
                                  const HeldObject* held, const JointVector& seed, const Budget* budget = nullptr,
                                  bool clear_of_object = false) const;
   // One Cartesian path through TCP `waypoints` (cabinet frame), checked as reach() checks it; with
-  // `clear_of`, its last configuration keeps clear of that object.
+  // `clear_of`, no configuration touches that object and the last keeps object_clearance from it.
   std::optional<JointPath> follow(const std::vector<Eigen::Isometry3d>& waypoints, const HeldObject* held,
                                   const JointVector& seed, const Budget* budget = nullptr,
                                   const SceneObject* clear_of = nullptr) const;
