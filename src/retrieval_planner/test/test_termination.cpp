@@ -51,7 +51,8 @@ double cancelLatency(CancelToken& token, double delay, Work work) {
 TEST(Termination, CancelStopsTheOracleWithin50ms) {
   const Scene s = generateScene(7, SceneSize::kLarge, SceneStyle::kEasy);
   auto b = makeBundle(s);
-  // A deep exhaustive search with no node cap runs until the cancel.
+  // A deep exhaustive search with no node cap: about 0.25 s on this scene uncancelled (Release, 2
+  // shared cores), so a cancel after 20 ms finds it running.
   Oracle::Options opt;
   opt.node_cap = 100000000;
   opt.extra_depth = 6;
@@ -59,28 +60,30 @@ TEST(Termination, CancelStopsTheOracleWithin50ms) {
   Oracle oracle(opt);
   CancelToken token;
   PlanResult r;
-  const double latency = cancelLatency(token, 0.3, [&] { r = oracle.plan(*b->problem, Budget(60.0, &token), 1); });
+  const double latency = cancelLatency(token, 0.02, [&] { r = oracle.plan(*b->problem, Budget(60.0, &token), 1); });
+  ASSERT_GT(latency, 0.0) << "the oracle ended before the cancel: nothing was cancelled";
   EXPECT_LT(latency, 0.05 * timeScale());
-  if (latency > 0.0 && !r.success) {
-    EXPECT_EQ(r.reason, FailureReason::kCancelled) << failureName(r.reason);
-  }
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.reason, FailureReason::kCancelled) << failureName(r.reason);
 }
 
 TEST(Termination, CancelStopsEveryPlannerWithin50ms) {
-  for (uint64_t seed = 2; seed <= 3; ++seed) {
-    const Scene s = generateScene(seed, SceneSize::kLarge, SceneStyle::kEasy);
-    for (const auto& name : plannerNames()) {
+  for (const auto& name : plannerNames()) {
+    int cancelled_while_running = 0;
+    for (uint64_t seed = 2; seed <= 3; ++seed) {
+      const Scene s = generateScene(seed, SceneSize::kLarge, SceneStyle::kEasy);
       auto b = makeBundle(s);  // fresh caches: the planner does all the geometry itself
       auto p = makePlanner(name);
       CancelToken token;
       PlanResult r;
       const double latency = cancelLatency(token, 0.02, [&] { r = p->plan(*b->problem, Budget(30.0, &token), seed); });
       EXPECT_LT(latency, 0.05 * timeScale()) << name << " seed " << seed;
-      // Stopped by the cancel (not finished before it): then it says so.
-      if (latency > 0.0 && !r.success) {
-        EXPECT_EQ(r.reason, FailureReason::kCancelled) << name << " " << r.message;
-      }
+      // Ended before the cancel, finished in the moment after it, or stopped by it and says so.
+      const bool stopped = latency > 0.0 && !r.success;
+      EXPECT_TRUE(!stopped || r.reason == FailureReason::kCancelled) << name << " seed " << seed << ": " << r.message;
+      cancelled_while_running += stopped;
     }
+    EXPECT_GT(cancelled_while_running, 0) << name << " ended before the cancel on both scenes: nothing was cancelled";
   }
 }
 
