@@ -104,7 +104,7 @@ TEST(Termination, AnMctsTreeNeverGrowsPastItsNodeCap) {
     const size_t one_iteration = 2 * b->problem->numObjects() * options.placements_per_object *
                                      (1 + options.max_widenings) + options.rollout_depth;
     EXPECT_LE(mcts.tree().size(), cap + one_iteration) << "seed " << seed;
-    EXPECT_LT(r.planning_time, 30.0);
+    EXPECT_LT(r.planning_time, 30.0 * timeScale());  // the budget, as Budget stretches it
     if (!r.success && mcts.tree().size() >= cap) {
       EXPECT_EQ(r.reason, FailureReason::kTimeOut) << "seed " << seed;
       ++capped;
