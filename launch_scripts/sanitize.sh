@@ -4,7 +4,7 @@ set -uo pipefail
 
 usage() {
   cat <<'EOF2'
-Usage: launch_scripts/sanitize.sh [--package NAME] [--test NAME]... [--jobs N] [--parallel N] [--time-scale S] [--no-build] [--help]
+Usage: launch_scripts/sanitize.sh [--package NAME] [--test NAME]... [--jobs N] [--parallel N] [--time-scale S] [--timeout S] [--no-build] [--help]
 
 Builds every gtest of the workspace (catkin_add_gtest; not the rostests, which need a master) in
 catkin_ws/build_sanitize with clang 14, -fsanitize=address,undefined (any UB is an error, leaks too),
@@ -22,6 +22,8 @@ decide as in a Release build instead of running out of time (retrieval_planner/c
   --jobs N        build jobs (default 2)
   --parallel N    binaries run at once (default 1; 2 uses both cores of this machine)
   --time-scale S  RETRIEVAL_TIME_SCALE of the runs (default 30)
+  --timeout S     seconds a binary may run before it counts as failed (default 3600; the scene
+                  generator's tests need about two hours instrumented on a shared 2-core machine)
   --no-build      run the binaries already built
 EOF2
 }
@@ -33,6 +35,7 @@ jobs=2
 parallel=1
 build=1
 time_scale=30
+timeout_s=3600
 while [ $# -gt 0 ]; do
   case "$1" in
     --package) package="${2:?--package needs a name}"; shift ;;
@@ -42,6 +45,8 @@ while [ $# -gt 0 ]; do
                 parallel="$2"; shift ;;
     --time-scale) [[ "${2:-}" =~ ^[0-9]+([.][0-9]+)?$ ]] || { echo "sanitize.sh: --time-scale needs a number" >&2; exit 2; }
                   time_scale="$2"; shift ;;
+    --timeout) [[ "${2:-}" =~ ^[1-9][0-9]*$ ]] || { echo "sanitize.sh: --timeout needs a number of seconds" >&2; exit 2; }
+               timeout_s="$2"; shift ;;
     --no-build) build=0 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "sanitize.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
@@ -90,7 +95,7 @@ run_one() {
   local pkg="${1%%/*}" name="${1#*/}"
   local binary="$devel_dir/lib/$pkg/$name" log="$logs/$name.log" start rc tests reports verdict
   start=$(date +%s)
-  (cd "$root/catkin_ws/src/$pkg" && nice -n 10 timeout 3600 "$binary" --gtest_color=no) > "$log" 2>&1
+  (cd "$root/catkin_ws/src/$pkg" && nice -n 10 timeout "$timeout_s" "$binary" --gtest_color=no) > "$log" 2>&1
   rc=$?
   tests=$(grep -oE '^\[==========\] [0-9]+ tests? from .* ran' "$log" | grep -oE '[0-9]+' | head -n 1)
   reports=$(grep -cE 'ERROR: (AddressSanitizer|LeakSanitizer)|runtime error:' "$log")
