@@ -10,7 +10,7 @@
 namespace retrieval_bench {
 
 const std::vector<std::string>& generatorStyles() {
-  static const std::vector<std::string> styles{"paper", "easy"};
+  static const std::vector<std::string> styles{"paper", "easy", "authors"};
   return styles;
 }
 
@@ -52,8 +52,8 @@ retrieval_core::Scene loadScene(const std::string& spec) {
                                 std::to_string(retrieval_core::kMaxSceneObjects));
   retrieval_core::SceneStyle style;
   retrieval_core::parseSceneStyle(parts[0], &style);
-  if (objects != 0 && style != retrieval_core::SceneStyle::kPaper)
-    throw std::invalid_argument("scene '" + spec + "': a count of objects is for the paper style");
+  if (objects != 0 && style == retrieval_core::SceneStyle::kEasy)
+    throw std::invalid_argument("scene '" + spec + "': a count of objects is for the paper and authors styles");
   return retrieval_core::generateScene(
       seed, parts[1] == "large" ? retrieval_core::SceneSize::kLarge : retrieval_core::SceneSize::kSmall, style,
       static_cast<int>(objects));

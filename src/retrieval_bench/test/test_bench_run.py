@@ -140,10 +140,10 @@ class BenchRun(unittest.TestCase):
         self.assertIn("--objects must be counts from 2 to 16", r.stderr)
         r = bench("--n", "1", "--objects", "6", "--style", "easy", "--out", str(pathlib.Path(self.tmp.name) / "bad5"))
         self.assertNotEqual(r.returncode, 0)
-        self.assertIn("--objects is for generated paper-style scenes", r.stderr)
+        self.assertIn("--objects is for generated paper- and authors-style scenes", r.stderr)
         # The run binary checks a scene spec's count itself.
         for spec, why in (("gen:paper:small:1:40", "objects must be from 2 to 16"),
-                          ("gen:easy:small:1:6", "a count of objects is for the paper style"),
+                          ("gen:easy:small:1:6", "a count of objects is for the paper and authors styles"),
                           ("gen:paper:small:1:x", "objects must be a non-negative integer")):
             r = subprocess.run([str(runner_binary()), "--scene", spec, "--method", "mas/or_mcts", "--check"],
                                capture_output=True, text=True, check=False)

@@ -58,8 +58,9 @@ class BlockingTracker {
 
 // One attempt of a style; false when this attempt's random choices cannot satisfy the constraints.
 bool attemptEasy(Random& rng, const Cabinet& cabinet, std::vector<SceneObject>& objects, int& target_index);
-// others: how many non-target objects (-1: the paper's five to eight).
-bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, std::vector<SceneObject>& objects,
+// others: how many non-target objects (-1: the paper's five to eight). spaced: the authors' layout
+// (anywhere on the floor, kAuthorsSpacing apart) instead of packed round the target.
+bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, bool spaced, std::vector<SceneObject>& objects,
                   int& target_index);
 
 }  // namespace generator

@@ -1,5 +1,5 @@
-// The paper style (scene_generator.h): "an arbitrary target object surrounded by randomly placed
-// five to eight non-target objects" (paper §IV), any class, any yaw.
+// The paper and authors styles (scene_generator.h): "an arbitrary target object surrounded by
+// randomly placed five to eight non-target objects" (paper §IV), any class, any yaw.
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -13,6 +13,8 @@ namespace {
 
 // Objects stand within this distance (centre to centre) of the target: packed around it.
 constexpr double kPackRadius = 0.22;
+// The authors' layout: centres this far apart, and this far from the target.
+constexpr double kAuthorsSpacing = 0.16, kAuthorsTargetSpacing = 0.20;
 // How much wider than the hand's corridor the arm's swept volume may be (the planner grows fixed
 // obstacles by about this much: two 1 cm cells and the hand's clearance).
 constexpr double kArmSweepMargin = 0.025;
@@ -21,9 +23,20 @@ SceneObject uniformObject(Random& rng, const ObjectClass& cls, double x, double 
   return makeObject(cls, x, y, rng.uniform(-M_PI, M_PI));
 }
 
+double centreDistance(const SceneObject& a, const SceneObject& b) {
+  return std::hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y);
+}
+
+// The authors' spacing rule for `o` among `placed` (the target first).
+bool spacedOut(const std::vector<SceneObject>& placed, const SceneObject& o) {
+  for (size_t i = 0; i < placed.size(); ++i)
+    if (centreDistance(placed[i], o) < (i == 0 ? kAuthorsTargetSpacing : kAuthorsSpacing)) return false;
+  return true;
+}
+
 }  // namespace
 
-bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, std::vector<SceneObject>& objects,
+bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, bool spaced, std::vector<SceneObject>& objects,
                   int& target_index) {
   objects.clear();
   const ReachabilityParams grasps = styleGraspParams(SceneStyle::kPaper);
@@ -43,7 +56,8 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, std::vector<S
 
   // 2. The others packed around it: uniform in a disc about the target, uniform yaws. The count is
   //    drawn even when it is given, so that a given count changes nothing else of the scene; more
-  //    than eight get a wider disc (no denser than eight in the paper's).
+  //    than eight get a wider disc (no denser than eight in the paper's). Spaced: uniform on the
+  //    floor instead, by the authors' spacing rule.
   int n_others = rng.uniformInt(5, 8);
   if (others >= 0) n_others = others;
   const double pack_radius = kPackRadius * std::sqrt(std::max(1.0, n_others / 8.0));
@@ -51,10 +65,16 @@ bool attemptPaper(Random& rng, const Cabinet& cabinet, int others, std::vector<S
   for (int k = 0; k < n_others; ++k) {
     bool ok = false;
     for (int i = 0; i < kPoseTries && !ok; ++i) {
-      const double rho = pack_radius * std::sqrt(rng.uniform(0.0, 1.0)), phi = rng.uniform(-M_PI, M_PI);
-      const SceneObject o = uniformObject(rng, randomClass(rng, SceneStyle::kPaper),
-                                          target.pose.x + rho * std::cos(phi), target.pose.y + rho * std::sin(phi));
-      if (!fits(all, cabinet, o)) continue;
+      double x, y;
+      if (spaced) {
+        y = rng.uniform(-0.5 * cabinet.width, 0.5 * cabinet.width);
+        x = rng.uniform(0.0, cabinet.depth);
+      } else {
+        const double rho = pack_radius * std::sqrt(rng.uniform(0.0, 1.0)), phi = rng.uniform(-M_PI, M_PI);
+        x = target.pose.x + rho * std::cos(phi), y = target.pose.y + rho * std::sin(phi);
+      }
+      const SceneObject o = uniformObject(rng, randomClass(rng, SceneStyle::kPaper), x, y);
+      if (!fits(all, cabinet, o) || (spaced && !spacedOut(all, o))) continue;
       all.push_back(o);
       ok = true;
     }

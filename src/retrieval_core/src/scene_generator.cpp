@@ -80,11 +80,19 @@ size_t BlockingTracker::firstFree() {
 
 }  // namespace generator
 
-const char* sceneStyleName(SceneStyle style) { return style == SceneStyle::kEasy ? "easy" : "paper"; }
+const char* sceneStyleName(SceneStyle style) {
+  switch (style) {
+    case SceneStyle::kEasy: return "easy";
+    case SceneStyle::kAuthors: return "authors";
+    case SceneStyle::kPaper: break;
+  }
+  return "paper";
+}
 
 bool parseSceneStyle(const std::string& name, SceneStyle* style) {
   if (name == "paper") *style = SceneStyle::kPaper;
   else if (name == "easy") *style = SceneStyle::kEasy;
+  else if (name == "authors") *style = SceneStyle::kAuthors;
   else return false;
   return true;
 }
@@ -172,15 +180,16 @@ Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, GeneratorSt
 }
 
 Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, int objects, GeneratorStats* stats) {
-  if (objects != 0 && (style != SceneStyle::kPaper || objects < kMinSceneObjects || objects > kMaxSceneObjects))
-    throw std::invalid_argument("generateScene: a count of objects is for the paper style, from " +
+  if (objects != 0 && (style == SceneStyle::kEasy || objects < kMinSceneObjects || objects > kMaxSceneObjects))
+    throw std::invalid_argument("generateScene: a count of objects is for the paper and authors styles, from " +
                                 std::to_string(kMinSceneObjects) + " to " + std::to_string(kMaxSceneObjects) +
                                 " (got " + std::to_string(objects) + ")");
   constexpr int kMaxAttempts = 500;
   Random rng(seed);
   Scene scene;
   const bool large = size == SceneSize::kLarge;
-  scene.name = std::string(style == SceneStyle::kEasy ? "easy_" : "") + (large ? "large_" : "small_") +
+  scene.name = std::string(style == SceneStyle::kPaper ? "" : std::string(sceneStyleName(style)) + "_") +
+               (large ? "large_" : "small_") +
                std::to_string(seed) + (objects != 0 ? "_n" + std::to_string(objects) : "");
   Cabinet c;
   c.height = large ? 0.55 : 0.40;
@@ -194,7 +203,7 @@ Scene generateScene(uint64_t seed, SceneSize size, SceneStyle style, int objects
     const bool ok = style == SceneStyle::kEasy
                         ? generator::attemptEasy(attempt_rng, scene.cabinet, scene.objects, target_index)
                         : generator::attemptPaper(attempt_rng, scene.cabinet, objects != 0 ? objects - 1 : -1,
-                                                  scene.objects, target_index);
+                                                  style == SceneStyle::kAuthors, scene.objects, target_index);
     if (!ok) continue;
     // Check the finished scene as a whole, independently of how it was built.
     try {

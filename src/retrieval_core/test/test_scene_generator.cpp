@@ -29,7 +29,7 @@ SceneObject cylinderAt(const std::string& name, double x, double y, double r, do
 }  // namespace
 
 TEST(SceneGenerator, SameSeedSameScene) {
-  for (SceneStyle style : {SceneStyle::kPaper, SceneStyle::kEasy}) {
+  for (SceneStyle style : {SceneStyle::kPaper, SceneStyle::kEasy, SceneStyle::kAuthors}) {
     for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
       for (uint64_t seed : {0ull, 1ull, 12345ull}) {
         const std::string a = sceneToYaml(generateScene(seed, size, style));
@@ -48,6 +48,8 @@ TEST(SceneGenerator, SameSeedSameScene) {
   SceneStyle style;
   EXPECT_TRUE(parseSceneStyle("paper", &style) && style == SceneStyle::kPaper);
   EXPECT_TRUE(parseSceneStyle("easy", &style) && style == SceneStyle::kEasy);
+  EXPECT_TRUE(parseSceneStyle("authors", &style) && style == SceneStyle::kAuthors);
+  EXPECT_STREQ(sceneStyleName(SceneStyle::kAuthors), "authors");
   EXPECT_FALSE(parseSceneStyle("hard", &style));
 }
 
@@ -181,6 +183,35 @@ TEST(SceneGenerator, EveryPaperSceneMeetsEveryConstraint) {
                 seconds / kPaperSeeds);
     EXPECT_GT(unpickable, 0);  // some obstacles cannot be moved: the paper style keeps them
   }
+}
+
+// The authors' layout: every constraint of the paper style, the other objects at least 0.16 m apart
+// and 0.20 m from the target (centre to centre), spread over the floor rather than packed round the
+// target as the paper style packs them (within 0.22 m).
+TEST(SceneGenerator, EveryAuthorsSceneKeepsTheAuthorsSpacing) {
+  constexpr int kAuthorsSeeds = 20;
+  int beyond_packing = 0, others = 0;
+  for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
+    for (int seed = 0; seed < kAuthorsSeeds; ++seed) {
+      const Scene s = generateScene(seed, size, SceneStyle::kAuthors);
+      EXPECT_EQ(s.name.rfind("authors_", 0), 0u) << s.name;
+      expectCabinetAndLayout(s, size == SceneSize::kLarge, SceneStyle::kAuthors);
+      const SceneObject& target = s.objects[s.targetIndex()];
+      auto distance = [](const SceneObject& a, const SceneObject& b) {
+        return std::hypot(a.pose.x - b.pose.x, a.pose.y - b.pose.y);
+      };
+      for (size_t i = 0; i < s.objects.size(); ++i) {
+        if (static_cast<int>(i) == s.targetIndex()) continue;
+        EXPECT_GE(distance(s.objects[i], target), 0.20 - 1e-9) << s.name << " " << s.objects[i].name;
+        beyond_packing += distance(s.objects[i], target) > 0.22;
+        ++others;
+        for (size_t j = 0; j < i; ++j)
+          if (static_cast<int>(j) != s.targetIndex())
+            EXPECT_GE(distance(s.objects[i], s.objects[j]), 0.16 - 1e-9) << s.name << " " << s.objects[i].name;
+      }
+    }
+  }
+  EXPECT_GT(beyond_packing, others / 2) << beyond_packing << " of " << others << " beyond 0.22 m of the target";
 }
 
 // The scale sweep's scenes: a given count of objects, every constraint still met, and the rest of

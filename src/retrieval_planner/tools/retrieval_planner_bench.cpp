@@ -3,7 +3,7 @@
 // and ends with the RESULT line.
 //   --n N            scenes (default 50)
 //   --seed S         first scene seed (default 1)
-//   --style S        generator style: paper (default) or easy (retrieval_core::SceneStyle)
+//   --style S        generator style: paper (default), easy or authors (retrieval_core::SceneStyle)
 //   --scenes DIR     every *.yaml scene file of DIR (sorted) instead of generated scenes
 //   --budget B       seconds per planner call (default 30, the paper's)
 //   --observation O  true: the fully known scene (default); front: the fused map of one view of
@@ -106,7 +106,7 @@ WorldModel sense(const Scene& scene, const UR5eModel& robot, const GraspGenerato
 }
 
 int usage(const char* why) {
-  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--style paper|easy] [--scenes DIR] [--budget SECONDS] [--observation true|front|sensed]\n", why);
+  std::fprintf(stderr, "retrieval_planner_bench: %s\nusage: retrieval_planner_bench [--n N] [--seed S] [--style paper|easy|authors] [--scenes DIR] [--budget SECONDS] [--observation true|front|sensed]\n", why);
   return 2;
 }
 
@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
       seed = std::strtoull(v.c_str(), &end, 10);
       if (*end) return usage("--seed must be an integer");
     } else if (a == "--style") {
-      if (!parseSceneStyle(v, &style)) return usage("--style must be paper or easy");
+      if (!parseSceneStyle(v, &style)) return usage("--style must be paper, easy or authors");
     } else if (a == "--scenes") {
       scene_dir = v;
     } else if (a == "--budget") {

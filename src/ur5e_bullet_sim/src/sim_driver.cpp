@@ -35,7 +35,7 @@ const char* kOpticalFrame = "camera_depth_optical_frame";
 Scene generate(uint64_t seed, const std::string& size, const std::string& style_name) {
   retrieval_core::SceneStyle style = retrieval_core::SceneStyle::kPaper;
   if (!style_name.empty() && !retrieval_core::parseSceneStyle(style_name, &style))
-    throw retrieval_core::SceneError("style: must be 'paper' or 'easy' (got '" + style_name + "')");
+    throw retrieval_core::SceneError("style: must be 'paper', 'easy' or 'authors' (got '" + style_name + "')");
   if (size == "small") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kSmall, style);
   if (size == "large") return retrieval_core::generateScene(seed, retrieval_core::SceneSize::kLarge, style);
   throw retrieval_core::SceneError("size: must be 'small' or 'large' (got '" + size + "')");
