@@ -61,12 +61,16 @@ CollisionWorld::CollisionWorld(const retrieval_core::UR5eModel& robot, const ret
   const auto& grid = map.grid();
   unknown_ = map.unknownSpaceMask();
   const std::vector<uint8_t> belongs = map.objectMask(options_.object_cell_margin);
+  // The octree lives in the grid's own frame (its corner at the origin): its cells are then the
+  // map's cells. In the cabinet frame they would not be: the octree's cells lie on a lattice of
+  // whole multiples of the resolution, and the grid's origin is half a cell off that lattice when
+  // the width spans an odd number of cells, which put every static cell half a cell aside.
   auto tree = std::make_shared<octomap::OcTree>(grid.resolution);
   for (uint32_t cell = 0; cell < grid.size(); ++cell) {
     const bool obstacle = (unknown_[cell] && options_.unobserved_is_obstacle) ||
                           (map.state(cell) == CellState::kOccupied && !belongs[cell]);
     if (!obstacle) continue;
-    const Eigen::Vector3d p = grid.centre(cell);
+    const Eigen::Vector3d p = grid.centre(cell) - grid.origin;
     tree->updateNode(octomap::point3d(p.x(), p.y(), p.z()), true, true);
     ++num_static_cells_;
   }
@@ -74,7 +78,7 @@ CollisionWorld::CollisionWorld(const retrieval_core::UR5eModel& robot, const ret
     tree->updateInnerOccupancy();
     tree->prune();
     auto obj = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(tree));
-    obj->setTransform(cabinet_pose_);
+    obj->setTransform(cabinet_pose_ * Eigen::Translation3d(grid.origin));
     obj->computeAABB();
     walls_.push_back({obj, true});
   }

@@ -55,6 +55,47 @@ TEST(CollisionWorld, HomeIsValidAndWallsAreObstacles) {
   EXPECT_THROW(world.setEnabled(5, true), std::out_of_range);
 }
 
+// A static cell (here an occupied cell no object explains) is an obstacle exactly where the map has
+// it, whether the width spans an even or an odd number of cells. A can is held where it stands in
+// the cabinet, the arm at home outside (the held shape is attached to the grasp frame wherever it
+// is); each cell round the can is made the only static cell in turn, and the can must hit it exactly
+// when the cell's box overlaps the can. With an odd count the octree's cells once sat half a cell aside.
+TEST(CollisionWorld, StaticCellsAreWhereTheMapHasThem) {
+  for (double width : {0.80, 0.81}) {
+    Scene s = emptyCabinet(0.5, width);
+    // Off the cells' lattice, so that the cells round it lie at every distance from it.
+    const SceneObject can = cylinder("can", 0.3025, -0.1025, 0.034, 0.12);
+    WorldModel empty = WorldModel::fromScene(s, 0.01);
+    const CabinetGrid& grid = empty.grid();
+    EXPECT_EQ(grid.ny % 2, width > 0.805 ? 1 : 0);
+    for (uint32_t c = 0; c < grid.size(); ++c) empty.setState(c, CellState::kFree);
+    const JointVector home = robot().homeConfiguration();
+    const Eigen::Isometry3d grasp = robot().forward(home) * robot().tool0ToGrasp();
+    const HeldObject held{can, grasp.inverse() * s.cabinet.pose() * can.poseInCabinet()};
+    int compared = 0, overlapping = 0;
+    for (uint32_t c = 0; c < grid.size(); ++c) {
+      const Eigen::Vector3d p = grid.centre(c);
+      // The distance of the can's footprint from the cell's square; cells below the can's top.
+      const double dx = std::max(0.0, std::abs(p.x() - can.pose.x) - 0.005);
+      const double dy = std::max(0.0, std::abs(p.y() - can.pose.y) - 0.005);
+      const double gap = std::hypot(dx, dy) - can.radius();
+      if (std::abs(gap) > 0.012 || std::abs(gap) < 0.001 || p.z() > can.height() - 0.01) continue;
+      WorldModel one = empty;
+      one.setState(c, CellState::kOccupied);
+      const CollisionWorld world(robot(), one);
+      ASSERT_EQ(world.numStaticCells(), 1u);
+      ASSERT_EQ(world.firstCollision(home), "");
+      const bool overlaps = gap < 0.0;
+      EXPECT_EQ(!world.valid(home, &held), overlaps)
+          << "width " << width << ": cell (" << p.transpose() << "), " << 1000 * gap << " mm from the can";
+      ++compared;
+      overlapping += overlaps;
+    }
+    EXPECT_GT(overlapping, 50) << "width " << width;
+    EXPECT_GT(compared - overlapping, 50) << "width " << width;
+  }
+}
+
 TEST(CollisionWorld, UnobservedCellsBlockOnlyWhenAsked) {
   const Scene s = oneTarget();
   WorldModel map = WorldModel::fromScene(s, 0.01);
