@@ -134,6 +134,25 @@ VoxelSet WorldModel::objectCells(const SceneObject& o, double margin) const {
   return VoxelSet(std::move(out));
 }
 
+bool WorldModel::cellMeets(uint32_t cell, const SceneObject& o) const {
+  const double half = 0.5 * grid_.resolution;
+  const Eigen::Vector3d c = grid_.centre(cell);
+  if (c.z() - half >= o.height()) return false;
+  const double dx = c.x() - o.pose.x, dy = c.y() - o.pose.y;
+  if (o.shape == ShapeType::kCylinder) {
+    const double qx = std::max(std::abs(dx) - half, 0.0), qy = std::max(std::abs(dy) - half, 0.0);
+    return std::hypot(qx, qy) < o.radius();
+  }
+  // Separating axes of a square and a rectangle: the cabinet's x and y, the box's own two.
+  const double cs = std::abs(std::cos(o.pose.yaw)), sn = std::abs(std::sin(o.pose.yaw));
+  const double hx = 0.5 * o.size.x(), hy = 0.5 * o.size.y();
+  if (std::abs(dx) >= half + hx * cs + hy * sn || std::abs(dy) >= half + hx * sn + hy * cs) return false;
+  const double lx = std::cos(o.pose.yaw) * dx + std::sin(o.pose.yaw) * dy;
+  const double ly = -std::sin(o.pose.yaw) * dx + std::cos(o.pose.yaw) * dy;
+  const double square = half * (cs + sn);  // the square's half extent along either box axis
+  return std::abs(lx) < hx + square && std::abs(ly) < hy + square;
+}
+
 std::vector<uint8_t> WorldModel::objectMask(double margin) const {
   std::vector<uint8_t> mask(grid_.size(), 0);
   for (const ObjectEstimate& e : objects) {

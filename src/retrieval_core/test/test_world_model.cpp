@@ -115,6 +115,45 @@ TEST(WorldModel, UnknownSpaceLeavesOutObjectInsidesAndTinyPockets) {
   EXPECT_EQ(static_cast<size_t>(std::count(all.begin(), all.end(), 1)), g.size());
 }
 
+// cellMeets against brute force, for a yawed box and a can off the cells' lattice: a cell below an
+// object's top meets it when some point of the cell square's outline, sampled every 0.01 mm, lies
+// in the footprint (neither shape here fits inside a cell).
+TEST(WorldModel, CellMeetsMatchesBruteForce) {
+  Scene s = oneCanScene();
+  s.objects[0].pose = {0.2537, -0.0412, 0.0};
+  SceneObject box = s.objects[0];
+  box.name = "box";
+  box.shape = ShapeType::kBox;
+  box.size = Eigen::Vector3d(0.095, 0.06, 0.187);
+  box.pose = {0.3513, 0.1276, 0.304};
+  box.target = false;
+  s.objects.push_back(box);
+  const WorldModel map(s.cabinet, 0.01);
+  const CabinetGrid& g = map.grid();
+  const double half = 0.5 * g.resolution;
+  for (const SceneObject& o : s.objects) {
+    int meets = 0, beyond_half_cell = 0;
+    const VoxelSet near = map.objectCells(o, 0.02);  // kept: a range-for over a temporary's cells() dangles
+    for (uint32_t c : near.cells()) {
+      const Eigen::Vector3d centre = g.centre(c);
+      bool inside = false;
+      for (int k = 0; k < 4000 && !inside; ++k) {
+        const double t = -half + (k % 1000) * (2 * half / 1000);  // along one of the four edges
+        const Eigen::Vector2d p = k < 1000 ? Eigen::Vector2d(t, -half) : k < 2000 ? Eigen::Vector2d(half, t)
+                                : k < 3000 ? Eigen::Vector2d(-t, half) : Eigen::Vector2d(-half, -t);
+        inside = o.footprintContains(centre.x() + p.x(), centre.y() + p.y(), 0.0);
+      }
+      inside = inside && centre.z() - half < o.height();
+      EXPECT_EQ(map.cellMeets(c, o), inside) << o.name << " cell (" << centre.transpose() << ")";
+      meets += inside;
+      // Met, with its centre more than half a cell outside: what objectMask(half a cell) misses.
+      beyond_half_cell += inside && !o.footprintContains(centre.x(), centre.y(), half);
+    }
+    EXPECT_GT(meets, 100) << o.name;
+    EXPECT_GT(beyond_half_cell, 0) << o.name;
+  }
+}
+
 TEST(WorldModel, UnknownSpaceLeavesOutCellsAboveAnObservedFreeCell) {
   const Scene s = oneCanScene();
   WorldModel map = WorldModel::fromScene(s, 0.01);

@@ -66,22 +66,40 @@ CollisionWorld::CollisionWorld(const retrieval_core::UR5eModel& robot, const ret
   // whole multiples of the resolution, and the grid's origin is half a cell off that lattice when
   // the width spans an odd number of cells, which put every static cell half a cell aside.
   auto tree = std::make_shared<octomap::OcTree>(grid.resolution);
+  auto held_tree = std::make_shared<octomap::OcTree>(grid.resolution);
+  size_t held_cells = 0;
+  const Eigen::Isometry3d grid_pose = cabinet_pose_ * Eigen::Translation3d(grid.origin);
   for (uint32_t cell = 0; cell < grid.size(); ++cell) {
-    const bool obstacle = (unknown_[cell] && options_.unobserved_is_obstacle) ||
-                          (map.state(cell) == CellState::kOccupied && !belongs[cell]);
-    if (!obstacle) continue;
+    const bool unknown = unknown_[cell] && options_.unobserved_is_obstacle;
+    if (!unknown && !(map.state(cell) == CellState::kOccupied && !belongs[cell])) continue;
     const Eigen::Vector3d p = grid.centre(cell) - grid.origin;
     tree->updateNode(octomap::point3d(p.x(), p.y(), p.z()), true, true);
     ++num_static_cells_;
+    FringeCell fringe;
+    if (unknown)
+      for (const auto& e : map.objects)
+        if (map.cellMeets(cell, e.model)) fringe.filled_by.push_back(e.model.name);
+    if (fringe.filled_by.empty()) {
+      held_tree->updateNode(octomap::point3d(p.x(), p.y(), p.z()), true, true);
+      ++held_cells;
+      continue;
+    }
+    fringe.box = boxObject(Eigen::Vector3d::Constant(grid.resolution), grid_pose * Eigen::Translation3d(p));
+    fringe_.push_back(std::move(fringe));
   }
-  if (num_static_cells_ > 0) {
-    tree->updateInnerOccupancy();
-    tree->prune();
-    auto obj = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(tree));
-    obj->setTransform(cabinet_pose_ * Eigen::Translation3d(grid.origin));
+  auto treeObject = [&](const std::shared_ptr<octomap::OcTree>& t) {
+    t->updateInnerOccupancy();
+    t->prune();
+    auto obj = std::make_shared<fcl::CollisionObjectd>(std::make_shared<fcl::OcTreed>(t));
+    obj->setTransform(grid_pose);
     obj->computeAABB();
-    walls_.push_back({obj, true});
+    return obj;
+  };
+  if (num_static_cells_ > 0) {
+    static_index_ = static_cast<int>(walls_.size());
+    walls_.push_back({treeObject(tree), true});
   }
+  if (held_cells > 0) held_static_ = treeObject(held_tree);
 
   for (const LinkShape& s : robot_.collisionShapes()) {
     std::shared_ptr<fcl::CollisionGeometryd> g;
@@ -125,16 +143,21 @@ void CollisionWorld::setObjectPose(size_t index, const retrieval_core::Pose2D& p
   objects_[index].object->computeAABB();
 }
 
-int CollisionWorld::collidesWithWorld(fcl::CollisionObjectd& shape) const {
-  const fcl::AABBd& box = shape.getAABB();
+namespace {
+
+bool collides(fcl::CollisionObjectd& shape, const fcl::CollisionObjectd& other) {
+  if (!shape.getAABB().overlap(other.getAABB())) return false;
   fcl::CollisionRequestd request;
-  auto hit = [&](const Obstacle& o) {
-    if (!o.enabled || !box.overlap(o.object->getAABB())) return false;
-    fcl::CollisionResultd result;
-    return fcl::collide(&shape, o.object.get(), request, result) > 0;
-  };
+  fcl::CollisionResultd result;
+  return fcl::collide(&shape, &other, request, result) > 0;
+}
+
+}  // namespace
+
+int CollisionWorld::collidesWithWorld(fcl::CollisionObjectd& shape, bool static_cells) const {
+  auto hit = [&](const Obstacle& o) { return o.enabled && collides(shape, *o.object); };
   for (size_t i = 0; i < walls_.size(); ++i)
-    if (hit(walls_[i])) return static_cast<int>(i);
+    if ((static_cells || static_cast<int>(i) != static_index_) && hit(walls_[i])) return static_cast<int>(i);
   for (size_t i = 0; i < objects_.size(); ++i)
     if (hit(objects_[i])) return static_cast<int>(walls_.size() + i);
   return -1;
@@ -162,10 +185,21 @@ std::string CollisionWorld::firstCollision(const JointVector& q, const HeldObjec
   }
   if (held != nullptr) {
     fcl::CollisionObjectd obj = heldShape(q, *held);
-    const int hit = collidesWithWorld(obj);
+    const int hit = collidesWithWorld(obj, false);
     if (hit >= 0) return "held object vs " + name(hit);
+    if (heldMeetsStaticCells(obj, *held)) return "held object vs static cells";
   }
   return "";
+}
+
+bool CollisionWorld::heldMeetsStaticCells(fcl::CollisionObjectd& shape, const HeldObject& held) const {
+  if (held_static_ && collides(shape, *held_static_)) return true;
+  for (const FringeCell& f : fringe_) {
+    const bool own = !held.model.name.empty() &&
+                     std::find(f.filled_by.begin(), f.filled_by.end(), held.model.name) != f.filled_by.end();
+    if (!own && collides(shape, *f.box)) return true;
+  }
+  return false;
 }
 
 fcl::CollisionObjectd CollisionWorld::heldShape(const JointVector& q, const HeldObject& held) const {

@@ -96,6 +96,49 @@ TEST(CollisionWorld, StaticCellsAreWhereTheMapHasThem) {
   }
 }
 
+// An unknown cell a yawed box only partly fills (its centre more than half a cell outside, at the
+// box's corners) never gets observed: the rest of it lies behind the box. Held where it stands, the
+// box must not collide with such cells of its own, while another object held there (a box of the
+// same size under another name) and the robot's links still do; and a cell the box does not fill
+// stays an obstacle to the box itself.
+TEST(CollisionWorld, AHeldObjectLeavesTheUnknownCellsItPartlyFills) {
+  Scene s = emptyCabinet(0.5, 0.81);
+  s.objects.push_back(box("bottle", 0.3013, -0.0976, 0.095, 0.06, 0.19, 0.304));
+  const SceneObject& bottle = s.objects[0];
+  WorldModel map = WorldModel::fromScene(s, 0.01);
+  const CabinetGrid& grid = map.grid();
+  // Observed free everywhere but the cells the bottle partly fills, which stay unobserved, and a
+  // pocket round them big enough to hide an object (so they are unknown space).
+  std::vector<uint32_t> corner;
+  for (uint32_t c = 0; c < grid.size(); ++c) {
+    const Eigen::Vector3d p = grid.centre(c);
+    const bool within_half_cell = bottle.footprintContains(p.x(), p.y(), 0.5 * grid.resolution) && p.z() <= bottle.height() + 0.005;
+    if (within_half_cell) continue;  // the bottle's own (occupied)
+    const bool fills = map.cellMeets(c, bottle);
+    if (fills) corner.push_back(c);
+    const bool pocket = std::abs(p.y() - bottle.pose.y) < 0.12 && p.x() > bottle.pose.x + 0.02 && p.z() < 0.15;
+    map.setState(c, fills || pocket ? CellState::kUnobserved : CellState::kFree);
+  }
+  ASSERT_GT(corner.size(), 4u);
+  CollisionWorld world(robot(), map);
+  world.setAllEnabled(false);  // the bottle is held, not an obstacle
+  size_t unknown_corner = 0;
+  for (uint32_t c : corner) unknown_corner += world.unknownSpace(c);
+  ASSERT_GT(unknown_corner, 0u) << "the test needs corner cells that are unknown space";
+  const JointVector home = robot().homeConfiguration();
+  ASSERT_EQ(world.firstCollision(home), "");
+  const Eigen::Isometry3d grasp = robot().forward(home) * robot().tool0ToGrasp();
+  const HeldObject held{bottle, grasp.inverse() * s.cabinet.pose() * bottle.poseInCabinet()};
+  EXPECT_TRUE(world.valid(home, &held)) << world.firstCollision(home, &held);
+  HeldObject other = held;
+  other.model.name = "another";
+  EXPECT_EQ(world.firstCollision(home, &other), "held object vs static cells");
+  // Moved 1 cm back, into the pocket behind it: it meets cells it does not fill.
+  HeldObject moved = held;
+  moved.object_in_grasp = grasp.inverse() * s.cabinet.pose() * Eigen::Translation3d(0.01, 0, 0) * bottle.poseInCabinet();
+  EXPECT_EQ(world.firstCollision(home, &moved), "held object vs static cells");
+}
+
 TEST(CollisionWorld, UnobservedCellsBlockOnlyWhenAsked) {
   const Scene s = oneTarget();
   WorldModel map = WorldModel::fromScene(s, 0.01);

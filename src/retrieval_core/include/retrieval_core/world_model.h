@@ -73,6 +73,8 @@ class WorldModel {
   VoxelSet objectCells(const SceneObject& object, double margin = 0.0) const;
   // Per cell, 1 when its centre lies inside some listed object's primitive grown by `margin`.
   std::vector<uint8_t> objectMask(double margin) const;
+  // Whether the box of `cell` and the object's primitive overlap (touching is not overlapping).
+  bool cellMeets(uint32_t cell, const SceneObject& object) const;
   // Per cell, 1 when it is unknown space: what planners treat as an obstacle and sensing tries to
   // uncover. That is an unobserved cell that
   //  - no listed object crosses (centre within half a cell of its primitive): the inside of an

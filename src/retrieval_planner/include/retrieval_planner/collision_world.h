@@ -89,7 +89,11 @@ class CollisionWorld {
   // The held object's shape where the gripper at q carries it.
   fcl::CollisionObjectd heldShape(const JointVector& q, const HeldObject& held) const;
   // Index of the first obstacle hit: walls/static first, then objects offset by walls_.size(); -1: none.
-  int collidesWithWorld(fcl::CollisionObjectd& shape) const;
+  // `static_cells` false leaves the static octree out.
+  int collidesWithWorld(fcl::CollisionObjectd& shape, bool static_cells = true) const;
+  // The held shape meets static cells, leaving out the unknown cells its own object (found by name
+  // among the map's objects) partly fills where the map has it: see held_static_.
+  bool heldMeetsStaticCells(fcl::CollisionObjectd& shape, const HeldObject& held) const;
 
   const retrieval_core::UR5eModel& robot_;
   retrieval_core::Cabinet cabinet_;
@@ -97,6 +101,20 @@ class CollisionWorld {
   CollisionWorldOptions options_;
   std::vector<uint8_t> unknown_;
   std::vector<Obstacle> walls_;  // walls and the static octree: always enabled
+  int static_index_ = -1;        // the static octree's place in walls_ (-1: no static cells)
+  // What a held object checks instead of the static octree. An unknown cell that an object's estimate
+  // only partly fills (its centre more than half a cell outside, so unknown space) stays unknown for
+  // good: the rest of it is hidden behind the object from every view, e.g. at a yawed box's back
+  // corner. The held object itself cannot collide with such a cell of its own: it is standing in it,
+  // and carries its own shape out of it. So a held object meets the static cells but those (the
+  // fringe), and of the fringe the cells no part of it filled. The robot's links and other objects'
+  // checks keep every static cell.
+  struct FringeCell {
+    std::shared_ptr<fcl::CollisionObjectd> box;
+    std::vector<std::string> filled_by;  // names of the map's objects the cell meets
+  };
+  std::shared_ptr<fcl::CollisionObjectd> held_static_;  // the static cells but the fringe (may be null)
+  std::vector<FringeCell> fringe_;
   std::vector<Obstacle> objects_;
   std::vector<SceneObject> object_models_;
   mutable std::vector<std::shared_ptr<fcl::CollisionObjectd>> robot_shapes_;
