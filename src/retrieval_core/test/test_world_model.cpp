@@ -2,25 +2,30 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "retrieval_core/world_model.h"
 
 using namespace retrieval_core;
 
 namespace {
+SceneObject object(const std::string& name, ShapeType shape, const Eigen::Vector3d& size, const Pose2D& pose) {
+  SceneObject o;
+  o.name = name;
+  o.cls = name == "can" ? "soup_can" : name;
+  o.shape = shape;
+  o.size = size;
+  o.pose = pose;
+  return o;
+}
+
 Scene oneCanScene() {
   Scene s;
   s.cabinet.depth = 0.5;
   s.cabinet.width = 0.8;
   s.cabinet.height = 0.4;
-  SceneObject can;
-  can.name = "can";
-  can.cls = "soup_can";
-  can.shape = ShapeType::kCylinder;
-  can.size = Eigen::Vector3d(0.068, 0.068, 0.10);
-  can.pose = {0.25, 0.0, 0.0};
-  can.target = true;
-  s.objects.push_back(can);
+  s.objects.push_back(object("can", ShapeType::kCylinder, {0.068, 0.068, 0.10}, {0.25, 0.0, 0.0}));
+  s.objects.back().target = true;
   return s;
 }
 }  // namespace
@@ -121,13 +126,7 @@ TEST(WorldModel, UnknownSpaceLeavesOutObjectInsidesAndTinyPockets) {
 TEST(WorldModel, CellMeetsMatchesBruteForce) {
   Scene s = oneCanScene();
   s.objects[0].pose = {0.2537, -0.0412, 0.0};
-  SceneObject box = s.objects[0];
-  box.name = "box";
-  box.shape = ShapeType::kBox;
-  box.size = Eigen::Vector3d(0.095, 0.06, 0.187);
-  box.pose = {0.3513, 0.1276, 0.304};
-  box.target = false;
-  s.objects.push_back(box);
+  s.objects.push_back(object("box", ShapeType::kBox, {0.095, 0.06, 0.187}, {0.3513, 0.1276, 0.304}));
   const WorldModel map(s.cabinet, 0.01);
   const CabinetGrid& g = map.grid();
   const double half = 0.5 * g.resolution;
