@@ -71,7 +71,8 @@ PipelineOptions options(SensingVariant variant, const std::string& planner = "or
   o.variant = variant;
   o.planner = planner;
   o.call_budget = 10.0;
-  o.time_limit = 60.0;
+  // The server's default: a run that takes 13 s alone hit a 60 s limit on cores loaded four times over.
+  o.time_limit = 300.0;
   o.seed = seed;
   return o;
 }
