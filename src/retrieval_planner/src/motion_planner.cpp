@@ -114,8 +114,11 @@ std::optional<JointPath> MotionPlanner::plan(const JointVector& start, const Joi
       for (int i = 0; i < retrieval_core::kNumJoints; ++i) q[i] = st8->values[i];
       out.push_back(q);
     }
-    // The simplifier checks motions at the space's resolution; make sure of the result at ours.
-    bool ok = world_.pathValid(out, held, options_.check_step);
+    // The simplifier checks motions at the space's resolution; make sure of the result at ours. A
+    // carried object is checked at blocking_step: between two checks check_step apart its bottom
+    // can dip into the floor it skims (generated scene large 52: 1.2 mm into the floor the
+    // simulator measured, on a path that was valid at every check).
+    bool ok = world_.pathValid(out, held, held != nullptr ? options_.blocking_step : options_.check_step);
     for (size_t k = 1; ok && avoid != nullptr && k < out.size(); ++k) {
       const int n = std::max(1, static_cast<int>(std::ceil((out[k] - out[k - 1]).cwiseAbs().maxCoeff() / options_.check_step)));
       for (int i = 1; i <= n && ok; ++i) ok = world_.robotClearOf(out[k - 1] + (out[k] - out[k - 1]) * (double(i) / n), *avoid, 0.0);
