@@ -308,6 +308,30 @@ TEST(Pipeline, SasTakesNoViewWhenTheUnknownLiesOnlyBehindAnObjectOutOfEveryPath)
   EXPECT_GT(behind, 0.9 * cells) << behind << " of " << cells << " unknown cells behind the box's front face";
 }
 
+// Generated paper-style scene 69: the target's smallest swept volume passes a gap beside a mustard
+// bottle that no view uncovers while the bottle stands (with SAS chasing it, the run ended
+// scene_exhausted after 6 views). After its first view SAS finds the target a path, and the
+// blockers' picks, that keep out of unknown space, and the planner plans on that.
+TEST(Pipeline, SasTakesAPathAroundUnknownCellsNoViewUncovers) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_69.yaml");
+  SensedScene run(s, 69);
+  const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 69));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_EQ(r.sas_views, 1);
+  CollisionWorld static_obstacles(robot(), r.map);
+  static_obstacles.setAllEnabled(false);  // walls, unknown space and unexplained cells only
+  EXPECT_TRUE(static_obstacles.pathValid(r.reachability.target.reach, &r.reachability.target.held));
+  for (const auto& pick : r.reachability.picks) {
+    ASSERT_TRUE(pick);
+    EXPECT_TRUE(static_obstacles.pathValid(pick->reach, &pick->held));
+  }
+  // The paper's choice on the same map, unknown space ignored, still crosses it: the plan's path is
+  // the way around, not a view having uncovered the way through.
+  const ReachabilityResult smallest = planReachability(robot(), r.map, grasps(), ReachabilityOptions{}, Budget(30.0));
+  ASSERT_TRUE(smallest.ok) << smallest.message;
+  EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
+}
+
 TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {
   PipelineOptions o = options(SensingVariant::kMas);
   o.time_limit = 0.0;
