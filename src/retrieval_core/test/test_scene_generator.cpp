@@ -241,18 +241,18 @@ TEST(SceneGenerator, PaperSceneHasTheCountOfObjectsAsked) {
 // objects of 60 scenes of each size; the scenes are seeded, so the verdict is deterministic.
 TEST(SceneGenerator, PaperYawsAreUniform) {
   constexpr int kBins = 8;
+  std::vector<SceneObject> objects;  // each scene generated once for both counts
+  for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge})
+    for (int seed = 100; seed < 160; ++seed)
+      for (const SceneObject& o : generateScene(seed, size, SceneStyle::kPaper).objects) objects.push_back(o);
   for (bool targets : {false, true}) {
     std::vector<int> counts(kBins, 0);
     int n = 0;
-    for (SceneSize size : {SceneSize::kSmall, SceneSize::kLarge}) {
-      for (int seed = 100; seed < 160; ++seed) {
-        for (const SceneObject& o : generateScene(seed, size, SceneStyle::kPaper).objects) {
-          if (o.target != targets) continue;
-          const int bin = std::min(kBins - 1, static_cast<int>((o.pose.yaw + M_PI) / (2 * M_PI) * kBins));
-          ++counts[std::max(0, bin)];
-          ++n;
-        }
-      }
+    for (const SceneObject& o : objects) {
+      if (o.target != targets) continue;
+      const int bin = std::min(kBins - 1, static_cast<int>((o.pose.yaw + M_PI) / (2 * M_PI) * kBins));
+      ++counts[std::max(0, bin)];
+      ++n;
     }
     const double expected = static_cast<double>(n) / kBins;
     double chi2 = 0.0;
