@@ -89,6 +89,18 @@ void expectClears(const PipelineResult& r) {
   EXPECT_FALSE(r.plan.target_retrieve.empty());
 }
 
+// The target's motion and every blocker's pick of the run's last f_orp meet none of the map's
+// walls, unknown space and unexplained cells (the planner's precheck).
+void expectMotionsClearOfUnknown(const PipelineResult& r) {
+  CollisionWorld static_obstacles(robot(), r.map);
+  static_obstacles.setAllEnabled(false);  // walls, unknown space and unexplained cells only
+  EXPECT_TRUE(static_obstacles.pathValid(r.reachability.target.reach, &r.reachability.target.held));
+  for (const auto& pick : r.reachability.picks) {
+    ASSERT_TRUE(pick);
+    EXPECT_TRUE(static_obstacles.pathValid(pick->reach, &pick->held));
+  }
+}
+
 TEST(Pipeline, MasSucceedsWithAPlanThatClearsTheTargetPath) {
   SensedScene run(kEasySeed);
   std::vector<PipelineProgress> seen;
@@ -274,13 +286,7 @@ TEST(Pipeline, SasStopsWhenNoCheckedMotionMeetsUnknownSpace) {
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_GE(r.sas_views, 1);
   EXPECT_GT(r.needed_unknown_at_plan, 0) << "SAS went on until every needed cell was seen";
-  CollisionWorld static_obstacles(robot(), r.map);
-  static_obstacles.setAllEnabled(false);
-  EXPECT_TRUE(static_obstacles.pathValid(r.reachability.target.reach, &r.reachability.target.held));
-  for (const auto& pick : r.reachability.picks) {
-    ASSERT_TRUE(pick);
-    EXPECT_TRUE(static_obstacles.pathValid(pick->reach, &pick->held));
-  }
+  expectMotionsClearOfUnknown(r);
 }
 
 // The scene sensed densely first (DIAS), so that what is unknown is the shadow of a tall box at the
@@ -318,13 +324,9 @@ TEST(Pipeline, SasTakesAPathAroundUnknownCellsNoViewUncovers) {
   const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 69));
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_EQ(r.sas_views, 1);
+  expectMotionsClearOfUnknown(r);
   CollisionWorld static_obstacles(robot(), r.map);
-  static_obstacles.setAllEnabled(false);  // walls, unknown space and unexplained cells only
-  EXPECT_TRUE(static_obstacles.pathValid(r.reachability.target.reach, &r.reachability.target.held));
-  for (const auto& pick : r.reachability.picks) {
-    ASSERT_TRUE(pick);
-    EXPECT_TRUE(static_obstacles.pathValid(pick->reach, &pick->held));
-  }
+  static_obstacles.setAllEnabled(false);
   // The paper's choice on the same map, unknown space ignored, still crosses it: the plan's path is
   // the way around, not a view having uncovered the way through.
   const ReachabilityResult smallest = planReachability(robot(), r.map, grasps(), ReachabilityOptions{}, Budget(30.0));
