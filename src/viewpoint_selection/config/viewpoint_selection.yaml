@@ -4,6 +4,7 @@ max_attempts: 3000           # raw poses sampled at most per request
 refine_best: 8               # the best candidates refined by local perturbation (0: off)
 refine_samples: 16           # perturbed poses tried round each of them
 refine_sigma: 0.04           # m, Gaussian step of a perturbation, per axis
+refused_radius: 0.10         # m, candidates this close to a view the client could not reach are skipped
 ray_cols: 64                 # ray grid over the camera image (subsampled real intrinsics)
 ray_rows: 36
 camera_resolution_scale: 0.25  # CameraIntrinsics::wristCamera(scale), as the simulator renders

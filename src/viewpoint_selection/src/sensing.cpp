@@ -22,14 +22,16 @@ namespace {
 
 enum class Taken { kYes, kChooseAgain, kFailed };
 
-// Moves to v and captures. A view the backend cannot reach is to be chosen again while `retries`
-// last; any other failure ends the loop.
-Taken take(SensingBackend& backend, const Viewpoint& v, int retries, SensingResult* result) {
+// Moves to v and captures. A view the backend cannot reach is refused to the selector (it and its
+// neighbours are not offered again) and to be chosen again while `retries` last; any other failure
+// ends the loop.
+Taken take(ViewpointSource& selector, SensingBackend& backend, const Viewpoint& v, int retries, SensingResult* result) {
   std::string error;
   if (backend.moveAndCapture(v, &error)) {
     result->views.push_back(v);
     return Taken::kYes;
   }
+  if (backend.lastViewUnreachable()) selector.refuse(v);
   if (backend.lastViewUnreachable() && result->unreachable < retries) {
     ++result->unreachable;
     return Taken::kChooseAgain;
@@ -63,7 +65,7 @@ SensingResult coverageLoop(ViewpointSource& selector, SensingBackend& backend, c
                        std::to_string(static_cast<long>(min_gain)) + " cells";
       break;
     }
-    if (take(backend, s.best, params.view_retries, &result) == Taken::kFailed) break;
+    if (take(selector, backend, s.best, params.view_retries, &result) == Taken::kFailed) break;
   }
   result.coverage = backend.map().coverage();
   return result;
@@ -91,7 +93,7 @@ bool senseRegion(RegionContext& ctx, const VoxelSet& region, int depth) {
     return true;  // this branch cannot be helped; its siblings may
   }
   // An unreachable view ends pi_rs like any failure: its caller senses on or plans with what it has.
-  if (take(ctx.backend, s.best, 0, &ctx.result) != Taken::kYes) return false;
+  if (take(ctx.selector, ctx.backend, s.best, 0, &ctx.result) != Taken::kYes) return false;
   const VoxelSet left = ctx.backend.map().cellsInState(CellState::kUnobserved, unobserved);
   // A view that observed none of the cells it was aimed at would be chosen again: stop the branch.
   if (left.size() == unobserved.size() || depth >= ctx.params.max_depth) return true;

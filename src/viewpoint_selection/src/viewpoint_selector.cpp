@@ -23,6 +23,7 @@ SelectorParams checked(const SelectorParams& p) {
 std::string SelectorParams::validate() const {
   if (refine_best < 0 || refine_samples < 0) return "refine_best and refine_samples must be >= 0";
   if (!(refine_sigma >= 0) || !std::isfinite(refine_sigma)) return "refine_sigma must be a distance >= 0";
+  if (!(refused_radius >= 0) || !std::isfinite(refused_radius)) return "refused_radius must be a distance >= 0";
   if (ray_cols < 1 || ray_rows < 1)
     return "ray grid must be at least 1x1 (got " + std::to_string(ray_cols) + "x" + std::to_string(ray_rows) + ")";
   const std::string s = sampler.validate();
@@ -35,6 +36,20 @@ ViewpointSelector::ViewpointSelector(const retrieval_core::UR5eModel& model,
       sampler_(model, params.sampler),
       scorer_(intrinsics, params.ray_cols, params.ray_rows),
       rng_(params.seed) {}
+
+void ViewpointSelector::refuse(const Viewpoint& view) { refused_.push_back(view.camera_in_cabinet.translation()); }
+
+void ViewpointSelector::setRefused(std::vector<Eigen::Vector3d> cameras) { refused_ = std::move(cameras); }
+
+void ViewpointSelector::dropRefused(std::vector<Viewpoint>* views, size_t from) const {
+  if (refused_.empty()) return;
+  auto near_refused = [&](const Viewpoint& v) {
+    for (const Eigen::Vector3d& r : refused_)
+      if ((v.camera_in_cabinet.translation() - r).norm() < params_.refused_radius) return true;
+    return false;
+  };
+  views->erase(std::remove_if(views->begin() + static_cast<std::ptrdiff_t>(from), views->end(), near_refused), views->end());
+}
 
 void ViewpointSelector::reseed(uint64_t seed) {
   params_.seed = seed;
@@ -79,9 +94,12 @@ Selection ViewpointSelector::selectRegion(const WorldModel& map, const VoxelSet&
 Selection ViewpointSelector::select(const WorldModel& map, const std::vector<Focus>& foci, const VoxelSet* region,
                                     const JointVector& current, Selection result) {
   result.candidates = sampler_.sample(map, foci, current, rng_);
+  const size_t sampled = result.candidates.size();
+  dropRefused(&result.candidates, 0);
   if (result.candidates.empty()) {
     result.message = "no reachable, collision-free viewpoint found in " +
-                     std::to_string(params_.sampler.max_attempts) + " sampled poses";
+                     std::to_string(params_.sampler.max_attempts) + " sampled poses" +
+                     (sampled > 0 ? " away from the " + std::to_string(refused_.size()) + " refused views" : "");
     return result;
   }
   score(map, region, &result.candidates, 0);
@@ -125,6 +143,7 @@ void ViewpointSelector::refine(const WorldModel& map, const VoxelSet* region, co
   const size_t from = candidates->size();
   for (Viewpoint& v : sampler_.around(map, best, params_.refine_samples, params_.refine_sigma, current, rng_))
     candidates->push_back(std::move(v));
+  dropRefused(candidates, from);
   score(map, region, candidates, from);
 }
 

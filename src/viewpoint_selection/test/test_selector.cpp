@@ -186,6 +186,9 @@ TEST(Selector, BadParametersAndBadRegionsAreRefusedClearly) {
   p = fastParams();
   p.sampler.candidates = 0;
   EXPECT_THROW(ViewpointSelector(model, CameraIntrinsics::wristCamera(), p), std::invalid_argument);
+  p = fastParams();
+  p.refused_radius = -0.1;
+  EXPECT_THROW(ViewpointSelector(model, CameraIntrinsics::wristCamera(), p), std::invalid_argument);
   ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), fastParams());
   const WorldModel map(largeCabinet(), 0.02);
   const Selection s = selector.selectRegion(map, VoxelSet({static_cast<uint32_t>(map.grid().size())}), model.homeConfiguration());
@@ -227,4 +230,39 @@ TEST(Selector, RefinementKeepsTheRandomCandidatesAndFindsBetterViewsNearTheBest)
     for (const Viewpoint& v : added) EXPECT_LE(v.camera_in_cabinet.translation().x(), 0.2);
   }
   EXPECT_GE(improved, 3) << "of 12 seeds";
+}
+
+// A refused view takes its neighbourhood with it: on the same map and stream, the selection after
+// the refusal offers no candidate within refused_radius of the refused camera (nor the refinement
+// round the best), where without it the best view and its neighbours were there.
+TEST(Selector, NoCandidateNearARefusedViewIsOfferedAgain) {
+  const UR5eModel model;
+  WorldModel map = freeMap();
+  const VoxelSet region = boxCells(map, {0.45, -0.15, 0.0}, {0.6, 0.0, 0.12});
+  for (uint32_t c : region.cells()) map.setState(c, CellState::kUnobserved);
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), fastParams());
+  const Selection first = selector.selectRegion(map, region, model.homeConfiguration());
+  ASSERT_TRUE(first.ok) << first.message;
+  const Eigen::Vector3d refused = first.best.camera_in_cabinet.translation();
+  const double radius = selector.params().refused_radius;
+  auto within = [&](const Selection& s) {
+    int n = 0;
+    for (const Viewpoint& v : s.candidates) n += (v.camera_in_cabinet.translation() - refused).norm() < radius;
+    return n;
+  };
+  ASSERT_GE(within(first), 2) << "the best view and at least one neighbour lie within the radius";
+
+  selector.refuse(first.best);
+  selector.reseed(fastParams().seed);  // the same stream as the first selection
+  const Selection again = selector.selectRegion(map, region, model.homeConfiguration());
+  ASSERT_TRUE(again.ok) << again.message;
+  EXPECT_EQ(within(again), 0);
+  EXPECT_GE((again.best.camera_in_cabinet.translation() - refused).norm(), radius);
+
+  // The nodelet replaces the list per request: an empty list offers the neighbourhood again.
+  selector.setRefused({});
+  selector.reseed(fastParams().seed);
+  const Selection restored = selector.selectRegion(map, region, model.homeConfiguration());
+  ASSERT_TRUE(restored.ok);
+  EXPECT_TRUE(restored.best.camera_in_cabinet.isApprox(first.best.camera_in_cabinet));
 }

@@ -246,6 +246,48 @@ TEST(Sensing, AViewThatCannotBeReachedIsChosenAnew) {
 
 }
 
+// Every view within `pocket` of the first view it is sent to cannot be reached: a part of the arm's
+// space with no route into it.
+struct UnreachablePocket : FakeSensing {
+  UnreachablePocket(const Scene& scene, const UR5eModel& model, double pocket) : FakeSensing(scene, model, 0.01), pocket(pocket) {}
+  bool moveAndCapture(const Viewpoint& v, std::string* error) override {
+    sent.push_back(v.camera_in_cabinet.translation());
+    unreachable = (v.camera_in_cabinet.translation() - sent.front()).norm() < pocket;
+    if (unreachable) {
+      ++refused;
+      *error = "route to the view refused";
+      return false;
+    }
+    return FakeSensing::moveAndCapture(v, error);
+  }
+  bool lastViewUnreachable() const override { return unreachable; }
+  double pocket;
+  int refused = 0;
+  bool unreachable = false;
+  std::vector<Eigen::Vector3d> sent;  // cameras of the views sent, in order
+};
+
+TEST(Sensing, AfterARefusedViewNoViewNearItIsSentAgain) {
+  // Before the selector was told, the views chosen anew were the refused view's neighbours (paper
+  // scene small 83: three in a row, 6-12 cm apart), and IAS ended with the target unseen.
+  const UR5eModel model;
+  ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(3));
+  const double radius = selector.params().refused_radius;
+  // Paper scene small 6: told nothing, the selector chooses the refused view's neighbour next.
+  UnreachablePocket fake(retrieval_core::generateScene(6, retrieval_core::SceneSize::kSmall, retrieval_core::SceneStyle::kPaper),
+                         model, 0.8 * radius);
+  SensingParams sp;
+  sp.view_retries = 2;
+  const SensingResult r = runIAS(selector, fake, sp);
+  EXPECT_EQ(r.reason, StopReason::kTargetDetected) << r.message;
+  EXPECT_EQ(fake.refused, 1);
+  ASSERT_GE(fake.sent.size(), 2u);
+  for (size_t i = 1; i < fake.sent.size(); ++i)
+    EXPECT_GE((fake.sent[i] - fake.sent.front()).norm(), radius) << "view " << i;
+  ASSERT_EQ(selector.refused().size(), 1u);
+  EXPECT_TRUE(selector.refused().front().isApprox(fake.sent.front()));
+}
+
 TEST(Sensing, RegionSensingEndsAtAViewThatCannotBeReached) {
   // pi_rs's callers go on with what they have; choosing anew would cost two route plans a view.
   const UR5eModel model;

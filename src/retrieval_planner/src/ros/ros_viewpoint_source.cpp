@@ -33,12 +33,17 @@ Selection RosViewpointSource::selectRegion(const retrieval_core::WorldModel& map
   return call(srv, current);
 }
 
+void RosViewpointSource::refuse(const viewpoint_selection::Viewpoint& view) {
+  refused_.push_back(retrieval_ros::toPointMsg(view.camera_in_cabinet.translation()));
+}
+
 Selection RosViewpointSource::call(retrieval_msgs::SelectViewpoint& srv, const retrieval_core::JointVector& current) {
   const auto& names = retrieval_core::UR5eModel::jointNames();
   srv.request.current_joints.name.assign(names.begin(), names.end());
   srv.request.current_joints.position.assign(current.data(), current.data() + current.size());
   srv.request.map_stamp = map_stamp_();
   srv.request.seed = seed_;
+  srv.request.refused_cameras = refused_;
   Selection s;
   // A persistent connection: no master lookup and no new TCP connection per view.
   if (!client_.isValid()) client_ = ros::NodeHandle().serviceClient<retrieval_msgs::SelectViewpoint>(service_, true);

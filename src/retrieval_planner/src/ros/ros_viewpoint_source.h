@@ -24,6 +24,8 @@ class RosViewpointSource : public viewpoint_selection::ViewpointSource {
 
   viewpoint_selection::Selection selectCoverage(const retrieval_core::WorldModel& map,
                                                 const retrieval_core::JointVector& current) override;
+  // Sent with every later request (the nodelet keeps no state per client).
+  void refuse(const viewpoint_selection::Viewpoint& view) override;
   viewpoint_selection::Selection selectRegion(const retrieval_core::WorldModel& map,
                                               const retrieval_core::VoxelSet& region,
                                               const retrieval_core::JointVector& current) override;
@@ -40,6 +42,7 @@ class RosViewpointSource : public viewpoint_selection::ViewpointSource {
   std::string service_;
   uint64_t seed_;  // sent with the next request, then 0 (the nodelet's stream continues)
   std::function<ros::Time()> map_stamp_;
+  std::vector<geometry_msgs::Point> refused_;  // cameras of refused views, cabinet frame
   ros::ServiceClient client_;
   std::string unavailable_;
   double last_selection_time_ = 0.0;

@@ -250,6 +250,20 @@ class RetrievalServerTest(unittest.TestCase):
         target, _ = true_target()
         self.assertLess(target[0]["x"], 0.0, "the target stands out of the cabinet (cabinet frame x < 0)")
 
+    def test_9b_views_the_arm_cannot_reach_are_not_chosen_again(self):
+        """Found in the 100-goal soak: on paper scene small 83 with seed 1 the arm found no route to
+        IAS's fourth view, deep in the cabinet, and the views chosen anew were its neighbours, 6-12
+        cm away and as unreachable: the goal ended target_not_found. The server now names each
+        refused view's camera in its later requests, and the nodelet chooses away from them."""
+        loaded = rospy.ServiceProxy("/sim/generate_scene", GenerateScene)(seed=83, size="small", style="paper",
+                                                                          save_path="")
+        self.assertTrue(loaded.success, loaded.message)
+        target, _ = true_target()
+        state, res = self.send(target=target[0]["name"], call_budget=15.0, time_limit=240.0, seed=1,
+                               reset_map=True, execute=False)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, "%s: %s" % (res.failure_reason, res.message))
+        self.check_plan(res)
+
     def test_7_server_still_answers(self):
         state, res = self.send(target="no_such_thing")
         self.assertEqual(state, GoalStatus.ABORTED)

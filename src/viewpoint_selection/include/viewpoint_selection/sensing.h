@@ -5,7 +5,8 @@
 //  - pi_rs(region): recursive greedy region-specific sensing.
 // In IAS and DIAS, where a failed view ends the search for the target, a view the backend cannot
 // reach is chosen anew, up to SensingParams::view_retries; pi_rs ends at it (its caller senses on
-// or plans with what it has, and a retry costs two route plans).
+// or plans with what it has, and a retry costs two route plans). Either way the view is refused to
+// the selector (ViewpointSource::refuse): neither it nor its neighbours are offered again.
 // Tests and the benchmark bind SensingBackend to the simulator and fusion cores (or a fake camera);
 // the ROS pipeline binds it to the driver and fusion nodes.
 #pragma once

@@ -29,6 +29,9 @@ struct SelectorParams {
   // sampling box at large. 0 turns it off.
   int refine_best = 8, refine_samples = 16;
   double refine_sigma = 0.04;  // m
+  // Candidates whose camera lies within this distance of a refused view's camera are skipped
+  // (ViewpointSource::refuse): about a wrist's length, within which the arm stands much as it did.
+  double refused_radius = 0.10;  // m
   uint64_t seed = 1;
 
   std::string validate() const;
@@ -47,6 +50,13 @@ class ViewpointSelector : public ViewpointSource {
   Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
                          const retrieval_core::JointVector& current) override;
 
+  // Remembered for the selector's lifetime (one retrieval's, in process).
+  void refuse(const Viewpoint& view) override;
+  // Replaces the refused cameras (cabinet frame): the nodelet serves many clients, each request
+  // naming its own.
+  void setRefused(std::vector<Eigen::Vector3d> cameras);
+  const std::vector<Eigen::Vector3d>& refused() const { return refused_; }
+
   // Restarts the random stream at `seed`: the selections that follow are those of a selector
   // constructed with that seed.
   void reseed(uint64_t seed);
@@ -64,11 +74,14 @@ class ViewpointSelector : public ViewpointSource {
   // Appends the scored neighbours of the best scored candidates (SelectorParams::refine_*).
   void refine(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet* region,
               const retrieval_core::JointVector& current, std::vector<Viewpoint>* candidates);
+  // Removes views[from..] whose camera lies within refused_radius of a refused camera.
+  void dropRefused(std::vector<Viewpoint>* views, size_t from) const;
 
   SelectorParams params_;
   CandidateSampler sampler_;
   RayScorer scorer_;
   retrieval_core::Random rng_;
+  std::vector<Eigen::Vector3d> refused_;  // cameras of refused views, cabinet frame
 };
 
 }  // namespace viewpoint_selection

@@ -32,6 +32,12 @@ class ViewpointSource {
   // Region mode: the view reaching most unobserved cells of `region` (cells of map's grid).
   virtual Selection selectRegion(const retrieval_core::WorldModel& map, const retrieval_core::VoxelSet& region,
                                  const retrieval_core::JointVector& current) = 0;
+  // A view the arm could not reach (no route to it): the selections that follow skip every
+  // candidate whose camera stands within the selector's refused radius of its camera. A refused
+  // view's neighbours need the arm in nearly the same place, and choosing them one after another
+  // used up the retries (generated paper scene small 83, selector seed 1: three refused views deep
+  // in the cabinet, 6-12 cm apart, and the goal ended target_not_found).
+  virtual void refuse(const Viewpoint& view) = 0;
 };
 
 }  // namespace viewpoint_selection

@@ -30,6 +30,7 @@ ViewpointSelectionServer::ViewpointSelectionServer(ros::NodeHandle nh, ros::Node
   p.refine_best = retrieval_ros::paramAtLeast(pnh_, "refine_best", p.refine_best, 0);
   p.refine_samples = retrieval_ros::paramAtLeast(pnh_, "refine_samples", p.refine_samples, 0);
   p.refine_sigma = retrieval_ros::paramAtLeast(pnh_, "refine_sigma", p.refine_sigma, 0.0);
+  p.refused_radius = retrieval_ros::paramAtLeast(pnh_, "refused_radius", p.refused_radius, 0.0);
   p.ray_cols = positiveParam(pnh_, "ray_cols", p.ray_cols);
   p.ray_rows = positiveParam(pnh_, "ray_rows", p.ray_rows);
   const int seed = retrieval_ros::paramAtLeast(pnh_, "seed", static_cast<int>(p.seed), 0);
@@ -237,7 +238,16 @@ bool ViewpointSelectionServer::selectService(retrieval_msgs::SelectViewpoint::Re
   }
   if (!req.map_stamp.isZero() && !waitForMap(lock, req.map_stamp, &res.message)) return true;
   if (!refreshMap(&res.message)) return true;
+  std::vector<Eigen::Vector3d> refused;
+  for (size_t n = 0; n < req.refused_cameras.size(); ++n) {
+    refused.emplace_back(req.refused_cameras[n].x, req.refused_cameras[n].y, req.refused_cameras[n].z);
+    if (!refused.back().allFinite()) {
+      res.message = "refused_cameras[" + std::to_string(n) + "] is not finite";
+      return true;
+    }
+  }
   if (req.seed > 0) selector_->reseed(req.seed);
+  selector_->setRefused(std::move(refused));
   VoxelSet region;
   if (req.mode == "region" && !buildRegion(req, &region, &res.message)) return true;
   const ros::WallTime start = ros::WallTime::now();

@@ -4,6 +4,7 @@
 #include <sensor_msgs/JointState.h>
 #include <visualization_msgs/MarkerArray.h>
 
+#include <cmath>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -245,6 +246,29 @@ TEST_F(NodeletTest, ARequestNamingItsMapJointsAndSeedAnswersAsTheInProcessSelect
   ASSERT_TRUE(call(again));
   ASSERT_TRUE(again.response.success) << again.response.message;
   EXPECT_EQ(again.response.joint_solution.position, waited.response.joint_solution.position);
+
+  // Refused cameras are the request's own: the answer is the in-process selector's with the same
+  // refusal, away from the refused camera; the next request without them answers as before.
+  SelectViewpoint refused = srv;
+  refused.request.refused_cameras.push_back(waited.response.camera_in_cabinet.position);
+  ASSERT_TRUE(call(refused));
+  ASSERT_TRUE(refused.response.success) << refused.response.message;
+  local.refuse(expected.best);
+  local.reseed(7);
+  const viewpoint_selection::Selection elsewhere = local.selectCoverage(map, q);
+  ASSERT_TRUE(elsewhere.ok) << elsewhere.message;
+  const auto& rc = refused.response.camera_in_cabinet.position;
+  EXPECT_LT((Eigen::Vector3d(rc.x, rc.y, rc.z) - elsewhere.best.camera_in_cabinet.translation()).norm(), 1e-9);
+  EXPECT_GE((Eigen::Vector3d(rc.x, rc.y, rc.z) - Eigen::Vector3d(pc.x, pc.y, pc.z)).norm(), params.refused_radius);
+  SelectViewpoint forgotten = srv;
+  ASSERT_TRUE(call(forgotten));
+  EXPECT_EQ(forgotten.response.joint_solution.position, waited.response.joint_solution.position);
+  SelectViewpoint not_finite = srv;
+  not_finite.request.refused_cameras.resize(1);
+  not_finite.request.refused_cameras[0].y = std::nan("");
+  ASSERT_TRUE(call(not_finite));
+  EXPECT_FALSE(not_finite.response.success);
+  EXPECT_NE(not_finite.response.message.find("refused_cameras[0]"), std::string::npos) << not_finite.response.message;
 
   // A map that never comes, and one that was replaced, are named; bad joints are refused.
   SelectViewpoint future = srv;
