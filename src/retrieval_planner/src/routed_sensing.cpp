@@ -1,5 +1,8 @@
 #include "retrieval_planner/routed_sensing.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "retrieval_planner/collision_world.h"
 
 namespace retrieval_planner {
@@ -28,8 +31,10 @@ bool RoutedSensing::moveAlongPlan(const JointVector& goal, std::string* error) {
   const auto path = planner.connect(start, goal, nullptr, Budget(options_.plan_time, cancel_));
   planning_ += std::chrono::duration<double>(Clock::now() - t).count();
   if (!path) {
-    *error = "no collision-free route on the map found in " + std::to_string(options_.plan_time) +
-             " s (start: " + (world.valid(start) ? "free" : world.firstCollision(start)) +
+    // RRTConnect's iteration cap usually ends a search before its time does: name both.
+    const double seconds = std::min(options_.plan_time, options_.motion.max_time);
+    *error = "no collision-free route on the map found in " + std::to_string(options_.motion.max_iterations) +
+             " RRTConnect iterations or " + std::to_string(static_cast<int>(std::lround(seconds))) + " s (start: " + (world.valid(start) ? "free" : world.firstCollision(start)) +
              ", goal: " + (world.valid(goal) ? "free" : world.firstCollision(goal)) + ")";
     return false;
   }
