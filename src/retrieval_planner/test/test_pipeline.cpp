@@ -250,12 +250,15 @@ TEST(Pipeline, GainPerViewMatchesABruteForceCount) {
   EXPECT_GE(fas, 1);
 }
 
-// A target behind one can, nothing else: the first f_orp's unknown cells are V_target's (the can's
-// shadow) and the can's pick volume, and the one view chosen for both at once leaves none needed.
+// A target behind a can, between two tall boxes that leave the arm no way round the can's shadow:
+// the first f_orp's unknown cells are V_target's (the shadow) and the can's pick volume, and the one
+// view chosen for both at once leaves none needed. (Without the boxes SAS takes no view: the target
+// has a path round the shadow that moves nothing.)
 TEST(Pipeline, OneSasViewSeesVTargetAndTheBlockersPickVolumeTogether) {
   using namespace retrieval_planner_test;
   Scene s = emptyCabinet(0.5, 0.8, 0.4);
-  s.objects = {cylinder("target", 0.30, 0.0, 0.034, 0.10, true), cylinder("blocker", 0.14, 0.0, 0.034, 0.10)};
+  s.objects = {cylinder("target", 0.30, 0.0, 0.034, 0.10, true), cylinder("blocker", 0.14, 0.0, 0.034, 0.10),
+               box("left", 0.30, 0.13, 0.06, 0.06, 0.2), box("right", 0.30, -0.13, 0.06, 0.06, 0.2)};
   SensedScene run(s, 1);
   const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 1));
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;

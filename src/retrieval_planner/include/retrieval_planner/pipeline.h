@@ -143,8 +143,8 @@ struct PipelineResult {
 
 // SAS (Algorithm 1 line 4) on its own: f_orp, then the best view for the unknown cells of V_target
 // and of every blocker's pick volume together, f_orp again, while those cells shrink and unknown
-// space meets the target's motion or a blocker's pick (at most `max_views` views). Before each view
-// after the first, f_orp also plans with unknown space as an obstacle; when that gives the target
+// space meets the target's motion or a blocker's pick (at most `max_views` views). Before each view,
+// f_orp also plans with unknown space as an obstacle; when that gives the target
 // and every blocker paths clear of it, SAS ends with that result. Each f_orp gets `call_budget`
 // seconds, cut to what is left of `run` (whose token also cancels). Returns f_orp on the final map;
 // `views` (optional) counts the captures; `on_forp` (optional) sees the f_orp results that stand
