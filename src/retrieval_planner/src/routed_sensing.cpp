@@ -34,7 +34,8 @@ bool RoutedSensing::moveAlongPlan(const JointVector& goal, std::string* error) {
     // RRTConnect's iteration cap usually ends a search before its time does: name both.
     const double seconds = std::min(options_.plan_time, options_.motion.max_time);
     *error = "no collision-free route on the map found in " + std::to_string(options_.motion.max_iterations) +
-             " RRTConnect iterations or " + std::to_string(static_cast<int>(std::lround(seconds))) + " s (start: " + (world.valid(start) ? "free" : world.firstCollision(start)) +
+             " RRTConnect iterations or " + std::to_string(static_cast<int>(std::lround(seconds))) +
+             " s (start: " + (world.valid(start) ? "free" : world.firstCollision(start)) +
              ", goal: " + (world.valid(goal) ? "free" : world.firstCollision(goal)) + ")";
     return false;
   }

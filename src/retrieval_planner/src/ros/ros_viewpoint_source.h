@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "retrieval_msgs/SelectViewpoint.h"
 #include "viewpoint_selection/viewpoint_source.h"
@@ -24,11 +25,11 @@ class RosViewpointSource : public viewpoint_selection::ViewpointSource {
 
   viewpoint_selection::Selection selectCoverage(const retrieval_core::WorldModel& map,
                                                 const retrieval_core::JointVector& current) override;
-  // Sent with every later request (the nodelet keeps no state per client).
-  void refuse(const viewpoint_selection::Viewpoint& view) override;
   viewpoint_selection::Selection selectRegion(const retrieval_core::WorldModel& map,
                                               const retrieval_core::VoxelSet& region,
                                               const retrieval_core::JointVector& current) override;
+  // Sent with every later request (the nodelet keeps no state per client).
+  void refuse(const viewpoint_selection::Viewpoint& view) override;
 
   // Why the nodelet last could not be asked (it is not running, or stopped answering), with how to
   // start it; "" when every request got an answer.
