@@ -47,6 +47,15 @@ VoxelSet boxCells(const WorldModel& map, const Eigen::Vector3d& lo, const Eigen:
   return VoxelSet(out);
 }
 
+// A free map but for a box of unobserved cells low in the cabinet's right half, the region to sense.
+struct UnobservedBox {
+  WorldModel map = freeMap();
+  VoxelSet region = boxCells(map, {0.45, -0.15, 0.0}, {0.6, 0.0, 0.12});
+  UnobservedBox() {
+    for (uint32_t c : region.cells()) map.setState(c, CellState::kUnobserved);
+  }
+};
+
 // Every returned candidate is an IK solution within the limits that puts the camera where claimed,
 // with the arm clear of walls, occupied and unobserved cells.
 void expectFeasible(const UR5eModel& model, const WorldModel& map, const std::vector<Viewpoint>& candidates) {
@@ -65,9 +74,9 @@ void expectFeasible(const UR5eModel& model, const WorldModel& map, const std::ve
 
 TEST(Selector, BestRegionViewLooksAtTheRegionAndItsGainIsTheCountOfReachedCells) {
   const UR5eModel model;
-  WorldModel map = freeMap();
-  const VoxelSet region = boxCells(map, {0.45, -0.15, 0.0}, {0.6, 0.0, 0.12});
-  for (uint32_t c : region.cells()) map.setState(c, CellState::kUnobserved);
+  const UnobservedBox box;
+  const WorldModel& map = box.map;
+  const VoxelSet& region = box.region;
   ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), fastParams());
   const Selection s = selector.selectRegion(map, region, model.homeConfiguration());
   ASSERT_TRUE(s.ok) << s.message;
@@ -205,9 +214,9 @@ TEST(Selector, BadParametersAndBadRegionsAreRefusedClearly) {
 // better views than the random candidates alone.
 TEST(Selector, RefinementKeepsTheRandomCandidatesAndFindsBetterViewsNearTheBest) {
   const UR5eModel model;
-  WorldModel map = freeMap();
-  const VoxelSet region = boxCells(map, {0.45, -0.15, 0.0}, {0.6, 0.0, 0.12});
-  for (uint32_t c : region.cells()) map.setState(c, CellState::kUnobserved);
+  const UnobservedBox box;
+  const WorldModel& map = box.map;
+  const VoxelSet& region = box.region;
   int improved = 0;
   for (uint64_t seed = 1; seed <= 12; ++seed) {
     SelectorParams plain = fastParams(seed), refined = fastParams(seed);
@@ -237,9 +246,9 @@ TEST(Selector, RefinementKeepsTheRandomCandidatesAndFindsBetterViewsNearTheBest)
 // round the best), where without it the best view and its neighbours were there.
 TEST(Selector, NoCandidateNearARefusedViewIsOfferedAgain) {
   const UR5eModel model;
-  WorldModel map = freeMap();
-  const VoxelSet region = boxCells(map, {0.45, -0.15, 0.0}, {0.6, 0.0, 0.12});
-  for (uint32_t c : region.cells()) map.setState(c, CellState::kUnobserved);
+  const UnobservedBox box;
+  const WorldModel& map = box.map;
+  const VoxelSet& region = box.region;
   ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), fastParams());
   const Selection first = selector.selectRegion(map, region, model.homeConfiguration());
   ASSERT_TRUE(first.ok) << first.message;
