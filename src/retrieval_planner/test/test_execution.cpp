@@ -76,6 +76,13 @@ PlanResult syntheticPlan() {
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
+// Waypoints of all the plan's paths.
+size_t waypointCount(const PlanResult& plan) {
+  size_t n = plan.target_reach.size() + plan.target_retrieve.size();
+  for (const auto& step : plan.steps) n += step.pick_path.size() + step.place_path.size() + step.retreat_path.size();
+  return n;
+}
+
 }  // namespace
 
 TEST(TimeParameterize, FastestJointAtTheScaledLimitAndTheDriverAcceptsIt) {
@@ -88,8 +95,11 @@ TEST(TimeParameterize, FastestJointAtTheScaledLimitAndTheDriverAcceptsIt) {
   const TimedTrajectory t = timeParameterize({a, b, b, c}, vmax, 0.5);
   ASSERT_EQ(t.points.size(), 3u) << "the repeated waypoint is dropped";
   EXPECT_DOUBLE_EQ(t.times[0], 0.0);
-  EXPECT_NEAR(t.times[1], 0.5 / (0.5 * vmax[0]), 1e-12);
-  EXPECT_NEAR(t.times[2] - t.times[1], 0.9 / (0.5 * vmax[2]), 1e-12);
+  // As fast as the limits allow, on a whole-nanosecond grid with one nanosecond to spare a step.
+  EXPECT_GT(t.times[1], 0.5 / (0.5 * vmax[0]));
+  EXPECT_LE(t.times[1], 0.5 / (0.5 * vmax[0]) + 2e-9);
+  EXPECT_GT(t.times[2] - t.times[1], 0.9 / (0.5 * vmax[2]));
+  EXPECT_LE(t.times[2] - t.times[1], 0.9 / (0.5 * vmax[2]) + 2e-9);
   EXPECT_NEAR(t.duration(), t.times[2], 0.0);
 
   // At full speed the driver's check accepts the trajectory, and any faster one it refuses.
@@ -107,6 +117,40 @@ TEST(TimeParameterize, FastestJointAtTheScaledLimitAndTheDriverAcceptsIt) {
   EXPECT_TRUE(check(1.0).ok()) << check(1.0).message;
   EXPECT_FALSE(check(0.99).ok());
   EXPECT_TRUE(contains(check(0.99).message, "rad/s"));
+}
+
+// A step of a few microseconds after tens of seconds of motion: its time difference, rounded where
+// the times are that large, must still leave the joint within its limit, and the driver must take
+// the trajectory (benchmark: a place path refused at "3.142 rad/s, limit 3.142").
+TEST(TimeParameterize, TinyStepsLateInALongPathAreNeverFasterThanTheLimit) {
+  const JointVector vmax = ur5eMaxVelocity();
+  JointPath path{JointVector::Zero()};
+  for (int i = 0; i < 40; ++i) {
+    JointVector q = path.back();
+    q[1] = i % 2 == 0 ? 2.0 : -2.0;
+    path.push_back(q);
+  }
+  for (int i = 0; i < 400; ++i) {
+    JointVector q = path.back();
+    q[1] += 1e-6 * (1 + i % 7);
+    path.push_back(q);
+  }
+  const TimedTrajectory t = timeParameterize(path, vmax, 1.0);
+  ASSERT_EQ(t.points.size(), path.size());
+  ASSERT_GT(t.duration(), 40.0);
+  for (size_t i = 1; i < t.points.size(); ++i) {
+    const JointVector speed = (t.points[i] - t.points[i - 1]).cwiseAbs() / (t.times[i] - t.times[i - 1]);
+    ASSERT_TRUE((speed.array() <= vmax.array()).all()) << "segment " << i << ": " << speed.transpose();
+  }
+  std::vector<ur5e_bullet_sim::TrajectoryPointIn> points(t.points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    points[i].time = t.times[i];
+    points[i].positions.assign(t.points[i].data(), t.points[i].data() + 6);
+  }
+  const auto& names = retrieval_core::UR5eModel::jointNames();
+  const auto checked = ur5e_bullet_sim::checkTrajectory(std::vector<std::string>(names.begin(), names.end()), points,
+                                                        path.front(), robot().limits());
+  EXPECT_TRUE(checked.ok()) << checked.message;
 }
 
 TEST(TimeParameterize, RefusesBadInput) {
@@ -137,7 +181,10 @@ TEST(ExecutePlan, RunsEveryActionInOrderAndAccounts) {
   EXPECT_EQ(r.actions_done, 13u);
   EXPECT_EQ(r.message, "");
   EXPECT_NEAR(r.path_length, 1.4, 1e-12);
-  EXPECT_NEAR(r.execution_time, 1.4 / (options.speed_scale * M_PI) + 5 * options.gripper_time, 1e-9);
+  // Each waypoint's time is rounded up to whole nanoseconds, one more to spare (timeParameterize).
+  const double ideal = 1.4 / (options.speed_scale * M_PI) + 5 * options.gripper_time;
+  EXPECT_GT(r.execution_time, ideal);
+  EXPECT_LE(r.execution_time, ideal + 2e-9 * waypointCount(syntheticPlan()));
   ASSERT_EQ(events.size(), 26u);
   EXPECT_EQ(events[0].stage, ExecutionStage::kPick);
   EXPECT_EQ(events[0].step, 0);
@@ -343,8 +390,9 @@ TEST(ExecuteInSimulator, GeneratedScenesPlannedOnTheTrueMapRunToTheEnd) {
     const std::string outcome = checkOutcome(s, plan, sim);
     EXPECT_EQ(outcome, "") << "scene " << seed;
     EXPECT_GT(r.path_length, 0.0);
-    // SimArm ran every path at full speed, the estimate at half speed plus the gripper.
-    EXPECT_NEAR(r.execution_time, 2.0 * arm.duration() + (2 * plan.steps.size() + 1) * 0.5, 1e-6);
+    // SimArm ran every path at full speed, the estimate at half speed plus the gripper (the two
+    // round each waypoint's time to whole nanoseconds apart: timeParameterize).
+    EXPECT_NEAR(r.execution_time, 2.0 * arm.duration() + (2 * plan.steps.size() + 1) * 0.5, 2e-9 * waypointCount(plan));
     executed += outcome.empty();
     moved += static_cast<int>(plan.steps.size());
     length += r.path_length;

@@ -18,7 +18,8 @@ struct TimedTrajectory {
 };
 
 // Each segment at constant speed, as short as the velocity limits scaled by `speed_scale` allow:
-// the joint with the most to do moves at speed_scale * its limit. Repeated waypoints (no motion)
+// the joint with the most to do moves at speed_scale * its limit (times in whole nanoseconds, each
+// step up to 2 ns longer than that, so no rounding makes it faster). Repeated waypoints (no motion)
 // are dropped, so times strictly increase. Empty when the path is empty or not finite, or when
 // speed_scale is not in (0, 1] or a limit is not > 0.
 TimedTrajectory timeParameterize(const JointPath& path, const JointVector& max_velocity, double speed_scale = 1.0);
