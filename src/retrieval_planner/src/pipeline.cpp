@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 
 #include "retrieval_planner/baselines.h"
 #include "retrieval_planner/collision_world.h"
@@ -21,6 +22,17 @@ namespace {
 
 const SensingVariant kVariants[] = {SensingVariant::kMas, SensingVariant::kIasFas, SensingVariant::kIasSas,
                                     SensingVariant::kDias, SensingVariant::kIas};
+
+// Step 6's outcome: the plan made with the unobservable needed cells assumed free.
+struct AssumedFreePlan {
+  PlanResult plan;
+  size_t cells = 0;         // the cells assumed free
+  size_t views_before = 0;  // captures of the run when it was made
+  size_t runnable = 0;      // its leading relocations that meet no unknown space of the map
+  bool whole = false;       // every relocation and the target's paths meet none
+  std::string why_not;      // when neither: what the message of the failure adds
+  bool usable() const { return whole || runnable > 0; }
+};
 
 double seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -358,6 +370,53 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
                       viewpoint_selection::stopReasonName(initial.reason) + ": " + initial.message + ")");
   }
 
+  // 6. The planner with the needed unknown cells of the snapshot assumed free; its leading
+  // relocations that meet no unknown space of the map as it is now can run before anything more is
+  // sensed.
+  auto planAssumingFree = [&](int attempt) {
+    AssumedFreePlan out;
+    const WorldModel now = backend.map();
+    const VoxelSet assumed = res.map.cellsInState(CellState::kUnobserved, requiredUnknown(res.reachability));
+    out.cells = assumed.size();
+    out.views_before = res.views.size();
+    // A view since the snapshot that found another object: the snapshot's plan may not know it.
+    if (assumed.empty() || now.objects.size() != res.map.objects.size()) return out;
+    metered.enter(Stage::kPlanning);
+    const WorldModel hopeful_map = assumedFree(res.map, assumed);
+    const SearchProblem hopeful(robot_, hopeful_map, res.reachability, grasps_, options.search);
+    const Clock::time_point hopeful_start = Clock::now();
+    out.plan = makePlanner(options.planner, true, options.max_tree_nodes)
+                   ->plan(hopeful, callBudget(options.call_budget, total),
+                          options.seed + static_cast<uint64_t>(attempt) + 1);
+    res.call_times.push_back(seconds(hopeful_start));
+    ++res.attempts;
+    const std::string with = "; with " + std::to_string(out.cells) + " unknown cells assumed free";
+    if (!out.plan.success) {
+      out.why_not = with + " too (" + failureName(out.plan.reason) + ": " + out.plan.message + ")";
+      return out;
+    }
+    out.runnable = leadingStepsValid(robot_, now, hopeful, out.plan);
+    out.whole = out.runnable == out.plan.steps.size() && targetPathsValid(robot_, now, hopeful, out.plan);
+    if (!out.usable()) out.why_not = with + ", the plan's first relocation meets them";
+    return out;
+  };
+  auto finishAssumedFree = [&](AssumedFreePlan made) {
+    const std::string cells = std::to_string(made.cells);
+    if (made.whole) {
+      res.plan = std::move(made.plan);  // nothing it does meets an assumed cell: a plan like any other
+      return finish(PipelineFailure::kNone, "plan found at attempt " + std::to_string(res.attempts) + " (" + cells +
+                                                " unknown cells assumed free, none met): " +
+                                                std::to_string(res.plan.objects_moved) + " objects moved");
+    }
+    const size_t planned = made.plan.steps.size();
+    keepLeadingSteps(made.runnable, &made.plan);
+    res.plan = std::move(made.plan);
+    res.partial = true;
+    return finish(PipelineFailure::kNone, "partial plan: " + std::to_string(made.runnable) + " of " +
+                                              std::to_string(planned) + " relocations meet no unknown space (" + cells +
+                                              " cells no view observes assumed free); sense again after them");
+  };
+
   std::vector<VoxelSet> futile;  // FAS clusters whose sensing uncovered nothing (map unchanged there)
   // A FAS round takes one view, for the best region it can uncover anything of, then plans again.
   viewpoint_selection::SensingParams fas_view = options.sensing;
@@ -423,73 +482,51 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
     // height, or in clusters too small to rank), then the other clusters as ranked.
     const VoxelSet required =
         pathsMeetUnknown(robot_, res.map, res.reachability) ? requiredUnknown(res.reachability) : VoxelSet();
-    std::vector<VoxelSet> regions, others;
+    std::vector<VoxelSet> needed_regions, others;
     VoxelSet clustered;
     for (UnobservedCluster& c : clusters) {
       clustered = clustered.unionWith(c.cells);
-      (c.cells.intersects(required) ? regions : others).push_back(std::move(c.cells));
+      (c.cells.intersects(required) ? needed_regions : others).push_back(std::move(c.cells));
     }
-    if (const VoxelSet rest = required.minus(clustered); !rest.empty()) regions.push_back(rest);
-    regions.insert(regions.end(), others.begin(), others.end());
-    bool uncovered = false;
-    for (const VoxelSet& region : regions) {
-      if (total.stopRequested()) return stopped("FAS sensing");
-      if (std::find(futile.begin(), futile.end(), region) != futile.end()) continue;
-      const size_t before = backend.map().cellsInState(CellState::kUnobserved, region).size();
-      viewpoint_selection::regionSensing(selector, metered, region, fas_view);
-      if (backend.map().cellsInState(CellState::kUnobserved, region).size() < before) {
-        uncovered = true;
-        break;
+    if (const VoxelSet rest = required.minus(clustered); !rest.empty()) needed_regions.push_back(rest);
+    // One view for the first region of `regions` a view uncovers something of; false when none.
+    auto senseFirstUseful = [&](const std::vector<VoxelSet>& regions) {
+      for (const VoxelSet& region : regions) {
+        if (total.stopRequested()) return false;
+        if (std::find(futile.begin(), futile.end(), region) != futile.end()) continue;
+        const size_t before = backend.map().cellsInState(CellState::kUnobserved, region).size();
+        viewpoint_selection::regionSensing(selector, metered, region, fas_view);
+        if (backend.map().cellsInState(CellState::kUnobserved, region).size() < before) return true;
+        futile.push_back(region);
       }
-      futile.push_back(region);
+      return false;
+    };
+    const size_t region_count = needed_regions.size() + others.size();
+    bool uncovered = senseFirstUseful(needed_regions);
+    if (total.stopRequested()) return stopped("FAS sensing");
+    // The needed cells no view uncovers block every plan while the objects stand where they are, so
+    // views of other clusters cannot make the next attempt succeed: move the blockers first (step
+    // 6), and sense the other clusters only when the planner finds no such first relocation.
+    std::optional<AssumedFreePlan> assumed_free;
+    if (!uncovered && options.partial_plans && !required.empty()) {
+      assumed_free = planAssumingFree(attempt);
+      if (total.stopRequested()) return stopped("planning with unknown cells assumed free");
+      if (assumed_free->usable()) return finishAssumedFree(std::move(*assumed_free));
+      metered.enter(Stage::kFas);
     }
+    if (!uncovered) uncovered = senseFirstUseful(others);
     if (total.stopRequested()) return stopped("FAS sensing");
     if (uncovered) continue;
     const std::string exhausted = "planner failed (" + failed + ") and FAS can uncover nothing more (" +
-                                  std::to_string(regions.size()) + " unobserved regions, after " +
+                                  std::to_string(region_count) + " unobserved regions, after " +
                                   std::to_string(res.attempts) + " attempts)";
     if (!options.partial_plans) return finish(PipelineFailure::kSceneExhausted, exhausted);
-
-    // 6. The planner with the needed unknown cells assumed free; its leading relocations that meet
-    // no unknown space of the map as it is now are run before anything more is sensed.
-    const WorldModel now = backend.map();
-    const VoxelSet assumed = res.map.cellsInState(CellState::kUnobserved, requiredUnknown(res.reachability));
-    // A view since the snapshot that found another object: the snapshot's plan may not know it.
-    if (assumed.empty() || now.objects.size() != res.map.objects.size())
-      return finish(PipelineFailure::kSceneExhausted, exhausted);
-    metered.enter(Stage::kPlanning);
-    const WorldModel hopeful_map = assumedFree(res.map, assumed);
-    const SearchProblem hopeful(robot_, hopeful_map, res.reachability, grasps_, options.search);
-    const Clock::time_point hopeful_start = Clock::now();
-    PlanResult plan = makePlanner(options.planner, true, options.max_tree_nodes)
-                          ->plan(hopeful, callBudget(options.call_budget, total),
-                                 options.seed + static_cast<uint64_t>(attempt) + 1);
-    res.call_times.push_back(seconds(hopeful_start));
-    ++res.attempts;
-    if (total.stopRequested()) return stopped("planning with unknown cells assumed free");
-    if (!plan.success)
-      return finish(PipelineFailure::kSceneExhausted,
-                    exhausted + "; with " + std::to_string(assumed.size()) + " unknown cells assumed free too (" +
-                        failureName(plan.reason) + ": " + plan.message + ")");
-    const size_t runnable = leadingStepsValid(robot_, now, hopeful, plan);
-    if (runnable == plan.steps.size() && targetPathsValid(robot_, now, hopeful, plan)) {
-      res.plan = std::move(plan);  // nothing it does meets an assumed cell: a plan like any other
-      return finish(PipelineFailure::kNone, "plan found at attempt " + std::to_string(res.attempts) + " (" +
-                                                std::to_string(assumed.size()) + " unknown cells assumed free, none met): " +
-                                                std::to_string(res.plan.objects_moved) + " objects moved");
+    if (!assumed_free || assumed_free->views_before != res.views.size()) {  // the map has changed since
+      assumed_free = planAssumingFree(attempt);
+      if (total.stopRequested()) return stopped("planning with unknown cells assumed free");
     }
-    if (runnable == 0)
-      return finish(PipelineFailure::kSceneExhausted,
-                    exhausted + "; with " + std::to_string(assumed.size()) +
-                        " unknown cells assumed free, the plan's first relocation meets them");
-    const size_t planned = plan.steps.size();
-    keepLeadingSteps(runnable, &plan);
-    res.plan = std::move(plan);
-    res.partial = true;
-    return finish(PipelineFailure::kNone,
-                  "partial plan: " + std::to_string(runnable) + " of " + std::to_string(planned) +
-                      " relocations meet no unknown space (" + std::to_string(assumed.size()) +
-                      " cells no view observes assumed free); sense again after them");
+    if (assumed_free->usable()) return finishAssumedFree(std::move(*assumed_free));
+    return finish(PipelineFailure::kSceneExhausted, exhausted + assumed_free->why_not);
   }
 }
 

@@ -337,6 +337,29 @@ TEST(Pipeline, SasTakesAPathAroundUnknownCellsNoViewUncovers) {
   EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
 }
 
+// Generated paper-style scene 7 with IAS + FAS: the target's path crosses cells behind a blocker
+// that no view uncovers while it stands. Once FAS can uncover none of them, views of the other
+// clusters cannot make the next attempt succeed, so the pipeline plans with those cells assumed free
+// at once and returns the leading relocations: every FAS view it took saw some of the cells the plan
+// needs (sensing the other clusters first, it took four views that saw none).
+TEST(Pipeline, WhenNoViewSeesTheNeededCellsTheBlockersMoveBeforeOtherClustersAreSensed) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_7.yaml");
+  SensedScene run(s, 7);
+  PipelineOptions o = options(SensingVariant::kIasFas, "or_mcts", 7);
+  o.partial_plans = true;
+  const PipelineResult r = run.go(o);
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_TRUE(r.partial) << r.message;
+  EXPECT_GE(r.plan.steps.size(), 1u);
+  ASSERT_GE(r.fas_views, 1);
+  for (size_t i = 0; i < r.views.size(); ++i) {
+    if (r.views[i].stage != Stage::kFas) continue;
+    EXPECT_FALSE(r.views[i].needed.empty()) << "view " << i;
+    EXPECT_GT(r.views[i].needed_uncovered, 0) << "view " << i << " saw none of the " << r.views[i].needed.size()
+                                              << " needed cells";
+  }
+}
+
 TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {
   PipelineOptions o = options(SensingVariant::kMas);
   o.time_limit = 0.0;

@@ -22,6 +22,9 @@
 //      cells of V_target and of the needed picks assumed free (partial_plan.h); when the plan's
 //      first relocations meet no unknown space, they are the result (PipelineResult::partial): the
 //      caller executes them and runs the pipeline again, now that those blockers stand elsewhere.
+//      This comes before the rest of FAS's regions as soon as no view uncovers any of those cells:
+//      while they block every plan, views of other clusters cannot make an attempt succeed (they
+//      are sensed when the planner finds no such first relocation).
 // The planner only ever sees the backend's map (a snapshot per attempt), never ground truth.
 // Deterministic for a fixed seed: OMPL's process-global RNG (RRTConnect in f_orp's and finishPlan's
 // fallbacks) is restarted from the seed at the start of each run (wall-clock budgets remain).
