@@ -478,7 +478,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
     res.fas_clusters = clusters;
     // The regions to sense, in order: clusters meeting the unknown cells of V_target or of a needed
     // pick (while those are unobserved no opened place can help: the paper's FAS weighs the
-    // complete robot motion), then those cells where no cluster holds them (above the objects'
+    // complete robot motion) and those cells where no cluster holds them (above the objects'
     // height, or in clusters too small to rank), then the other clusters as ranked.
     const VoxelSet required =
         pathsMeetUnknown(robot_, res.map, res.reachability) ? requiredUnknown(res.reachability) : VoxelSet();
@@ -489,6 +489,14 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
       (c.cells.intersects(required) ? needed_regions : others).push_back(std::move(c.cells));
     }
     if (const VoxelSet rest = required.minus(clustered); !rest.empty()) needed_regions.push_back(rest);
+    // One view for all of those together first (a view that sees two of them is worth two), each
+    // alone after it when it uncovers nothing: the view best for all may see none of them, where a
+    // view aimed at one of them does.
+    if (needed_regions.size() > 1) {
+      VoxelSet all;
+      for (const VoxelSet& r : needed_regions) all = all.unionWith(r);
+      needed_regions.insert(needed_regions.begin(), all);
+    }
     // One view for the first region of `regions` a view uncovers something of; false when none.
     auto senseFirstUseful = [&](const std::vector<VoxelSet>& regions) {
       for (const VoxelSet& region : regions) {

@@ -1,6 +1,7 @@
 // RetrievalPipeline (Algorithm 1) on generated scenes, sensing through the view-motion policy
 // (RoutedSensing: routes planned on the map) over the simulator and fusion cores
 // (retrieval_sim_adapters). Only the test knows the true scene.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -337,27 +338,53 @@ TEST(Pipeline, SasTakesAPathAroundUnknownCellsNoViewUncovers) {
   EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
 }
 
+// Generated paper-style scene 79 with IAS + FAS: after IAS the unknown cells of V_target lie in
+// several clusters. FAS's first view is chosen for all of them together and sees most of the cells
+// the plan needs (aimed at the best-ranked cluster alone it saw 5 %: 173 of 3,758).
+TEST(Pipeline, FasFirstLooksAtAllTheNeededClustersWithOneView) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_79.yaml");
+  SensedScene run(s, 79);
+  int needed_clusters = 0;
+  ProgressCallback watch = [&](const PipelineProgress& p) {
+    if (p.stage != Stage::kFas || needed_clusters > 0 || p.run->fas_clusters.empty()) return;
+    const retrieval_core::VoxelSet needed = p.run->reachability.target.unobserved;
+    for (const UnobservedCluster& c : p.run->fas_clusters) needed_clusters += c.cells.intersects(needed);
+  };
+  const PipelineResult r = run.go(options(SensingVariant::kIasFas, "or_mcts", 79), nullptr, watch);
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_GE(needed_clusters, 2) << "V_target's unknown cells in one cluster: nothing to see together";
+  const auto first = std::find_if(r.views.begin(), r.views.end(), [](const TakenView& v) { return v.stage == Stage::kFas; });
+  ASSERT_NE(first, r.views.end());
+  ASSERT_FALSE(first->needed.empty());
+  EXPECT_GT(first->needed_uncovered, static_cast<int>(first->needed.size()) / 2)
+      << first->needed_uncovered << " of " << first->needed.size() << " needed cells";
+}
+
 // Generated paper-style scene 7 with IAS + FAS: the target's path crosses cells behind a blocker
 // that no view uncovers while it stands. Once FAS can uncover none of them, views of the other
 // clusters cannot make the next attempt succeed, so the pipeline plans with those cells assumed free
-// at once and returns the leading relocations: every FAS view it took saw some of the cells the plan
-// needs (sensing the other clusters first, it took four views that saw none).
+// at once and returns the leading relocations. Without partial plans the same run senses the other
+// clusters until nothing is left; with them it takes fewer views that see none of the cells the
+// plan needs (sensing the other clusters first, it took as many: the relocations came only after).
 TEST(Pipeline, WhenNoViewSeesTheNeededCellsTheBlockersMoveBeforeOtherClustersAreSensed) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_7.yaml");
-  SensedScene run(s, 7);
+  auto viewsSeeingNoNeededCell = [](const PipelineResult& r) {
+    int n = 0;
+    for (const TakenView& v : r.views) n += v.stage == Stage::kFas && !v.needed.empty() && v.needed_uncovered == 0;
+    return n;
+  };
   PipelineOptions o = options(SensingVariant::kIasFas, "or_mcts", 7);
+  SensedScene exhaust(s, 7);
+  const PipelineResult all = exhaust.go(o);
+  ASSERT_EQ(all.reason, PipelineFailure::kSceneExhausted) << all.message;
   o.partial_plans = true;
+  SensedScene run(s, 7);
   const PipelineResult r = run.go(o);
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_TRUE(r.partial) << r.message;
   EXPECT_GE(r.plan.steps.size(), 1u);
-  ASSERT_GE(r.fas_views, 1);
-  for (size_t i = 0; i < r.views.size(); ++i) {
-    if (r.views[i].stage != Stage::kFas) continue;
-    EXPECT_FALSE(r.views[i].needed.empty()) << "view " << i;
-    EXPECT_GT(r.views[i].needed_uncovered, 0) << "view " << i << " saw none of the " << r.views[i].needed.size()
-                                              << " needed cells";
-  }
+  EXPECT_LT(viewsSeeingNoNeededCell(r), viewsSeeingNoNeededCell(all));
+  EXPECT_LT(r.fas_views, all.fas_views);
 }
 
 TEST(Pipeline, ZeroTimeLimitAndCancelStopCleanly) {

@@ -14,8 +14,9 @@
 //   4. the planner, with a per-call budget;
 //   5. on failure, FAS (mas, ias_fas): the failed tree's most promising node (the root state for
 //      planners without a tree), its unobserved clusters ranked (rankClusters), one view for the
-//      best region a view can still uncover (first clusters meeting the unknown cells of V_target and
-//      of the needed picks, then such cells no cluster holds, then the rest as ranked); then 2.-4.
+//      best region a view can still uncover (first the clusters meeting the unknown cells of V_target
+//      and of the needed picks, with such cells no cluster holds: all together, then each alone; then
+//      the rest as ranked); then 2.-4.
 //      again. The run fails when no region can be uncovered any more (the scene is observed as
 //      far as it can be), at the time limit, or on cancel;
 //   6. with partial_plans, before that failure: the planner once more on the map with the unknown
