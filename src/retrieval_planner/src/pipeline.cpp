@@ -489,6 +489,7 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
       (c.cells.intersects(required) ? needed_regions : others).push_back(std::move(c.cells));
     }
     if (const VoxelSet rest = required.minus(clustered); !rest.empty()) needed_regions.push_back(rest);
+    const size_t region_count = needed_regions.size() + others.size();  // for the message, as ranked
     // One view for all of those together first (a view that sees two of them is worth two), each
     // alone after it when it uncovers nothing: the view best for all may see none of them, where a
     // view aimed at one of them does.
@@ -509,7 +510,6 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
       }
       return false;
     };
-    const size_t region_count = needed_regions.size() + others.size();
     bool uncovered = senseFirstUseful(needed_regions);
     if (total.stopRequested()) return stopped("FAS sensing");
     // The needed cells no view uncovers block every plan while the objects stand where they are, so
