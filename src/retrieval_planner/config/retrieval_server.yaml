@@ -7,7 +7,7 @@ ompl_seed: 1            # OMPL's global RNG, set once at start (0 = OMPL's own r
 max_sas_views: 8        # SAS views (f_orp after each) while the unknown cells of the swept volumes shrink
 max_views: 10           # view cap of each IAS / DIAS / pi_rs call
 speed_scale: 0.5        # of the UR5e velocity limits, for every trajectory sent to the driver
-view_plan_time: 5.0     # s of motion planning per route to a view or to a plan's start
+view_plan_time: 12.0    # s of motion planning per route to a view or to a plan's start
 settle_time: 0.1        # s the arm stands still before a capture (tf at the cloud's stamp must be the still pose)
 start_from_home: true   # each goal first moves the arm to the start configuration (runs independent of the last)
 max_partial_rounds: 3   # executing goals: partial plans (relocations clear of unknown space) run before sensing again

@@ -18,9 +18,21 @@
 
 namespace retrieval_planner {
 
+// The ways into the cabinet to a view deep inside are narrow for RRTConnect: on paper scene small
+// 83 (seed 1) IAS's views 34-43 cm deep were each refused after the planner's default 4000
+// iterations (about 1 s here), and IAS ended without the target after three such refusals; with
+// 32,000 iterations each was routed, the slowest after 4.8 s. A refused view costs two failed plans
+// and a retry, a slow route only its seconds (they count as motion, not as planning time).
+inline MotionPlannerOptions routeMotionOptions() {
+  MotionPlannerOptions o;
+  o.max_iterations = 24000;
+  o.max_time = 12.0;  // a guard against a loaded machine; the iterations decide
+  return o;
+}
+
 struct RouteOptions {
-  double plan_time = 5.0;  // s of motion planning per route
-  MotionPlannerOptions motion;
+  double plan_time = 12.0;  // s of motion planning per route
+  MotionPlannerOptions motion = routeMotionOptions();
 };
 
 class RoutedSensing : public viewpoint_selection::SensingBackend {
