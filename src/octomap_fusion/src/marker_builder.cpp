@@ -11,6 +11,8 @@ visualization_msgs::MarkerArray buildMarkers(const retrieval_core::WorldModel& m
   std::vector<retrieval_ros::MarkerData> markers = retrieval_ros::mapCellMarkers(map, stride);
   const std::vector<retrieval_ros::MarkerData> objects = retrieval_ros::objectMarkers(map.objects);
   markers.insert(markers.end(), objects.begin(), objects.end());
+  const std::vector<retrieval_ros::MarkerData> glimpses = retrieval_ros::glimpseMarkers(map.glimpses);
+  markers.insert(markers.end(), glimpses.begin(), glimpses.end());
   return retrieval_ros::toMarkerArray(markers, frame, stamp);
 }
 

@@ -384,7 +384,7 @@ void OctomapFusionServer::publishAll(const ros::Time& stamp) {
   auto octo = boost::make_shared<retrieval_msgs::Octomap>(
       retrieval_ros::toOctomapMsg(binaryData(*toOcTree(map)), map.grid().resolution, cabinet_frame_, stamp));
   auto objs = boost::make_shared<retrieval_msgs::DetectedObjectArray>(
-      retrieval_ros::toDetectedObjectArray(map.objects, octo->header));
+      retrieval_ros::toDetectedObjectArray(map.objects, octo->header, map.glimpses));
   octomap_pub_.publish(octo);
   objects_pub_.publish(objs);
   stats_.coverage = map.coverage();

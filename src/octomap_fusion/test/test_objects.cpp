@@ -199,6 +199,38 @@ TEST(ObjectTracker, LabelTableGivesClassAndTargetNeedsEnoughSeen) {
   EXPECT_FALSE(now[1].model.target);
 }
 
+// A target seen too little to be reported is a glimpse: not among the objects, but where IAS looks
+// next; once reported it is no longer one, and other objects never are.
+TEST(ObjectTracker, ATargetSeenTooLittleIsAGlimpse) {
+  const Scene s = twoObjects();
+  TrackerParams strict;
+  strict.target_seen_fraction = 0.99;
+  ObjectTracker t(strict);
+  t.setLabelTable({{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}});
+  t.setTarget("crackers");
+  EXPECT_TRUE(t.glimpses().empty());
+  t.update(view(s));
+  ASSERT_EQ(t.estimates().size(), 1u);
+  const auto glimpses = t.glimpses();
+  ASSERT_EQ(glimpses.size(), 1u);
+  EXPECT_EQ(glimpses[0].label, 2);
+  EXPECT_TRUE(glimpses[0].model.target);
+  EXPECT_LT(glimpses[0].seen_fraction, strict.target_seen_fraction);
+  EXPECT_GT(glimpses[0].model.size.minCoeff(), 0.0);
+  EXPECT_EQ(glimpses[0].num_points, t.points(2)->size());
+  t.setTarget("soup_can");  // the glimpse follows the target: the box is an object again
+  const auto now = t.glimpses();
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_EQ(now[0].label, 1);
+  EXPECT_EQ(t.estimates().size(), 1u);
+  ObjectTracker lenient;
+  lenient.setLabelTable({{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}});
+  lenient.setTarget("crackers");
+  lenient.update(view(s));
+  EXPECT_EQ(lenient.estimates().size(), 2u);
+  EXPECT_TRUE(lenient.glimpses().empty());
+}
+
 TEST(ObjectTracker, ATargetOnceReportedStaysWhenALaterFitCoversLessOfIt) {
   const Scene s = twoObjects();
   const std::map<uint32_t, LabelInfo> labels{{1, {"can", "soup_can"}}, {2, {"crackers", "cracker_box"}}};

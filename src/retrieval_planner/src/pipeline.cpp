@@ -255,6 +255,8 @@ std::string PipelineOptions::validate() const {
   if (sensing.max_views < 1) return "sensing.max_views must be >= 1";
   if (sensing.view_retries < 0) return "sensing.view_retries must be >= 0";
   if (!(sensing.coverage_goal > 0.0 && sensing.coverage_goal <= 1.0)) return "sensing.coverage_goal must be in (0, 1]";
+  if (!(sensing.glimpse_margin >= 0.0 && std::isfinite(sensing.glimpse_margin)))
+    return "sensing.glimpse_margin must be a distance >= 0";
   return "";
 }
 

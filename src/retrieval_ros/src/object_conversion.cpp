@@ -6,11 +6,11 @@
 
 namespace retrieval_ros {
 
-retrieval_msgs::DetectedObjectArray toDetectedObjectArray(const std::vector<retrieval_core::ObjectEstimate>& objects,
-                                                          const std_msgs::Header& header) {
-  retrieval_msgs::DetectedObjectArray out;
-  out.header = header;
-  out.objects.reserve(objects.size());
+namespace {
+
+std::vector<retrieval_msgs::DetectedObject> toMsgs(const std::vector<retrieval_core::ObjectEstimate>& objects) {
+  std::vector<retrieval_msgs::DetectedObject> out;
+  out.reserve(objects.size());
   for (const auto& e : objects) {
     retrieval_msgs::DetectedObject o;
     o.label = static_cast<uint32_t>(e.label);
@@ -26,16 +26,16 @@ retrieval_msgs::DetectedObjectArray toDetectedObjectArray(const std::vector<retr
     o.seen_fraction = e.seen_fraction;
     o.num_points = static_cast<uint32_t>(e.num_points);
     o.is_target = e.model.target;
-    out.objects.push_back(o);
+    out.push_back(o);
   }
   return out;
 }
 
-bool fromDetectedObjectArray(const retrieval_msgs::DetectedObjectArray& msg, const Eigen::Isometry3d& msg_in_cabinet,
-                             std::vector<retrieval_core::ObjectEstimate>* objects, std::string* error) {
+bool fromMsgs(const std::vector<retrieval_msgs::DetectedObject>& msgs, const Eigen::Isometry3d& msg_in_cabinet,
+              std::vector<retrieval_core::ObjectEstimate>* objects, std::string* error) {
   std::vector<retrieval_core::ObjectEstimate> out;
   const double frame_yaw = std::atan2(msg_in_cabinet.linear()(1, 0), msg_in_cabinet.linear()(0, 0));
-  for (const auto& o : msg.objects) {
+  for (const auto& o : msgs) {
     retrieval_core::ObjectEstimate e;
     e.label = static_cast<int>(o.label);
     e.model.name = o.name;
@@ -57,6 +57,29 @@ bool fromDetectedObjectArray(const retrieval_msgs::DetectedObjectArray& msg, con
     out.push_back(e);
   }
   *objects = std::move(out);
+  return true;
+}
+
+}  // namespace
+
+retrieval_msgs::DetectedObjectArray toDetectedObjectArray(const std::vector<retrieval_core::ObjectEstimate>& objects,
+                                                          const std_msgs::Header& header,
+                                                          const std::vector<retrieval_core::ObjectEstimate>& glimpses) {
+  retrieval_msgs::DetectedObjectArray out;
+  out.header = header;
+  out.objects = toMsgs(objects);
+  out.glimpses = toMsgs(glimpses);
+  return out;
+}
+
+bool fromDetectedObjectArray(const retrieval_msgs::DetectedObjectArray& msg, const Eigen::Isometry3d& msg_in_cabinet,
+                             std::vector<retrieval_core::ObjectEstimate>* objects, std::string* error,
+                             std::vector<retrieval_core::ObjectEstimate>* glimpses) {
+  std::vector<retrieval_core::ObjectEstimate> listed, glimpsed;
+  if (!fromMsgs(msg.objects, msg_in_cabinet, &listed, error)) return false;
+  if (glimpses != nullptr && !fromMsgs(msg.glimpses, msg_in_cabinet, &glimpsed, error)) return false;
+  *objects = std::move(listed);
+  if (glimpses != nullptr) *glimpses = std::move(glimpsed);
   return true;
 }
 

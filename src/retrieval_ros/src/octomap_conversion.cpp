@@ -50,7 +50,7 @@ bool worldModelFromMapMsgs(const retrieval_msgs::Octomap& octomap, const retriev
   if (!worldModelFromOctomapMsg(octomap, frames, resolution, &out, error)) return false;
   Eigen::Isometry3d objects_in_cabinet;
   frameInCabinet(objects.header.frame_id, frames, &objects_in_cabinet, error);  // the map's frame: known
-  if (!fromDetectedObjectArray(objects, objects_in_cabinet, &out.objects, error)) return false;
+  if (!fromDetectedObjectArray(objects, objects_in_cabinet, &out.objects, error, &out.glimpses)) return false;
   *map = std::move(out);
   return true;
 }

@@ -101,6 +101,32 @@ TEST(CabinetConversion, RoundTripAndTheCheck) {
   EXPECT_EQ(cabinetFrame(bad), "shelf");
 }
 
+TEST(ObjectConversion, GlimpsesTravelApartFromTheObjects) {
+  std_msgs::Header header;
+  header.frame_id = "cabinet";
+  retrieval_core::ObjectEstimate glimpse = can();
+  glimpse.label = 7;
+  glimpse.seen_fraction = 0.12;
+  const auto msg = toDetectedObjectArray({}, header, {glimpse});
+  EXPECT_TRUE(msg.objects.empty());
+  ASSERT_EQ(msg.glimpses.size(), 1u);
+  std::vector<retrieval_core::ObjectEstimate> objects, glimpses;
+  std::string error;
+  ASSERT_TRUE(fromDetectedObjectArray(msg, Eigen::Isometry3d::Identity(), &objects, &error, &glimpses)) << error;
+  EXPECT_TRUE(objects.empty());
+  ASSERT_EQ(glimpses.size(), 1u);
+  EXPECT_EQ(glimpses[0].label, 7);
+  EXPECT_DOUBLE_EQ(glimpses[0].seen_fraction, 0.12);
+  EXPECT_NEAR(glimpses[0].model.pose.yaw, -0.3, 1e-12);
+  // A glimpse of an unknown shape is refused like an object, and nothing is written.
+  auto odd = msg;
+  odd.glimpses[0].shape = "torus";
+  glimpses.clear();
+  EXPECT_FALSE(fromDetectedObjectArray(odd, Eigen::Isometry3d::Identity(), &objects, &error, &glimpses));
+  EXPECT_NE(error.find("torus"), std::string::npos);
+  EXPECT_TRUE(glimpses.empty());
+}
+
 TEST(ObjectConversion, RoundTripInTheCabinetFrameAndFromTheWorldFrame) {
   std_msgs::Header header;
   header.frame_id = "cabinet";

@@ -87,6 +87,21 @@ TEST(ObjectMarkers, PrimitivePerObjectWithItsLabelAndTheTargetHighlighted) {
   EXPECT_NEAR(label->pose.translation().z(), 0.09, 1e-12);
 }
 
+TEST(ObjectMarkers, AGlimpseIsFainterThanAnObjectAndSaysSo) {
+  const retrieval_core::ObjectEstimate box = object(5, "box_4", "sugar_box", retrieval_core::ShapeType::kBox, true);
+  const auto listed = objectMarkers({box});
+  const auto glimpsed = glimpseMarkers({box});
+  ASSERT_EQ(glimpsed.size(), 2u);
+  const MarkerData* shape = find(glimpsed, "glimpses", 5);
+  const MarkerData* label = find(glimpsed, "glimpse_labels", 5);
+  ASSERT_TRUE(shape && label);
+  EXPECT_EQ(find(glimpsed, "objects", 5), nullptr);
+  EXPECT_LT(shape->colour.a, find(listed, "objects", 5)->colour.a);
+  EXPECT_TRUE(shape->pose.isApprox(find(listed, "objects", 5)->pose));
+  EXPECT_EQ(label->text, "box_4 [sugar_box] glimpsed (42%)");
+  for (const auto& m : glimpsed) EXPECT_EQ(checkMarker(m), "") << m.ns;
+}
+
 TEST(SweptVolumeMarkers, VTargetAndEachPickVolumeInColoursOfTheirOwn) {
   const CabinetGrid grid = CabinetGrid::forCabinet(smallCabinet(), 0.01);
   const VoxelSet v_target({1, 2, 3}), v0({10, 11}), v2({20}), empty;

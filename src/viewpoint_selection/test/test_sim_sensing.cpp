@@ -58,3 +58,47 @@ TEST(SimDIAS, EndsWithCoverageAndAStatedReason) {
   std::printf("DIAS: %zu views, coverage %.3f, %s (%s)\n", r.views.size(), r.coverage, stopReasonName(r.reason),
               r.message.c_str());
 }
+
+// Points of the target fusion holds, listed or glimpsed.
+size_t targetPoints(const retrieval_core::WorldModel& map) {
+  size_t n = 0;
+  for (const auto* list : {&map.objects, &map.glimpses})
+    for (const retrieval_core::ObjectEstimate& e : *list) n += e.model.target ? e.num_points : 0;
+  return n;
+}
+
+// Paper scenes whose first IAS view glimpses the target without seeing enough of it: a second view
+// aimed at the glimpse sees more of the target than the best coverage view does, and IAS that looks
+// at glimpses needs fewer views in all than IAS that keeps to coverage.
+TEST(SimIAS, AGlimpsedTargetIsLookedAtNext) {
+  const UR5eModel model;
+  int glimpsed = 0, views[2] = {0, 0};
+  size_t second_view_points[2] = {0, 0};
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    const auto scene = retrieval_core::generateScene(seed, seed % 2 ? SceneSize::kSmall : SceneSize::kLarge,
+                                                     retrieval_core::SceneStyle::kPaper);
+    bool first_glimpsed = false;
+    for (bool aim : {false, true}) {
+      SensingParams sp;
+      sp.max_views = 1;
+      sp.aim_at_glimpses = aim;
+      SimFusionSensing backend(scene, model);
+      ViewpointSelector selector(model, CameraIntrinsics::wristCamera(), params(seed));
+      runIAS(selector, backend, sp);  // the same first view both ways
+      first_glimpsed = !backend.targetDetected() && !backend.map().glimpses.empty();
+      if (!first_glimpsed) break;
+      runIAS(selector, backend, sp);
+      second_view_points[aim] += targetPoints(backend.map());
+      sp.max_views = 10;
+      const SensingResult rest = runIAS(selector, backend, sp);
+      EXPECT_EQ(rest.reason, StopReason::kTargetDetected) << "scene " << seed << ": " << rest.message;
+      views[aim] += 2 + static_cast<int>(rest.views.size());
+    }
+    glimpsed += first_glimpsed;
+  }
+  std::printf("%d scenes glimpsed at the first view: after the second, %zu target points by coverage, %zu aimed; "
+              "IAS views %d by coverage, %d aimed\n", glimpsed, second_view_points[0], second_view_points[1], views[0], views[1]);
+  ASSERT_GE(glimpsed, 3) << "too few scenes whose first view glimpses the target";
+  EXPECT_GT(second_view_points[1], second_view_points[0]);
+  EXPECT_LT(views[1], views[0]);
+}

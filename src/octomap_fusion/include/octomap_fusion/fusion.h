@@ -59,7 +59,10 @@ class Fusion {
   size_t scans() const { return scans_; }
 
  private:
-  void refreshObjects() { map_.objects = tracker_.estimates(); }
+  void refreshObjects() {
+    map_.objects = tracker_.estimates();
+    map_.glimpses = tracker_.glimpses();
+  }
   // Cells of an object's fitted model, grown by `margin`, plus the cells holding its points.
   std::vector<uint32_t> objectFootprintCells(int label, double margin) const;
 

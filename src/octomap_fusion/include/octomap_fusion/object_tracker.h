@@ -55,6 +55,9 @@ class ObjectTracker {
 
   // The objects to report (held objects, thin tracks and a target not yet seen enough left out).
   std::vector<retrieval_core::ObjectEstimate> estimates() const;
+  // The target's tracks seen too little to be reported (below target_seen_fraction or min_points):
+  // where the next view should look.
+  std::vector<retrieval_core::ObjectEstimate> glimpses() const;
   // Every track by label, reported or not.
   const retrieval_core::ObjectEstimate* find(int label) const;
   const Points* points(int label) const;
@@ -90,6 +93,7 @@ class ObjectTracker {
   void addSensor(Track& track, const Eigen::Vector3f& origin);
   void refit(Track& track, const retrieval_core::WorldModel* map);
   bool isTarget(const retrieval_core::ObjectEstimate& e) const;
+  bool reported(const Track& track) const;  // among estimates()
   bool full() const { return tracks_.size() >= static_cast<size_t>(params_.max_tracks); }
 
   TrackerParams params_;

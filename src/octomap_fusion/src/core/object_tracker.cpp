@@ -133,13 +133,23 @@ void ObjectTracker::update(const FilteredCloud& cloud, const retrieval_core::Wor
       if (t.prior_used && !t.held && !touched.count(label)) refit(t, map);
 }
 
+bool ObjectTracker::reported(const Track& t) const {
+  if (t.held || static_cast<int>(t.points.size()) < params_.min_points) return false;
+  return !t.estimate.model.target || t.target_reported;
+}
+
 std::vector<ObjectEstimate> ObjectTracker::estimates() const {
   std::vector<ObjectEstimate> out;
-  for (const auto& [label, t] : tracks_) {
-    if (t.held || static_cast<int>(t.points.size()) < params_.min_points) continue;
-    if (t.estimate.model.target && !t.target_reported) continue;
-    out.push_back(t.estimate);
-  }
+  for (const auto& [label, t] : tracks_)
+    if (reported(t)) out.push_back(t.estimate);
+  return out;
+}
+
+std::vector<ObjectEstimate> ObjectTracker::glimpses() const {
+  std::vector<ObjectEstimate> out;
+  for (const auto& [label, t] : tracks_)
+    if (!t.held && t.estimate.model.target && !reported(t) && t.estimate.model.size.minCoeff() > 0.0)
+      out.push_back(t.estimate);  // a primitive was fitted to its points
   return out;
 }
 

@@ -94,6 +94,9 @@ class WorldModel {
   std::vector<uint8_t> unknownSpaceMask() const;
 
   std::vector<ObjectEstimate> objects;
+  // Objects glimpsed but seen too little to be listed (fusion: the target below its seen fraction or
+  // its count of points). Nothing plans with them; IAS looks at them next.
+  std::vector<ObjectEstimate> glimpses;
 
  private:
   void refreshState(uint32_t cell);

@@ -42,6 +42,8 @@ std::vector<MarkerData> mapCellMarkers(const retrieval_core::WorldModel& map, in
 // Detected objects: "objects" (a CUBE or CYLINDER per object, id = label; the target red, the
 // others green) and "labels" (the name, class and seen share above it).
 std::vector<MarkerData> objectMarkers(const std::vector<retrieval_core::ObjectEstimate>& objects);
+// Glimpsed objects (WorldModel::glimpses), fainter: "glimpses" and "glimpse_labels" ("... glimpsed (13%)").
+std::vector<MarkerData> glimpseMarkers(const std::vector<retrieval_core::ObjectEstimate>& glimpses);
 
 // Swept volumes, translucent: "v_target" (V_target, green) and "pick_volumes" (each V^i in a colour
 // of its own; null or empty entries keep their id and draw nothing).

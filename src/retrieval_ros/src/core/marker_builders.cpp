@@ -111,23 +111,36 @@ std::vector<MarkerData> mapCellMarkers(const retrieval_core::WorldModel& map, in
   return {occupiedCells(map), unobservedBlocks(map, stride)};
 }
 
-std::vector<MarkerData> objectMarkers(const std::vector<retrieval_core::ObjectEstimate>& objects) {
+namespace {
+
+// A primitive per object in namespace `ns`, its name, class and seen share above it in `labels_ns`.
+std::vector<MarkerData> primitiveMarkers(const std::vector<retrieval_core::ObjectEstimate>& objects, const std::string& ns,
+                                         const std::string& labels_ns, float alpha, const std::string& note) {
   std::vector<MarkerData> out;
   for (const auto& e : objects) {
     const auto& o = e.model;
-    MarkerData m = base("objects", e.label,
-                        o.shape == retrieval_core::ShapeType::kBox ? MarkerType::kCube : MarkerType::kCylinder);
+    MarkerData m = base(ns, e.label, o.shape == retrieval_core::ShapeType::kBox ? MarkerType::kCube : MarkerType::kCylinder);
     m.pose = Eigen::Translation3d(o.pose.x, o.pose.y, 0.5 * o.height()) *
              Eigen::AngleAxisd(o.pose.yaw, Eigen::Vector3d::UnitZ());
     m.scale = o.size;
-    m.colour = o.target ? rgba(0.9f, 0.1f, 0.2f, 0.6f) : rgba(0.2f, 0.8f, 0.2f, 0.6f);
+    m.colour = o.target ? rgba(0.9f, 0.1f, 0.2f, alpha) : rgba(0.2f, 0.8f, 0.2f, alpha);
     out.push_back(std::move(m));
     char seen[32];
     std::snprintf(seen, sizeof(seen), " (%.0f%%)", 100.0 * e.seen_fraction);
-    out.push_back(textMarker("labels", e.label, {o.pose.x, o.pose.y, o.height() + 0.03}, 0.025,
-                             o.name + " [" + o.cls + "]" + seen, rgba(1.0f, 1.0f, 1.0f, 1.0f)));
+    out.push_back(textMarker(labels_ns, e.label, {o.pose.x, o.pose.y, o.height() + 0.03}, 0.025,
+                             o.name + " [" + o.cls + "]" + note + seen, rgba(1.0f, 1.0f, 1.0f, 1.0f)));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<MarkerData> objectMarkers(const std::vector<retrieval_core::ObjectEstimate>& objects) {
+  return primitiveMarkers(objects, "objects", "labels", 0.6f, "");
+}
+
+std::vector<MarkerData> glimpseMarkers(const std::vector<retrieval_core::ObjectEstimate>& glimpses) {
+  return primitiveMarkers(glimpses, "glimpses", "glimpse_labels", 0.25f, " glimpsed");
 }
 
 std::vector<MarkerData> sweptVolumeMarkers(const CabinetGrid& grid, const VoxelSet& v_target,

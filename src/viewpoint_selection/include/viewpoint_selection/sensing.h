@@ -1,10 +1,14 @@
 // The sensing loops of paper §III-A over an abstract camera + fusion backend. ROS-free.
-//  - IAS: best coverage view, again and again, until the target is detected (view cap).
+//  - IAS: best coverage view, again and again, until the target is detected (view cap). A target
+//    glimpsed but not yet seen enough (WorldModel::glimpses) is looked at instead: the next view is
+//    the best for the unobserved cells around it, as long as such views add to what is seen of it
+//    and until one cannot be reached.
 //  - DIAS: best coverage view until the cabinet's coverage reaches a goal (95 %) or the best view
 //    predicts less than a minimum gain (cells inside objects are never observable).
 //  - pi_rs(region): recursive greedy region-specific sensing.
 // In IAS and DIAS, where a failed view ends the search for the target, a view the backend cannot
-// reach is chosen anew, up to SensingParams::view_retries; pi_rs ends at it (its caller senses on
+// reach is chosen anew, up to SensingParams::view_retries coverage views (a view aimed at a glimpse
+// is followed by the best coverage view); pi_rs ends at it (its caller senses on
 // or plans with what it has, and a retry costs two route plans). Either way the view is refused to
 // the selector (ViewpointSource::refuse): neither it nor its neighbours are offered again.
 // Tests and the benchmark bind SensingBackend to the simulator and fusion cores (or a fake camera);
@@ -60,6 +64,10 @@ struct SensingParams {
   // IAS, DIAS: views the backend cannot reach after which the selector is asked again (it samples
   // its candidates anew) rather than the loop ending.
   int view_retries = 2;
+  // IAS: a glimpsed target is looked at next; the unobserved cells within glimpse_margin of its fit
+  // are what such a view looks for (the rest of an object seen in part lies next to the part seen).
+  bool aim_at_glimpses = true;
+  double glimpse_margin = 0.10;  // m
 };
 
 SensingResult runIAS(ViewpointSource& selector, SensingBackend& backend, const SensingParams& params);
