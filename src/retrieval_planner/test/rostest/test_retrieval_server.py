@@ -250,11 +250,13 @@ class RetrievalServerTest(unittest.TestCase):
         target, _ = true_target()
         self.assertLess(target[0]["x"], 0.0, "the target stands out of the cabinet (cabinet frame x < 0)")
 
-    def test_9b_views_the_arm_cannot_reach_are_not_chosen_again(self):
+    def test_9b_views_deep_in_the_cabinet_are_routed_or_chosen_anew(self):
         """Found in the 100-goal soak: on paper scene small 83 with seed 1 the arm found no route to
         IAS's fourth view, deep in the cabinet, and the views chosen anew were its neighbours, 6-12
         cm away and as unreachable: the goal ended target_not_found. The server now names each
-        refused view's camera in its later requests, and the nodelet chooses away from them."""
+        refused view's camera in its later requests, and the nodelet chooses away from them. Once
+        IAS aimed at the glimpsed target, its views 34-43 cm deep were refused after RRTConnect's
+        4000 iterations and the goal failed again; routes to views now get 24,000 (RouteOptions)."""
         loaded = rospy.ServiceProxy("/sim/generate_scene", GenerateScene)(seed=83, size="small", style="paper",
                                                                           save_path="")
         self.assertTrue(loaded.success, loaded.message)
