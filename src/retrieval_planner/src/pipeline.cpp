@@ -64,6 +64,18 @@ bool pathsMeetUnknown(const retrieval_core::UR5eModel& robot, const WorldModel& 
   return false;
 }
 
+// f_orp once more with unknown space as an obstacle: its result when the target and the blockers'
+// picks have paths that keep out of unknown space (then nothing left unseen can refuse them), none
+// otherwise.
+std::optional<ReachabilityResult> reachAroundUnknown(const retrieval_core::UR5eModel& robot, const WorldModel& map,
+                                                     const GraspGenerator& grasps, ReachabilityOptions options,
+                                                     const Budget& budget) {
+  options.unobserved_blocks_paths = true;
+  ReachabilityResult clear = planReachability(robot, map, grasps, options, budget);
+  if (!clear.ok || pathsMeetUnknown(robot, map, clear)) return std::nullopt;
+  return clear;
+}
+
 // The backend as the pipeline uses it: refuses captures once the run must stop (so that the
 // sensing loops end promptly on cancel and at the time limit), records every capture under the
 // current stage, keeps the time spent capturing (not robot computation), and reports progress.
@@ -284,15 +296,12 @@ ReachabilityResult sweptVolumeSensing(const retrieval_core::UR5eModel& robot, co
   // the leftovers of the volumes, which each view sees only a little of (the gap beside an object is
   // seen from nowhere while the object stands). Before the first view too: what IAS saw may already
   // hold such paths (benchmark: 3.74 -> 3.66 views per MAS success, the same scenes retrieved).
-  ReachabilityOptions around_unknown = reachability;
-  around_unknown.unobserved_blocks_paths = true;
   for (int taken = 0; taken < max_views && reach.ok && !run.stopRequested(); ++taken) {
     const VoxelSet needed = requiredUnknown(reach);
     if (needed.empty() || needed.size() >= last_needed || !pathsMeetUnknown(robot, backend.map(), reach)) break;
-    const ReachabilityResult clear = planReachability(robot, backend.map(), grasps, around_unknown, callBudget(call_budget, run));
-    if (clear.ok && !pathsMeetUnknown(robot, backend.map(), clear)) {
-      if (on_forp) on_forp(clear);
-      return clear;
+    if (auto clear = reachAroundUnknown(robot, backend.map(), grasps, reachability, callBudget(call_budget, run))) {
+      if (on_forp) on_forp(*clear);
+      return std::move(*clear);
     }
     last_needed = needed.size();
     const SensingResult sensed = viewpoint_selection::regionSensing(selector, backend, needed, one_view);
@@ -434,6 +443,13 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
       metered.enter(Stage::kReachability);
       res.reachability = planReachability(robot_, backend.map(), grasps_, options.reachability,
                                           callBudget(options.call_budget, total));
+      // As SAS does before each view: paths that keep out of what is still unseen, when the map
+      // holds some, are paths no unknown cell can refuse, so the planner's precheck passes and
+      // FAS need not sense what the first paths met.
+      if (res.reachability.ok && pathsMeetUnknown(robot_, backend.map(), res.reachability))
+        if (auto clear = reachAroundUnknown(robot_, backend.map(), grasps_, options.reachability,
+                                            callBudget(options.call_budget, total)))
+          res.reachability = std::move(*clear);
       metered.watch(res.reachability);
     }
     // An f_orp failure counts once the objects it names are seen well: sense them up close first.
@@ -478,28 +494,18 @@ PipelineResult RetrievalPipeline::run(const PipelineOptions& requested, SensingB
         rankClusters(robot_, problem, state, grasps_, options.fas, callBudget(options.call_budget, total));
     if (total.stopRequested()) return stopped("FAS ranking");
     res.fas_clusters = clusters;
-    // The regions to sense, in order: clusters meeting the unknown cells of V_target or of a needed
-    // pick (while those are unobserved no opened place can help: the paper's FAS weighs the
-    // complete robot motion) and those cells where no cluster holds them (above the objects'
-    // height, or in clusters too small to rank), then the other clusters as ranked.
+    // The regions to sense, in order: the unknown cells of V_target and of the needed picks while
+    // a checked motion meets them (then no opened place can help: the paper's FAS weighs the
+    // complete robot motion), all together first (a view that sees two volumes is worth two), then
+    // each cluster holding some of them alone (the view best for all may see none of them, where a
+    // view aimed at one cluster does); then the other clusters as ranked.
     const VoxelSet required =
         pathsMeetUnknown(robot_, res.map, res.reachability) ? requiredUnknown(res.reachability) : VoxelSet();
     std::vector<VoxelSet> needed_regions, others;
-    VoxelSet clustered;
-    for (UnobservedCluster& c : clusters) {
-      clustered = clustered.unionWith(c.cells);
+    if (!required.empty()) needed_regions.push_back(required);
+    for (UnobservedCluster& c : clusters)
       (c.cells.intersects(required) ? needed_regions : others).push_back(std::move(c.cells));
-    }
-    if (const VoxelSet rest = required.minus(clustered); !rest.empty()) needed_regions.push_back(rest);
     const size_t region_count = needed_regions.size() + others.size();  // for the message, as ranked
-    // One view for all of those together first (a view that sees two of them is worth two), each
-    // alone after it when it uncovers nothing: the view best for all may see none of them, where a
-    // view aimed at one of them does.
-    if (needed_regions.size() > 1) {
-      VoxelSet all;
-      for (const VoxelSet& r : needed_regions) all = all.unionWith(r);
-      needed_regions.insert(needed_regions.begin(), all);
-    }
     // One view for the first region of `regions` a view uncovers something of; false when none.
     auto senseFirstUseful = [&](const std::vector<VoxelSet>& regions) {
       for (const VoxelSet& region : regions) {

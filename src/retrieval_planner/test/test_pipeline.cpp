@@ -338,10 +338,47 @@ TEST(Pipeline, SasTakesAPathAroundUnknownCellsNoViewUncovers) {
   EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
 }
 
+// Generated paper-style scene 30 with IAS alone: after its view the target's smallest swept volume
+// crosses unknown space, so the planner's precheck would refuse it; f_orp's path around unknown
+// space is taken instead, and the one planner call plans (it failed with the smallest one).
+TEST(Pipeline, IasPlansOnAPathAroundUnknownSpaceWhenTheSmallestCrossesIt) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_large_30.yaml");
+  SensedScene run(s, 30);
+  const PipelineResult r = run.go(options(SensingVariant::kIas, "or_mcts", 30));
+  ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_EQ(r.totalViews(), r.ias_views);
+  expectMotionsClearOfUnknown(r);
+  CollisionWorld static_obstacles(robot(), r.map);
+  static_obstacles.setAllEnabled(false);
+  const ReachabilityResult smallest = planReachability(robot(), r.map, grasps(), ReachabilityOptions{}, Budget(30.0));
+  ASSERT_TRUE(smallest.ok) << smallest.message;
+  EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
+}
+
+// Generated paper-style scene 63: after IAS most of V_target is unknown. FAS, which senses the cells
+// a checked motion meets (not the whole clusters holding them), needs no more views than SAS does
+// for them (aimed at the clusters it took 9, SAS 3), and each of its views uncovers some of them.
+TEST(Pipeline, IasFasSensesTheCellsTheMotionsMeetInAsFewViewsAsMas) {
+  const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_63.yaml");
+  SensedScene mas_run(s, 63), fas_run(s, 63);
+  const PipelineResult mas = mas_run.go(options(SensingVariant::kMas, "or_mcts", 63));
+  const PipelineResult fas = fas_run.go(options(SensingVariant::kIasFas, "or_mcts", 63));
+  ASSERT_TRUE(mas.success) << pipelineFailureName(mas.reason) << ": " << mas.message;
+  ASSERT_TRUE(fas.success) << pipelineFailureName(fas.reason) << ": " << fas.message;
+  EXPECT_GE(fas.fas_views, 1);
+  EXPECT_LE(fas.totalViews(), mas.totalViews());
+  for (const TakenView& v : fas.views) {
+    if (v.stage != Stage::kFas) continue;
+    EXPECT_FALSE(v.needed.empty());
+    EXPECT_GT(v.needed_uncovered, 0) << "a FAS view saw none of the cells the plan needed";
+  }
+}
+
 // Generated paper-style scene 79 with IAS + FAS: after IAS the unknown cells of V_target lie in
-// several clusters. FAS's first view is chosen for all of them together and sees most of the cells
-// the plan needs (aimed at the best-ranked cluster alone it saw 5 %: 173 of 3,758).
-TEST(Pipeline, FasFirstLooksAtAllTheNeededClustersWithOneView) {
+// several clusters. FAS's first view is chosen for all those cells together and sees most of them
+// (aimed at the best-ranked cluster alone it saw 5 %: 173 of 3,758).
+TEST(Pipeline, FasFirstLooksAtAllTheNeededCellsWithOneView) {
   const Scene s = retrieval_core::loadSceneFile(RETRIEVAL_TEST_DATA "/paper_small_79.yaml");
   SensedScene run(s, 79);
   int needed_clusters = 0;

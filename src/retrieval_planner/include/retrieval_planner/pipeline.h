@@ -4,20 +4,21 @@
 // fusion cores in-process, the action server to the driver and fusion nodes.
 //
 //   1. IAS (coverage views until the target is detected), or DIAS (views to 95 % coverage);
-//   2. f_orp on the map; when it finds no way to retrieve the target, the objects it names (the
-//      target, or the unpickable objects in every path) are sensed up close and f_orp runs again,
-//      before the failure (target_ungraspable, target_out_of_reach, no_target_path,
-//      blocked_by_unpickable) is final;
+//   2. f_orp on the map (its paths may cross unknown space: what they cross is what SAS and FAS
+//      sense), once more with unknown space as an obstacle when they do: paths that keep out of it
+//      are taken, since nothing unseen can refuse them; when f_orp finds no way to retrieve the
+//      target, the objects it names (the target, or the unpickable objects in every path) are
+//      sensed up close and f_orp runs again, before the failure (target_ungraspable,
+//      target_out_of_reach, no_target_path, blocked_by_unpickable) is final;
 //   3. SAS (mas, ias_sas): one view for all the unknown cells of V_target and of the blockers'
 //      pick volumes together, f_orp again, while those cells shrink and unknown space still meets
 //      the target's motion or a pick (the motions the planner tests; at most max_sas_views);
 //   4. the planner, with a per-call budget;
 //   5. on failure, FAS (mas, ias_fas): the failed tree's most promising node (the root state for
 //      planners without a tree), its unobserved clusters ranked (rankClusters), one view for the
-//      best region a view can still uncover (first the clusters meeting the unknown cells of V_target
-//      and of the needed picks, with such cells no cluster holds: all together, then each alone; then
-//      the rest as ranked); then 2.-4.
-//      again. The run fails when no region can be uncovered any more (the scene is observed as
+//      best region a view can still uncover (first the unknown cells of V_target and of the needed
+//      picks while a checked motion meets them, all together, then each cluster holding some of them
+//      alone; then the other clusters as ranked); then 2.-4. again. The run fails when no region can be uncovered any more (the scene is observed as
 //      far as it can be), at the time limit, or on cancel;
 //   6. with partial_plans, before that failure: the planner once more on the map with the unknown
 //      cells of V_target and of the needed picks assumed free (partial_plan.h); when the plan's
