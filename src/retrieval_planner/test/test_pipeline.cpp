@@ -102,6 +102,18 @@ void expectMotionsClearOfUnknown(const PipelineResult& r) {
   }
 }
 
+// The run's motions keep out of unknown space, while the paper's choice on the same map (the
+// smallest swept volume, unknown space ignored) still crosses it: the plan's path is the way
+// around, not a view having uncovered the way through.
+void expectAPathAroundUnknownSpace(const PipelineResult& r) {
+  expectMotionsClearOfUnknown(r);
+  CollisionWorld static_obstacles(robot(), r.map);
+  static_obstacles.setAllEnabled(false);
+  const ReachabilityResult smallest = planReachability(robot(), r.map, grasps(), ReachabilityOptions{}, Budget(30.0));
+  ASSERT_TRUE(smallest.ok) << smallest.message;
+  EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
+}
+
 TEST(Pipeline, MasSucceedsWithAPlanThatClearsTheTargetPath) {
   SensedScene run(kEasySeed);
   std::vector<PipelineProgress> seen;
@@ -328,14 +340,7 @@ TEST(Pipeline, SasTakesAPathAroundUnknownCellsNoViewUncovers) {
   const PipelineResult r = run.go(options(SensingVariant::kMas, "or_mcts", 69));
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_EQ(r.sas_views, 1);
-  expectMotionsClearOfUnknown(r);
-  CollisionWorld static_obstacles(robot(), r.map);
-  static_obstacles.setAllEnabled(false);
-  // The paper's choice on the same map, unknown space ignored, still crosses it: the plan's path is
-  // the way around, not a view having uncovered the way through.
-  const ReachabilityResult smallest = planReachability(robot(), r.map, grasps(), ReachabilityOptions{}, Budget(30.0));
-  ASSERT_TRUE(smallest.ok) << smallest.message;
-  EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
+  expectAPathAroundUnknownSpace(r);
 }
 
 // Generated paper-style scene 30 with IAS alone: after its view the target's smallest swept volume
@@ -348,12 +353,7 @@ TEST(Pipeline, IasPlansOnAPathAroundUnknownSpaceWhenTheSmallestCrossesIt) {
   ASSERT_TRUE(r.success) << pipelineFailureName(r.reason) << ": " << r.message;
   EXPECT_EQ(r.attempts, 1);
   EXPECT_EQ(r.totalViews(), r.ias_views);
-  expectMotionsClearOfUnknown(r);
-  CollisionWorld static_obstacles(robot(), r.map);
-  static_obstacles.setAllEnabled(false);
-  const ReachabilityResult smallest = planReachability(robot(), r.map, grasps(), ReachabilityOptions{}, Budget(30.0));
-  ASSERT_TRUE(smallest.ok) << smallest.message;
-  EXPECT_FALSE(static_obstacles.pathValid(smallest.target.reach, &smallest.target.held));
+  expectAPathAroundUnknownSpace(r);
 }
 
 // Generated paper-style scene 63: after IAS most of V_target is unknown. FAS, which senses the cells
