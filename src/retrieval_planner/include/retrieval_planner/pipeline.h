@@ -18,8 +18,9 @@
 //      planners without a tree), its unobserved clusters ranked (rankClusters), one view for the
 //      best region a view can still uncover (first the unknown cells of V_target and of the needed
 //      picks while a checked motion meets them, all together, then each cluster holding some of them
-//      alone; then the other clusters as ranked); then 2.-4. again. The run fails when no region can be uncovered any more (the scene is observed as
-//      far as it can be), at the time limit, or on cancel;
+//      alone; then the other clusters as ranked); then 2.-4. again. The run fails when no region
+//      can be uncovered any more (the scene is observed as far as it can be), at the time limit,
+//      or on cancel;
 //   6. with partial_plans, before that failure: the planner once more on the map with the unknown
 //      cells of V_target and of the needed picks assumed free (partial_plan.h); when the plan's
 //      first relocations meet no unknown space, they are the result (PipelineResult::partial): the
